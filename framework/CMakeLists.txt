@@ -1,0 +1,44 @@
+set(commit_cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/commit.cpp)
+add_custom_target(columba_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${commit_cpp}
+          -P ${PROJECT_SOURCE_DIR}/cmake/GitCommit.cmake
+  BYPRODUCTS ${commit_cpp}
+  COMMENT "Recording the git commit")
+
+add_library(columba SHARED
+  src/budget.cpp
+  src/context.cpp
+  src/evaluator.cpp
+  src/options.cpp
+  src/pipeline.cpp
+  src/plugin.cpp
+  src/problem.cpp
+  src/random.cpp
+  src/record.cpp
+  src/registry.cpp
+  src/result.cpp
+  src/run.cpp
+  src/solver.cpp
+  src/thread_pool.cpp
+  src/version.cpp
+  ${commit_cpp})
+add_dependencies(columba columba_commit)
+add_library(Columba::framework ALIAS columba)
+target_include_directories(columba PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(columba
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Boost::headers
+  PRIVATE Boost::filesystem Threads::Threads ${CMAKE_DL_LIBS})
+target_compile_definitions(columba PRIVATE
+  COLUMBA_VERSION_STRING="${PROJECT_VERSION}"
+  COLUMBA_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_PREFIX}/${COLUMBA_PLUGIN_INSTALL_DIR}"
+  COLUMBA_PLUGIN_SUBDIR="${COLUMBA_PLUGIN_INSTALL_DIR}")
+set_target_properties(columba PROPERTIES
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+  EXPORT_NAME framework)
+
+install(TARGETS columba EXPORT ColumbaTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/columba DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,0 +1,22 @@
+#pragma once
+// Everything a plugin or an application needs, in one include.
+
+#include "columba/abi.hpp"
+#include "columba/budget.hpp"
+#include "columba/context.hpp"
+#include "columba/error.hpp"
+#include "columba/evaluator.hpp"
+#include "columba/observer.hpp"
+#include "columba/options.hpp"
+#include "columba/pipeline.hpp"
+#include "columba/plugin.hpp"
+#include "columba/problem.hpp"
+#include "columba/random.hpp"
+#include "columba/record.hpp"
+#include "columba/registry.hpp"
+#include "columba/result.hpp"
+#include "columba/run.hpp"
+#include "columba/solver.hpp"
+#include "columba/thread_pool.hpp"
+#include "columba/types.hpp"
+#include "columba/version.hpp"

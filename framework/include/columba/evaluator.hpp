@@ -1,0 +1,69 @@
+#pragma once
+// The evaluator: the only way a solver reaches its problem's cost during a run. It counts
+// evaluations, enforces the evaluation, time and target budgets, evaluates populations on the
+// thread pool, checks every cost for NaN/inf, and remembers the best in-bounds point it has seen.
+//
+// Results never depend on the thread count: each column is evaluated independently into its own
+// slot, and the best is updated afterwards in column order (ties keep the earlier column).
+
+#include <chrono>
+#include <cstdint>
+#include <limits>
+
+#include "columba/budget.hpp"
+#include "columba/problem.hpp"
+#include "columba/thread_pool.hpp"
+#include "columba/types.hpp"
+
+namespace columba {
+
+class Evaluator {
+ public:
+  // pool may be null (evaluate inline). The clock starts at construction.
+  Evaluator(const Problem& problem, const Budget& budget, ThreadPool* pool);
+
+  const Problem& problem() const { return problem_; }
+
+  // One point. When no evaluation budget is left, returns +inf without evaluating.
+  double evaluate(ConstVectorRef x);
+  // Every column of a D x N population, in parallel. When the budget allows only k < N more
+  // evaluations, columns k..N-1 are not evaluated and get +inf.
+  void evaluate(const Population& population, VectorRef costs);
+  Vector evaluate(const Population& population);
+  // Cost and gradient; counts as one evaluation. Requires problem().has_gradient().
+  double evaluate_with_gradient(ConstVectorRef x, VectorRef gradient);
+  // Least-squares residuals (and Jacobian, row-major, when not null); counts as one evaluation.
+  // Residual calls do not update the best point: their sum of squares may be a surrogate.
+  void residuals(ConstVectorRef x, VectorRef residuals, double* jacobian);
+
+  std::int64_t evaluations() const { return evaluations_; }
+  // Evaluations left in the budget (a large number when unlimited).
+  std::int64_t remaining() const;
+  double elapsed_seconds() const;
+
+  // True once the evaluation budget is spent, the time is up or the target is reached.
+  bool exhausted() const;
+  // Which budget is exhausted, for the stop reason; only meaningful when exhausted().
+  bool evaluations_spent() const;
+  bool time_up() const;
+  bool target_reached() const;
+
+  // The best point evaluated so far inside the bounds (points outside, which some unconstrained
+  // methods visit, never become the best). best_x() is empty before the first such evaluation.
+  double best_cost() const { return best_cost_; }
+  const Vector& best_x() const { return best_x_; }
+
+ private:
+  double checked(double cost, ConstVectorRef x) const;
+  void consider(double cost, ConstVectorRef x);
+
+  const Problem& problem_;
+  Budget budget_;
+  ThreadPool* pool_;
+  std::chrono::steady_clock::time_point start_;
+  std::int64_t evaluations_ = 0;
+  double best_cost_ = std::numeric_limits<double>::infinity();
+  Vector best_x_;
+};
+
+}  // namespace columba

@@ -1,0 +1,75 @@
+#pragma once
+// Pipelines: a global solver followed by local refiners, each stage starting from the previous
+// stage's best point. Written on the command line as "aoqpio -> nlopt:LN_BOBYQA -> ceres:lm" or as
+// JSON:
+//
+//   {"stages": [{"solver": "aoqpio", "options": {"Nc1": 150}},
+//               {"solver": "nlopt:LN_BOBYQA", "budget": {"evaluations": 2000}}],
+//    "budget": {"seconds": 10}}
+//
+// (a bare array of stages is accepted too). The result is never worse than any stage's input: a
+// stage that makes things worse is recorded but its point is not kept.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "columba/budget.hpp"
+#include "columba/registry.hpp"
+#include "columba/result.hpp"
+#include "columba/run.hpp"
+
+namespace columba {
+
+struct StageSpec {
+  std::string solver;
+  nlohmann::json options = nlohmann::json::object();
+  Budget budget;  // the stage's own budget, tightened by what is left of the pipeline's
+};
+
+struct PipelineSpec {
+  std::vector<StageSpec> stages;
+  Budget budget;  // the pipeline total
+
+  std::string text() const;  // "aoqpio -> ceres:lm"
+};
+
+// "a -> b -> c" (spaces optional). An empty stage is a usage error.
+PipelineSpec parse_pipeline(const std::string& text);
+// The JSON form above; `where` names the file in error messages.
+PipelineSpec pipeline_from_json(const nlohmann::json& json, const std::string& where);
+nlohmann::json to_json(const PipelineSpec& spec);
+
+// Applies "KEY=VALUE" command-line options to a pipeline: in a one-stage pipeline KEY=VALUE goes to
+// that stage; in a longer one the key must name its stage, by 1-based index or solver name:
+// "1.Nc1=100", "ceres:lm.max_iterations=50".
+void apply_stage_options(PipelineSpec& spec, const nlohmann::json& key_values);
+
+struct StageResult {
+  std::string solver;
+  std::string version;
+  nlohmann::json options;  // after defaults
+  double cost_in = 0.0;    // +inf for a cold start
+  double cost_out = 0.0;
+  std::int64_t evaluations = 0;
+  std::int64_t iterations = 0;
+  double seconds = 0.0;
+  StopReason stop_reason = StopReason::finished;
+};
+
+struct PipelineResult {
+  Result result;  // totals over the stages; the trace is the stages' traces end to end
+  std::vector<StageResult> stages;
+};
+
+// Stage k runs with seed derive_seed(settings.seed, {"stage"}, k) for k > 0 and settings.seed for
+// the first, so a one-stage pipeline is exactly a plain run. Every solver is made, and its
+// requirements checked, before the first stage starts.
+PipelineResult run_pipeline(const Registry& registry, const Problem& problem,
+                            const PipelineSpec& spec, const RunSettings& settings);
+
+nlohmann::json to_json(const StageResult& stage);
+
+}  // namespace columba

@@ -1,0 +1,108 @@
+#pragma once
+// Writing a plugin: the descriptor a shared library exports and the one macro that exports it.
+//
+//   class Annealing final : public columba::Solver {
+//    public:
+//     static columba::OptionSet options();            // declared parameters
+//     explicit Annealing(const columba::Options&);    // built from resolved options
+//     ...
+//   };
+//   COLUMBA_PLUGIN(columba::solver_component<Annealing>("annealing", "1.0.0",
+//                                                        "Simulated annealing"))
+//
+// One library may export several components: pass several, or a std::vector<Component> built by
+// a function (the NLopt plugin's family of `nlopt:` solvers). The library exports two symbols:
+// `columba_abi_version` (an int, read first) and `columba_plugin` (a Boost.DLL alias of a function
+// returning the descriptor), so the registry refuses a plugin built against another ABI before it
+// touches anything whose layout may differ.
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include <boost/config.hpp>
+#include <boost/dll/alias.hpp>
+
+#include "columba/abi.hpp"
+#include "columba/options.hpp"
+#include "columba/problem.hpp"
+#include "columba/solver.hpp"
+
+namespace columba {
+
+enum class ComponentKind { problem, solver };
+const char* to_string(ComponentKind kind);
+
+struct Component {
+  ComponentKind kind = ComponentKind::solver;
+  std::string name;
+  std::string version;
+  std::string summary;
+  std::function<OptionSet()> options;
+  std::function<std::unique_ptr<Solver>(const Options&)> make_solver;
+  std::function<std::unique_ptr<Problem>(const Options&)> make_problem;
+};
+
+struct PluginDescriptor {
+  int abi_version = kAbiVersion;
+  std::vector<Component> components;
+};
+
+// A solver component from a class with `static OptionSet options()` and a constructor taking
+// `const Options&`.
+template <class S>
+Component solver_component(std::string name, std::string version, std::string summary) {
+  static_assert(std::is_base_of_v<Solver, S>, "solver_component<S>: S must derive from Solver");
+  Component c;
+  c.kind = ComponentKind::solver;
+  c.name = std::move(name);
+  c.version = std::move(version);
+  c.summary = std::move(summary);
+  c.options = [] { return S::options(); };
+  c.make_solver = [](const Options& o) -> std::unique_ptr<Solver> { return std::make_unique<S>(o); };
+  return c;
+}
+
+// A problem component, likewise.
+template <class P>
+Component problem_component(std::string name, std::string version, std::string summary) {
+  static_assert(std::is_base_of_v<Problem, P>, "problem_component<P>: P must derive from Problem");
+  Component c;
+  c.kind = ComponentKind::problem;
+  c.name = std::move(name);
+  c.version = std::move(version);
+  c.summary = std::move(summary);
+  c.options = [] { return P::options(); };
+  c.make_problem = [](const Options& o) -> std::unique_ptr<Problem> { return std::make_unique<P>(o); };
+  return c;
+}
+
+namespace detail {
+inline void append(std::vector<Component>& all, Component c) { all.push_back(std::move(c)); }
+inline void append(std::vector<Component>& all, std::vector<Component> many) {
+  for (auto& c : many) all.push_back(std::move(c));
+}
+template <class... Parts>
+PluginDescriptor make_descriptor(Parts&&... parts) {
+  PluginDescriptor d;
+  (append(d.components, std::forward<Parts>(parts)), ...);
+  return d;
+}
+}  // namespace detail
+
+}  // namespace columba
+
+#define COLUMBA_PLUGIN(...)                                                              \
+  extern "C" BOOST_SYMBOL_EXPORT const int columba_abi_version;                          \
+  extern "C" BOOST_SYMBOL_EXPORT const int columba_abi_version = COLUMBA_ABI_VERSION;    \
+  namespace {                                                                            \
+  const ::columba::PluginDescriptor& columba_plugin_descriptor() {                       \
+    static const ::columba::PluginDescriptor descriptor =                                \
+        ::columba::detail::make_descriptor(__VA_ARGS__);                                 \
+    return descriptor;                                                                   \
+  }                                                                                      \
+  }                                                                                      \
+  BOOST_DLL_ALIAS(columba_plugin_descriptor, columba_plugin)

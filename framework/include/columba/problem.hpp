@@ -1,0 +1,67 @@
+#pragma once
+// The Problem contract: box bounds and a pure, thread-safe cost to minimise, plus optional
+// capabilities a solver may ask for (gradient, least-squares form, report, best known cost).
+//
+// Capabilities are detected, not demanded: a problem without a gradient is still a full problem,
+// and a solver that needs one is refused before the run with a message naming what is missing.
+
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "columba/types.hpp"
+
+namespace columba {
+
+struct Bounds {
+  Vector lower;
+  Vector upper;
+
+  Eigen::Index dimension() const { return lower.size(); }
+  bool contains(ConstVectorRef x) const;
+  Vector clamp(ConstVectorRef x) const;
+};
+
+class Problem {
+ public:
+  virtual ~Problem() = default;
+
+  virtual std::string name() const = 0;
+  // A human summary of the instance ("rastrigin, dim = 30"); pagmo's get_extra_info().
+  virtual std::string extra_info() const { return name(); }
+  virtual const Bounds& bounds() const = 0;
+  Eigen::Index dimension() const { return bounds().dimension(); }
+
+  // The cost at x. Must be pure and safe to call from several threads at once; should not
+  // allocate (it is the hot path of every solver). x always has dimension() entries.
+  virtual double evaluate(ConstVectorRef x) const = 0;
+
+  // True when +inf is a legitimate cost (an infeasible point). Otherwise the evaluator treats a
+  // NaN or infinite cost as a bug in the problem and stops the run with an error.
+  virtual bool may_return_infinity() const { return false; }
+
+  // --- Gradient (optional) ---
+  virtual bool has_gradient() const { return false; }
+  // Returns the cost and writes dJ/dx into gradient (size dimension()). Called only when
+  // has_gradient(); the default throws.
+  virtual double evaluate_with_gradient(ConstVectorRef x, VectorRef gradient) const;
+
+  // --- Least-squares form (optional), for Gauss-Newton methods such as Ceres' LM ---
+  // A fixed number of residuals r(x) whose sum of squares is the cost (or a documented smooth
+  // surrogate of it, e.g. squared hinges for penalties).
+  virtual bool has_least_squares() const { return false; }
+  virtual Eigen::Index residual_count() const { return 0; }
+  // Writes r(x) (size residual_count()) and, when jacobian is not null, dr/dx into the
+  // residual_count() x dimension() row-major buffer it points to (Ceres' own layout, so the Ceres
+  // plugin passes its buffer straight through). Thread-safe like evaluate(). The default throws.
+  virtual void residuals(ConstVectorRef x, VectorRef residuals, double* jacobian) const;
+
+  // --- Reporting (optional) ---
+  // Problem-specific metrics of a point; the default gives {"cost": evaluate(x)}.
+  virtual nlohmann::json report(ConstVectorRef x) const;
+  // The best cost known for this instance (a benchmark's optimum, a map's best known path).
+  virtual std::optional<double> best_known_cost() const { return std::nullopt; }
+};
+
+}  // namespace columba

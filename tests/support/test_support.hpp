@@ -1,0 +1,47 @@
+#pragma once
+// Helpers shared by the test suites: where the built plugins and the CLI are, and running a
+// command to check its output and exit code.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "columba/registry.hpp"
+
+namespace columba::test {
+
+inline std::filesystem::path plugin_dir() { return COLUMBA_TEST_PLUGIN_DIR; }
+inline std::filesystem::path source_dir() { return COLUMBA_TEST_SOURCE_DIR; }
+inline std::filesystem::path binary_dir() { return COLUMBA_TEST_BINARY_DIR; }
+inline std::string cli() { return COLUMBA_CLI; }
+
+// A registry over the bundled plugins only (not COLUMBA_PLUGIN_PATH), shared by a test program.
+const Registry& bundled_registry();
+
+struct CommandResult {
+  int exit_code = 0;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+
+// Runs a shell command line, capturing stdout and stderr separately.
+CommandResult run_command(const std::string& command_line);
+
+// A fresh empty directory under the build tree's tests/tmp, removed when the object dies.
+class TempDir {
+ public:
+  explicit TempDir(const std::string& name);
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+std::string read_file(const std::filesystem::path& path);
+void write_file(const std::filesystem::path& path, const std::string& text);
+
+}  // namespace columba::test
