@@ -1,0 +1,1 @@
+columba_add_plugin(pso SOURCES pso.cpp)

@@ -1,0 +1,158 @@
+// PSO: global-best particle swarm with Clerc's constriction (SPEC §1.1).
+//
+//   V = w V + c1 r1 (Xp - X) + c2 r2 (Xg - X),  |V| <= vmax,  X = clip(X + V)
+//
+// This is the model solver plugin: one class, its declared options, and one solve() that follows
+// the Context loop. Every random number is drawn here, on the calling thread and in a fixed order
+// (particle by particle, dimension by dimension), and the swarm is evaluated as one batch, so a
+// seed gives the same run for any thread count.
+
+#include <algorithm>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "columba/error.hpp"
+#include "columba/plugin.hpp"
+
+namespace columba {
+namespace {
+
+class Pso final : public Solver {
+ public:
+  static OptionSet options() {
+    return OptionSet()
+        .integer("population", 150, 2, 1e6, "swarm size N")
+        .integer("iterations", 200, 1, std::nullopt,
+                 "iterations; the first evaluates the initial swarm, so a run costs N x this")
+        .real("w", 0.7298, 0.0, 1.0, "inertia weight (Clerc's constriction factor)")
+        .real("c1", 1.49618, 0.0, 4.0, "cognitive weight: pull towards the particle's own best")
+        .real("c2", 1.49618, 0.0, 4.0, "social weight: pull towards the swarm's best")
+        .real("vmax_fraction", 0.5, Range{0.0, 1.0, true, false},
+              "velocity limit per coordinate, as a fraction of the bounds' width");
+  }
+
+  explicit Pso(const Options& options)
+      : population_(options.integer("population")),
+        iterations_(options.integer("iterations")),
+        w_(options.real("w")),
+        c1_(options.real("c1")),
+        c2_(options.real("c2")),
+        vmax_fraction_(options.real("vmax_fraction")) {}
+
+  std::string name() const override { return "pso"; }
+  std::string extra_info() const override {
+    std::ostringstream out;
+    out << "N = " << population_ << ", " << iterations_ << " iterations, w = " << w_
+        << ", c1 = " << c1_ << ", c2 = " << c2_ << ", vmax = " << vmax_fraction_ << " x width";
+    return out.str();
+  }
+
+  Result solve(const Problem& problem, const std::vector<Vector>& start,
+               Context& context) override {
+    for (const Vector& point : start) check_dimension(point, problem);
+    const Bounds& bounds = problem.bounds();
+    const Vector vmax = vmax_fraction_ * (bounds.upper - bounds.lower);
+    Swarm swarm;
+    for (std::int64_t t = 1; t <= iterations_ && context.next_iteration_allowed(); ++t) {
+      if (t == 1) {
+        initialise(swarm, bounds, vmax, context.random());
+        context.evaluator().evaluate(swarm.x, swarm.cost);
+        admit_start(swarm, start, bounds, context.evaluator());
+      } else {
+        move(swarm, bounds, vmax, context.random());
+        context.evaluator().evaluate(swarm.x, swarm.cost);
+      }
+      remember_bests(swarm);
+      context.end_iteration(population_);
+    }
+    return context.finish(StopReason::finished);
+  }
+
+ private:
+  struct Swarm {
+    Population x, v, best_x;  // D x N: positions, velocities, personal bests
+    Vector cost, best_cost;
+    Eigen::Index leader = 0;  // column of the global best in best_x
+  };
+
+  static void check_dimension(const Vector& point, const Problem& problem) {
+    if (point.size() == problem.dimension()) return;
+    throw usage_error("solver 'pso': the start point has " + std::to_string(point.size()) +
+                      " entries but problem '" + problem.name() + "' has dimension " +
+                      std::to_string(problem.dimension()));
+  }
+
+  // SPEC §1.1 leaves the initial velocity open: we draw it uniformly in [-vmax, vmax], the common
+  // choice, right after the particle's position.
+  void initialise(Swarm& s, const Bounds& bounds, const Vector& vmax, Random& random) const {
+    const Eigen::Index d = bounds.dimension();
+    s.x.resize(d, population_);
+    s.v.resize(d, population_);
+    for (Eigen::Index j = 0; j < population_; ++j) {
+      for (Eigen::Index i = 0; i < d; ++i) {
+        s.x(i, j) = random.uniform(bounds.lower(i), bounds.upper(i));
+        s.v(i, j) = random.uniform(-vmax(i), vmax(i));
+      }
+    }
+    s.cost.resize(population_);
+    s.best_x = s.x;
+    s.best_cost = Vector::Constant(population_, std::numeric_limits<double>::infinity());
+  }
+
+  // A pipeline's start points take the places of the worst initial particles, so the swarm keeps
+  // the previous stage's answer and most of its own diversity.
+  void admit_start(Swarm& s, const std::vector<Vector>& start, const Bounds& bounds,
+                   Evaluator& evaluator) const {
+    const auto count = std::min<Eigen::Index>(static_cast<Eigen::Index>(start.size()), population_);
+    if (count == 0) return;
+    Population points(bounds.dimension(), count);
+    for (Eigen::Index k = 0; k < count; ++k) points.col(k) = bounds.clamp(start[k]);
+    const Vector costs = evaluator.evaluate(points);
+    for (Eigen::Index k = 0; k < count; ++k) {
+      Eigen::Index worst = 0;
+      s.cost.maxCoeff(&worst);
+      s.x.col(worst) = points.col(k);
+      s.cost(worst) = costs(k);
+    }
+  }
+
+  void move(Swarm& s, const Bounds& bounds, const Vector& vmax, Random& random) const {
+    for (Eigen::Index j = 0; j < population_; ++j) {
+      for (Eigen::Index i = 0; i < s.x.rows(); ++i) {
+        const double r1 = random.uniform();
+        const double r2 = random.uniform();
+        const double v = w_ * s.v(i, j) + c1_ * r1 * (s.best_x(i, j) - s.x(i, j)) +
+                         c2_ * r2 * (s.best_x(i, s.leader) - s.x(i, j));
+        s.v(i, j) = std::clamp(v, -vmax(i), vmax(i));
+        s.x(i, j) += s.v(i, j);
+        if (s.x(i, j) < bounds.lower(i) || s.x(i, j) > bounds.upper(i)) {
+          s.x(i, j) = std::clamp(s.x(i, j), bounds.lower(i), bounds.upper(i));
+          s.v(i, j) = 0.0;
+        }
+      }
+    }
+  }
+
+  // Unevaluated particles (budget spent mid-batch) cost +inf and so never become a best.
+  static void remember_bests(Swarm& s) {
+    for (Eigen::Index j = 0; j < s.x.cols(); ++j) {
+      if (s.cost(j) < s.best_cost(j)) {
+        s.best_cost(j) = s.cost(j);
+        s.best_x.col(j) = s.x.col(j);
+      }
+    }
+    s.best_cost.minCoeff(&s.leader);
+  }
+
+  std::int64_t population_;
+  std::int64_t iterations_;
+  double w_, c1_, c2_, vmax_fraction_;
+};
+
+}  // namespace
+}  // namespace columba
+
+COLUMBA_PLUGIN(columba::solver_component<columba::Pso>(
+    "pso", "1.0.0", "Global-best particle swarm with Clerc's constriction (SPEC 1.1)"))
