@@ -16,6 +16,10 @@ option(COLUMBA_BUILD_TESTS "Build the GoogleTest suites and the benchmarks" ON)
 option(COLUMBA_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12 reports false -Wrestrict positives inside std::string concatenation (GCC bug 105651).
+  add_compile_options(-Wno-restrict)
+endif()
 if(COLUMBA_WERROR)
   add_compile_options(-Werror)
 endif()

@@ -5,9 +5,10 @@ add_custom_target(columba_commit
   BYPRODUCTS ${commit_cpp}
   COMMENT "Recording the git commit")
 
-add_library(columba SHARED
+add_library(columba_framework SHARED
   src/budget.cpp
   src/context.cpp
+  src/error.cpp
   src/evaluator.cpp
   src/options.cpp
   src/pipeline.cpp
@@ -22,23 +23,24 @@ add_library(columba SHARED
   src/thread_pool.cpp
   src/version.cpp
   ${commit_cpp})
-add_dependencies(columba columba_commit)
-add_library(Columba::framework ALIAS columba)
-target_include_directories(columba PUBLIC
+add_dependencies(columba_framework columba_commit)
+add_library(Columba::framework ALIAS columba_framework)
+target_include_directories(columba_framework PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(columba
+target_link_libraries(columba_framework
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Boost::headers
   PRIVATE Boost::filesystem Threads::Threads ${CMAKE_DL_LIBS})
-target_compile_definitions(columba PRIVATE
+target_compile_definitions(columba_framework PRIVATE
   COLUMBA_VERSION_STRING="${PROJECT_VERSION}"
   COLUMBA_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_PREFIX}/${COLUMBA_PLUGIN_INSTALL_DIR}"
   COLUMBA_PLUGIN_SUBDIR="${COLUMBA_PLUGIN_INSTALL_DIR}")
-set_target_properties(columba PROPERTIES
+set_target_properties(columba_framework PROPERTIES
+  OUTPUT_NAME columba
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   EXPORT_NAME framework)
 
-install(TARGETS columba EXPORT ColumbaTargets
+install(TARGETS columba_framework EXPORT ColumbaTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY include/columba DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

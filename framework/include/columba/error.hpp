@@ -5,9 +5,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "columba/export.hpp"
+
 namespace columba {
 
-class Error : public std::runtime_error {
+class COLUMBA_EXPORT Error : public std::runtime_error {
  public:
   // usage: the user asked for something invalid (unknown plugin or option, bad value, malformed
   // input file); the CLI exits with 2. failure: something went wrong during a run; exit 1.
@@ -15,6 +17,7 @@ class Error : public std::runtime_error {
 
   explicit Error(const std::string& message, Kind kind = Kind::failure)
       : std::runtime_error(message), kind_(kind) {}
+  ~Error() override;
 
   Kind kind() const noexcept { return kind_; }
   bool is_usage() const noexcept { return kind_ == Kind::usage; }

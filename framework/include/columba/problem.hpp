@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "columba/export.hpp"
 #include "columba/types.hpp"
 
 namespace columba {
@@ -23,9 +24,9 @@ struct Bounds {
   Vector clamp(ConstVectorRef x) const;
 };
 
-class Problem {
+class COLUMBA_EXPORT Problem {
  public:
-  virtual ~Problem() = default;
+  virtual ~Problem();
 
   virtual std::string name() const = 0;
   // A human summary of the instance ("rastrigin, dim = 30"); pagmo's get_extra_info().

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "columba/context.hpp"
+#include "columba/export.hpp"
 #include "columba/problem.hpp"
 #include "columba/result.hpp"
 
@@ -22,9 +23,9 @@ struct Requirements {
   bool start = false;          // a start point (local methods)
 };
 
-class Solver {
+class COLUMBA_EXPORT Solver {
  public:
-  virtual ~Solver() = default;
+  virtual ~Solver();
 
   virtual std::string name() const = 0;
   // A human summary of the settings ("N = 150, Nc1 = 150, Nc2 = 200"); pagmo's get_extra_info().

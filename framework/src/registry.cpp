@@ -1,0 +1,201 @@
+#include "columba/registry.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <boost/dll/runtime_symbol_info.hpp>
+#include <boost/dll/shared_library.hpp>
+
+#include "columba/error.hpp"
+
+namespace columba {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using Library = std::shared_ptr<boost::dll::shared_library>;
+
+struct Entry {
+  ComponentInfo info;
+  const Component* component = nullptr;  // lives in the library, which `library` keeps loaded
+  Library library;
+};
+
+std::vector<fs::path> plugin_files(const fs::path& folder) {
+  std::vector<fs::path> files;
+  std::error_code ec;
+  for (const auto& item : fs::directory_iterator(folder, ec))
+    if (item.is_regular_file() && item.path().extension() == ".so") files.push_back(item.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+std::string owner_text(ComponentKind kind, const std::string& name) {
+  return std::string(to_string(kind)) + " '" + name + "'";
+}
+
+}  // namespace
+
+struct Registry::Impl {
+  std::vector<fs::path> folders;
+  std::vector<Entry> entries;
+  std::vector<ComponentInfo> infos;
+  std::vector<LoadFailure> failures;
+
+  void scan(const fs::path& folder, std::set<fs::path>& seen) {
+    for (const auto& file : plugin_files(folder)) {
+      std::error_code ec;
+      const fs::path canonical = fs::canonical(file, ec);
+      if (!seen.insert(ec ? file : canonical).second) continue;
+      load(file);
+    }
+  }
+
+  void load(const fs::path& file) {
+    Library library;
+    try {
+      library = std::make_shared<boost::dll::shared_library>(file.string());
+    } catch (const std::exception& e) {
+      failures.push_back({file, std::string("cannot be loaded: ") + e.what()});
+      return;
+    }
+    if (!library->has("columba_abi_version") || !library->has("columba_plugin")) {
+      failures.push_back({file, "is not a Columba plugin (no columba_abi_version/columba_plugin "
+                                "symbols; was it built with the COLUMBA_PLUGIN macro?)"});
+      return;
+    }
+    const int abi = library->get<const int>("columba_abi_version");
+    if (abi != kAbiVersion) {
+      failures.push_back({file, "was built against plugin ABI version " + std::to_string(abi) +
+                                    " but this Columba has ABI version " +
+                                    std::to_string(kAbiVersion) + "; rebuild the plugin"});
+      return;
+    }
+    try {
+      const auto& descriptor = library->get_alias<const PluginDescriptor&()>("columba_plugin")();
+      for (const auto& component : descriptor.components) add(file, component, library);
+    } catch (const Error&) {
+      throw;
+    } catch (const std::exception& e) {
+      failures.push_back({file, std::string("failed while describing itself: ") + e.what()});
+    }
+  }
+
+  void add(const fs::path& file, const Component& component, const Library& library) {
+    for (const auto& entry : entries)
+      if (entry.info.name == component.name && entry.info.kind == component.kind)
+        throw Error("two plugins define the " + owner_text(component.kind, component.name) + ": " +
+                    entry.info.file.string() + " and " + file.string() +
+                    "; remove one of them from the plugin path");
+    ComponentInfo info{component.kind, component.name, component.version, component.summary,
+                       file, component.options ? component.options() : OptionSet()};
+    entries.push_back({info, &component, library});
+    infos.push_back(std::move(info));
+  }
+
+  const Entry& entry(ComponentKind kind, const std::string& name) const {
+    for (const auto& e : entries)
+      if (e.info.kind == kind && e.info.name == name) return e;
+    std::string known;
+    for (const auto& e : entries)
+      if (e.info.kind == kind) known += (known.empty() ? "" : ", ") + e.info.name;
+    std::string message = "unknown " + std::string(to_string(kind)) + " '" + name +
+                          "'; available: " + (known.empty() ? "none" : known);
+    if (!failures.empty())
+      message += " (" + std::to_string(failures.size()) +
+                 " plugin file(s) failed to load; see `columba plugins`)";
+    throw usage_error(message);
+  }
+};
+
+std::vector<fs::path> Registry::default_search_path() {
+  std::vector<fs::path> folders;
+  // libcolumba sits in <prefix>/lib in the build tree and in an install alike; its plugins are in
+  // <prefix>/lib/columba/plugins.
+  const fs::path beside = boost::dll::this_line_location().parent_path().string() + "/columba/plugins";
+  std::error_code ec;
+  if (fs::is_directory(beside, ec)) {
+    folders.push_back(beside);
+  } else {
+    folders.emplace_back(COLUMBA_INSTALL_PLUGIN_DIR);
+  }
+  if (const char* path = std::getenv("COLUMBA_PLUGIN_PATH")) {
+    std::stringstream list(path);
+    std::string folder;
+    while (std::getline(list, folder, ':'))
+      if (!folder.empty()) folders.emplace_back(folder);
+  }
+  return folders;
+}
+
+Registry::Registry(const std::vector<fs::path>& folders) : impl_(std::make_unique<Impl>()) {
+  impl_->folders = folders;
+  std::set<fs::path> seen;
+  for (const auto& folder : folders) impl_->scan(folder, seen);
+}
+
+Registry::~Registry() = default;
+Registry::Registry(Registry&&) noexcept = default;
+Registry& Registry::operator=(Registry&&) noexcept = default;
+
+const std::vector<ComponentInfo>& Registry::components() const { return impl_->infos; }
+const std::vector<LoadFailure>& Registry::failures() const { return impl_->failures; }
+const std::vector<fs::path>& Registry::folders() const { return impl_->folders; }
+
+const ComponentInfo& Registry::find(ComponentKind kind, const std::string& name) const {
+  return impl_->entry(kind, name).info;
+}
+
+std::vector<std::string> Registry::names(ComponentKind kind) const {
+  std::vector<std::string> names;
+  for (const auto& info : impl_->infos)
+    if (info.kind == kind) names.push_back(info.name);
+  return names;
+}
+
+Options Registry::resolve_options(ComponentKind kind, const std::string& name,
+                                  const nlohmann::json& options) const {
+  return impl_->entry(kind, name).info.options.resolve(options, owner_text(kind, name));
+}
+
+namespace {
+
+// Runs a plugin factory; an exception from the plugin's constructor keeps its kind (a usage error
+// for a bad combination of options) and gains the component's name.
+template <class Make>
+auto make_guarded(const std::string& owner, Make&& make) {
+  try {
+    return make();
+  } catch (const Error& e) {
+    throw Error(owner + ": " + e.what(), e.kind());
+  } catch (const std::exception& e) {
+    throw Error(owner + " could not be created: " + e.what());
+  }
+}
+
+}  // namespace
+
+std::shared_ptr<Problem> Registry::make_problem(const std::string& name,
+                                                const nlohmann::json& options) const {
+  const Entry& e = impl_->entry(ComponentKind::problem, name);
+  const Options resolved = resolve_options(ComponentKind::problem, name, options);
+  auto problem = make_guarded(owner_text(ComponentKind::problem, name),
+                              [&] { return e.component->make_problem(resolved); });
+  // The deleter holds the library: the object's code stays loaded as long as the object lives.
+  return std::shared_ptr<Problem>(problem.release(), [library = e.library](Problem* p) { delete p; });
+}
+
+std::shared_ptr<Solver> Registry::make_solver(const std::string& name,
+                                              const nlohmann::json& options) const {
+  const Entry& e = impl_->entry(ComponentKind::solver, name);
+  const Options resolved = resolve_options(ComponentKind::solver, name, options);
+  auto solver = make_guarded(owner_text(ComponentKind::solver, name),
+                             [&] { return e.component->make_solver(resolved); });
+  return std::shared_ptr<Solver>(solver.release(), [library = e.library](Solver* s) { delete s; });
+}
+
+}  // namespace columba
