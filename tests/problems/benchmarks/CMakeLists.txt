@@ -1,0 +1,1 @@
+columba_add_test(benchmarks_test SOURCES benchmarks_test.cpp DEPENDS columba_plugin_benchmarks)
