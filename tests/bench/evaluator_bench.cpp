@@ -1,0 +1,116 @@
+// The batch evaluator's two measured figures (issue 2):
+//   (a) EvaluatorOverhead: the time per evaluation the evaluator adds beyond the function itself,
+//       on sphere-30 with N = 150, for 1 and 2 threads (target <= 50 ns);
+//   (b) TwoThreadSpeedup: batch evaluation with 2 threads against 1 on a function costing about
+//       10 us (target >= 1.8x).
+// Each benchmark times both sides of its comparison in the same iteration, one right after the
+// other, so load from other processes on a shared machine falls on both alike. The figures are
+// the counters; the reported time is the evaluator's (a) or the 2-thread batch's (b).
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include "columba/evaluator.hpp"
+#include "columba/random.hpp"
+#include "columba/registry.hpp"
+#include "columba/thread_pool.hpp"
+
+namespace columba {
+namespace {
+
+constexpr Eigen::Index kPopulation = 150;
+
+using Clock = std::chrono::steady_clock;
+
+double seconds(Clock::time_point from, Clock::time_point to) {
+  return std::chrono::duration<double>(to - from).count();
+}
+
+Population uniform_population(const Problem& problem) {
+  Random random(1);
+  Population population(problem.dimension(), kPopulation);
+  for (Eigen::Index j = 0; j < kPopulation; ++j) {
+    for (Eigen::Index i = 0; i < problem.dimension(); ++i) {
+      population(i, j) = random.uniform(problem.bounds().lower(i), problem.bounds().upper(i));
+    }
+  }
+  return population;
+}
+
+// A pure function that costs about 10 us: a chain of dependent sin() calls, which the compiler can
+// neither shorten nor vectorise.
+class Busy final : public Problem {
+ public:
+  Busy() : bounds_{Vector::Constant(30, -1.0), Vector::Constant(30, 1.0)} {}
+  std::string name() const override { return "busy"; }
+  const Bounds& bounds() const override { return bounds_; }
+  double evaluate(ConstVectorRef x) const override {
+    double chain = 0.0;
+    for (int k = 0; k < kSteps; ++k) chain = std::sin(chain + x(k % x.size()));
+    return chain + 1.0;
+  }
+
+ private:
+  static constexpr int kSteps = 600;
+  Bounds bounds_;
+};
+
+void EvaluatorOverhead(benchmark::State& state) {
+  const Registry registry({COLUMBA_BENCH_PLUGIN_DIR});
+  const auto sphere = registry.make_problem("sphere", {{"dim", 30}});
+  ThreadPool pool(static_cast<int>(state.range(0)));
+  Evaluator evaluator(*sphere, Budget{}, &pool);
+  const Population population = uniform_population(*sphere);
+  Vector costs(kPopulation);
+  double plain_seconds = 0.0, evaluator_seconds = 0.0;
+  for (auto _ : state) {
+    const auto start = Clock::now();
+    for (Eigen::Index j = 0; j < kPopulation; ++j) costs(j) = sphere->evaluate(population.col(j));
+    benchmark::DoNotOptimize(costs.data());
+    benchmark::ClobberMemory();
+    const auto middle = Clock::now();
+    evaluator.evaluate(population, costs);
+    benchmark::DoNotOptimize(costs.data());
+    benchmark::ClobberMemory();
+    const auto end = Clock::now();
+    plain_seconds += seconds(start, middle);
+    evaluator_seconds += seconds(middle, end);
+    state.SetIterationTime(seconds(middle, end));
+  }
+  const double evaluations = static_cast<double>(state.iterations() * kPopulation);
+  state.counters["plain_ns"] = 1e9 * plain_seconds / evaluations;
+  state.counters["evaluator_ns"] = 1e9 * evaluator_seconds / evaluations;
+  state.counters["overhead_ns"] = 1e9 * (evaluator_seconds - plain_seconds) / evaluations;
+}
+BENCHMARK(EvaluatorOverhead)->ArgName("threads")->Arg(1)->Arg(2)->UseManualTime();
+
+void TwoThreadSpeedup(benchmark::State& state) {
+  const Busy busy;
+  ThreadPool one_thread(1), two_threads(2);
+  Evaluator serial(busy, Budget{}, &one_thread), parallel(busy, Budget{}, &two_threads);
+  const Population population = uniform_population(busy);
+  Vector costs(kPopulation);
+  double serial_seconds = 0.0, parallel_seconds = 0.0;
+  for (auto _ : state) {
+    const auto start = Clock::now();
+    serial.evaluate(population, costs);
+    const auto middle = Clock::now();
+    parallel.evaluate(population, costs);
+    const auto end = Clock::now();
+    serial_seconds += seconds(start, middle);
+    parallel_seconds += seconds(middle, end);
+    state.SetIterationTime(seconds(middle, end));
+  }
+  const double evaluations = static_cast<double>(state.iterations() * kPopulation);
+  state.counters["eval_us"] = 1e6 * serial_seconds / evaluations;
+  state.counters["speedup"] = serial_seconds / parallel_seconds;
+}
+BENCHMARK(TwoThreadSpeedup)->UseManualTime();
+
+}  // namespace
+}  // namespace columba
+
+BENCHMARK_MAIN();
