@@ -1,0 +1,64 @@
+#pragma once
+// One NLopt local algorithm as a Columba refiner: `nlopt:LN_BOBYQA`, `nlopt:LD_LBFGS`, ...
+//
+// The start (the first start point: the previous stage's best) is clamped into the bounds, and
+// the bounds are always passed to NLopt. The run's budget becomes NLopt's own limits (maxeval
+// from the evaluations left, maxtime from the seconds left, stopval from the target), and the
+// objective interrupts NLopt as soon as the evaluator reports a budget spent, so a budget is
+// honoured even when a finite-difference gradient makes one NLopt call cost 1 + 2D evaluations.
+//
+// NLopt's result codes become stop reasons: xtol/ftol/success -> converged, maxeval ->
+// evaluations, maxtime -> seconds, stopval -> target, roundoff-limited -> roundoff_limited and
+// failure -> failure, keeping the best point found either way (Context::finish takes it from the
+// evaluator). Invalid arguments and out-of-memory are errors naming the solver.
+//
+// Options (LN_ and LD_ alike): xtol_rel, ftol_rel, ftol_abs, maxeval. LN_ methods add
+// initial_step (a fraction of each variable's bound width); LD_ methods add gradient =
+// auto | analytic | central | forward, where auto means analytic when the problem has a gradient
+// and central differences otherwise. Each family declares only the options it reads, so a
+// setting that would be ignored is an unknown-option error instead.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "algorithms.hpp"
+#include "columba/options.hpp"
+#include "columba/solver.hpp"
+#include "objective.hpp"
+
+namespace columba::nlopt {
+
+enum class GradientChoice { automatic, analytic, central, forward };
+
+struct Settings {
+  double xtol_rel = 1e-8;
+  double ftol_rel = 1e-10;
+  double ftol_abs = 0.0;
+  std::optional<std::int64_t> maxeval;      // NLopt calls; unset: only the run's budget
+  std::optional<double> initial_step;       // LN_: fraction of the bound width
+  GradientChoice gradient = GradientChoice::automatic;  // LD_
+};
+
+class NloptSolver final : public Solver {
+ public:
+  static OptionSet options(const Algorithm& algorithm);
+  NloptSolver(const Algorithm& algorithm, const Options& options);
+
+  std::string name() const override { return "nlopt:" + algorithm_.name(); }
+  std::string extra_info() const override;
+  Requirements requirements() const override;
+  Result solve(const Problem& problem, const std::vector<Vector>& start,
+               Context& context) override;
+
+ private:
+  GradientSource gradient_source(const Problem& problem) const;
+  void configure(nlopt_opt optimizer, const Problem& problem, Context& context) const;
+  StopReason stop_reason(nlopt_result code, nlopt_opt optimizer) const;
+
+  Algorithm algorithm_;
+  Settings settings_;
+};
+
+}  // namespace columba::nlopt
