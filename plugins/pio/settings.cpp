@@ -1,0 +1,154 @@
+#include "settings.hpp"
+
+#include <limits>
+#include <sstream>
+
+#include "columba/error.hpp"
+
+namespace columba::pio {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Range open_unit() { return Range{0.0, 1.0, true, true}; }
+
+template <class Enum>
+Enum pick(const std::string& text, std::initializer_list<std::pair<const char*, Enum>> table) {
+  for (const auto& [name, value] : table)
+    if (text == name) return value;
+  // Unreachable for resolved options: OptionSet::resolve checks the choice first.
+  throw Error("pio plugin: unexpected choice '" + text + "'");
+}
+
+}  // namespace
+
+OptionSet& declare_common(OptionSet& set) {
+  return set.integer("population", 150, 2, 1e6, "swarm size N (Table 1: 150)")
+      .integer("Nc1", 150, 1, 1e7, "last map-and-compass iteration Nc1 (Table 1: 150)")
+      .integer("Nc2", 200, 2, 1e7,
+               "last iteration Nc2 > Nc1; the landmark phase runs Nc1+1..Nc2 (Table 1: 200)")
+      .real("R", 0.2, open_unit(), "constant map-and-compass factor in e^(-R t)")
+      .choice("landmark_center", "weighted_mean", {"weighted_mean", "paper"},
+              "landmark centre: weighted_mean = sum X F / sum F; paper = Eq. (14) with its extra "
+              "1/N_p, which drags the centre to the origin");
+}
+
+OptionSet& declare_quantum(OptionSet& set) {
+  return set.real("q", 0.5, 0.0, 1.0, "epsilon(t) = 1 - q t / Nc1 (Eq. 12; Table 1: 0.5)")
+      .choice("sign_draw", "independent", {"independent", "paper"},
+              "sign of the quantum step: independent fair draw, or paper = from phi > 0.5 (Eq. 9)");
+}
+
+OptionSet& declare_adaptive(OptionSet& set) {
+  return set.choice("init", "chaotic", {"chaotic", "uniform"},
+                    "initial population: chaotic = logistic map (Eq. 16-17); uniform = U(bounds)")
+      .integer("chaotic_pool", 1, 1, 1000,
+               "k: generate k N chaotic vectors and keep the N best (all k N are evaluated)")
+      .real("mu", 4.0, Range{0.0, 4.0, true, false}, "logistic map parameter mu (Eq. 16)")
+      .boolean("adaptive_r", true,
+               "R(t) = 1/(a + b e^-tau), tau = -10 + 20 t/Nc1 (Eq. 18-19); false: constant R")
+      .real("a", 1.0, Range{0.0, kInf, true, false}, "a of Eq. (18); R tends to 1/a")
+      .real("b", 100.0, 0.0, kInf, "b of Eq. (18): how late R rises")
+      .choice("landmark", "adaptive", {"adaptive", "halving"},
+              "adaptive = gradual decrease + compression omega (Eq. 20-22); halving = PIO's "
+              "N_p/2 (Eq. 13, 15)")
+      .choice("population_schedule", "geometric", {"geometric", "paper"},
+              "adaptive landmark population: geometric = max(N_dec, ceil(w N_p)); paper = the "
+              "constant w N - N_dec of Eq. (20)")
+      .choice("compression_clock", "phase", {"phase", "global"},
+              "omega = s + (1-s) cos(pi x): phase = x = (t-Nc1)/(Nc2-Nc1), omega 1 -> 2s-1; "
+              "global = x = t/Nc2 (Eq. 21 literally)")
+      .real("w", 0.8, 0.0, 1.0, "population decrease factor w (Eq. 20; Table 1: 0.8)")
+      .real("s", 0.5, open_unit(), "compression floor s in (0, 1) (Eq. 21; Table 1: 0.5)")
+      .integer("N_dec", 10, 1, 1e6, "smallest landmark population N_dec (Eq. 20), <= N");
+}
+
+void read_common(const Options& options, Settings& settings) {
+  settings.population = options.integer("population");
+  settings.nc1 = options.integer("Nc1");
+  settings.nc2 = options.integer("Nc2");
+  settings.r = options.real("R");
+  settings.center = pick<CenterForm>(options.text("landmark_center"),
+                                     {{"weighted_mean", CenterForm::weighted_mean},
+                                      {"paper", CenterForm::paper}});
+}
+
+void read_quantum(const Options& options, Settings& settings) {
+  settings.q = options.real("q");
+  settings.sign = pick<SignDraw>(options.text("sign_draw"), {{"independent", SignDraw::independent},
+                                                             {"paper", SignDraw::paper}});
+}
+
+void read_adaptive(const Options& options, Settings& settings) {
+  settings.init = pick<Init>(options.text("init"), {{"chaotic", Init::chaotic},
+                                                    {"uniform", Init::uniform}});
+  settings.chaotic_pool = options.integer("chaotic_pool");
+  settings.mu = options.real("mu");
+  settings.adaptive_r = options.boolean("adaptive_r");
+  settings.a = options.real("a");
+  settings.b = options.real("b");
+  settings.landmark = pick<LandmarkRule>(options.text("landmark"),
+                                         {{"adaptive", LandmarkRule::adaptive},
+                                          {"halving", LandmarkRule::halving}});
+  settings.schedule = pick<PopulationSchedule>(options.text("population_schedule"),
+                                               {{"geometric", PopulationSchedule::geometric},
+                                                {"paper", PopulationSchedule::paper}});
+  settings.clock = pick<CompressionClock>(options.text("compression_clock"),
+                                          {{"phase", CompressionClock::phase},
+                                           {"global", CompressionClock::global}});
+  settings.w = options.real("w");
+  settings.s = options.real("s");
+  settings.n_dec = options.integer("N_dec");
+}
+
+void validate(const Settings& settings, const std::string& solver) {
+  const std::string who = "solver '" + solver + "': ";
+  if (settings.nc2 <= settings.nc1)
+    throw usage_error(who + "Nc2 (" + std::to_string(settings.nc2) +
+                      ") must be greater than Nc1 (" + std::to_string(settings.nc1) +
+                      "): Nc2 is the last iteration and the landmark phase runs Nc1+1..Nc2");
+  if (settings.landmark != LandmarkRule::adaptive) return;
+  if (settings.n_dec > settings.population)
+    throw usage_error(who + "N_dec (" + std::to_string(settings.n_dec) +
+                      ") must not exceed the population N (" +
+                      std::to_string(settings.population) + ")");
+  if (settings.schedule == PopulationSchedule::paper &&
+      paper_population(settings.population, settings.w, settings.n_dec) < 1)
+    throw usage_error(who + "population_schedule = paper keeps w*N - N_dec pigeons, and w = " +
+                      std::to_string(settings.w) + ", N = " + std::to_string(settings.population) +
+                      ", N_dec = " + std::to_string(settings.n_dec) +
+                      " leave none; raise w or N, or lower N_dec");
+}
+
+std::string describe(const Settings& settings, Variant variant) {
+  std::ostringstream out;
+  out << "N = " << settings.population << ", Nc1 = " << settings.nc1
+      << ", Nc2 = " << settings.nc2;
+  if (variant == Variant::aoqpio && settings.adaptive_r)
+    out << ", R = adaptive (a = " << settings.a << ", b = " << settings.b << ")";
+  else
+    out << ", R = " << settings.r;
+  if (variant != Variant::pio)
+    out << ", q = " << settings.q
+        << ", sign_draw = " << (settings.sign == SignDraw::paper ? "paper" : "independent");
+  if (variant == Variant::aoqpio) {
+    if (settings.init == Init::chaotic)
+      out << ", init = chaotic (mu = " << settings.mu << ", pool " << settings.chaotic_pool << ")";
+    else
+      out << ", init = uniform";
+    if (settings.landmark == LandmarkRule::adaptive)
+      out << ", landmark = adaptive ("
+          << (settings.schedule == PopulationSchedule::paper ? "paper" : "geometric")
+          << " schedule, w = " << settings.w << ", N_dec = " << settings.n_dec
+          << ", s = " << settings.s << ", "
+          << (settings.clock == CompressionClock::global ? "global" : "phase") << " clock)";
+    else
+      out << ", landmark = halving";
+  }
+  out << ", landmark_center = "
+      << (settings.center == CenterForm::paper ? "paper" : "weighted_mean");
+  return out.str();
+}
+
+}  // namespace columba::pio

@@ -1,0 +1,137 @@
+#include "swarm.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "columba/error.hpp"
+
+namespace columba::pio {
+
+namespace {
+
+Population from_unit(const Bounds& bounds, const Population& unit) {
+  const Vector span = bounds.upper - bounds.lower;
+  return (unit.array().colwise() * span.array()).colwise() + bounds.lower.array();
+}
+
+Population columns(const Population& matrix, const std::vector<Eigen::Index>& order,
+                   Eigen::Index count) {
+  Population kept(matrix.rows(), count);
+  for (Eigen::Index j = 0; j < count; ++j) kept.col(j) = matrix.col(order[j]);
+  return kept;
+}
+
+Vector entries(const Vector& vector, const std::vector<Eigen::Index>& order, Eigen::Index count) {
+  Vector kept(count);
+  for (Eigen::Index j = 0; j < count; ++j) kept[j] = vector[order[j]];
+  return kept;
+}
+
+// The initial positions are their own personal bests; Xg is the first of the lowest.
+void reset_bests(Swarm& swarm) {
+  swarm.best_x = swarm.x;
+  swarm.best_cost = swarm.cost;
+  Eigen::Index best = 0;
+  swarm.global_cost = swarm.cost.minCoeff(&best);
+  swarm.global_x = swarm.x.col(best);
+}
+
+// SPEC §1.5 / the pipeline contract: a given start replaces the worst member of the population.
+void put_starts(Swarm& swarm, const std::vector<Vector>& start, Context& context) {
+  const auto count = std::min<Eigen::Index>(static_cast<Eigen::Index>(start.size()), swarm.size());
+  if (count == 0) return;
+  Population points(swarm.x.rows(), count);
+  for (Eigen::Index j = 0; j < count; ++j) points.col(j) = start[static_cast<std::size_t>(j)];
+  clip(points, context.evaluator().problem().bounds());
+  Vector costs(count);
+  context.evaluator().evaluate(points, costs);
+  const std::vector<Eigen::Index> order = ranking(swarm.cost);
+  for (Eigen::Index j = 0; j < count; ++j) {
+    const Eigen::Index worst = order[static_cast<std::size_t>(swarm.size() - 1 - j)];
+    swarm.x.col(worst) = points.col(j);
+    swarm.cost[worst] = costs[j];
+  }
+}
+
+}  // namespace
+
+Population uniform_population(const Bounds& bounds, Eigen::Index count, Random& random) {
+  Population unit(bounds.dimension(), count);
+  for (Eigen::Index i = 0; i < count; ++i)
+    for (Eigen::Index d = 0; d < unit.rows(); ++d) unit(d, i) = random.uniform();
+  return from_unit(bounds, unit);
+}
+
+Population chaotic_population(const Bounds& bounds, Eigen::Index count, double mu,
+                              Random& random) {
+  const Vector u1 = chaotic_seed(bounds.dimension(), [&random] { return random.uniform(); });
+  return from_unit(bounds, logistic_sequence(u1, count, mu));
+}
+
+void check_inputs(const Problem& problem, const std::vector<Vector>& start,
+                  const std::string& solver) {
+  const Bounds& bounds = problem.bounds();
+  if (!bounds.lower.allFinite() || !bounds.upper.allFinite())
+    throw usage_error("solver '" + solver + "' draws its swarm inside the bounds, but problem '" +
+                      problem.name() + "' has an infinite bound");
+  for (const Vector& point : start)
+    if (point.size() != problem.dimension())
+      throw usage_error("solver '" + solver + "': a start point has " +
+                        std::to_string(point.size()) + " entries, problem '" + problem.name() +
+                        "' has dimension " + std::to_string(problem.dimension()));
+}
+
+Swarm initial_swarm(const Settings& settings, const std::vector<Vector>& start, Context& context) {
+  const Bounds& bounds = context.evaluator().problem().bounds();
+  const Eigen::Index n = settings.population;
+  Swarm swarm;
+  swarm.x = settings.init == Init::chaotic
+                ? chaotic_population(bounds, settings.chaotic_pool * n, settings.mu,
+                                     context.random())
+                : uniform_population(bounds, n, context.random());
+  swarm.cost.resize(swarm.x.cols());
+  context.evaluator().evaluate(swarm.x, swarm.cost);
+  if (swarm.size() > n) keep_best(swarm, n);  // SPEC §1.4.1: the N best of the chaotic pool
+  put_starts(swarm, start, context);
+  reset_bests(swarm);
+  return swarm;
+}
+
+void clip(Population& x, const Bounds& bounds) {
+  x = x.cwiseMax(bounds.lower.replicate(1, x.cols())).cwiseMin(bounds.upper.replicate(1, x.cols()));
+}
+
+void evaluate(Swarm& swarm, Context& context) {
+  swarm.cost.resize(swarm.size());
+  context.evaluator().evaluate(swarm.x, swarm.cost);
+  for (Eigen::Index i = 0; i < swarm.size(); ++i) {
+    if (swarm.cost[i] < swarm.best_cost[i]) {
+      swarm.best_cost[i] = swarm.cost[i];
+      swarm.best_x.col(i) = swarm.x.col(i);
+    }
+    if (swarm.cost[i] < swarm.global_cost) {
+      swarm.global_cost = swarm.cost[i];
+      swarm.global_x = swarm.x.col(i);
+    }
+  }
+}
+
+std::vector<Eigen::Index> ranking(const Vector& cost) {
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(cost.size()));
+  std::iota(order.begin(), order.end(), Eigen::Index{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&cost](Eigen::Index i, Eigen::Index j) { return cost[i] < cost[j]; });
+  return order;
+}
+
+void keep_best(Swarm& swarm, Eigen::Index count) {
+  const std::vector<Eigen::Index> order = ranking(swarm.cost);
+  swarm.x = columns(swarm.x, order, count);
+  swarm.cost = entries(swarm.cost, order, count);
+  if (swarm.best_x.cols() > 0) swarm.best_x = columns(swarm.best_x, order, count);
+  if (swarm.best_cost.size() > 0) swarm.best_cost = entries(swarm.best_cost, order, count);
+  if (swarm.velocity.cols() > 0) swarm.velocity = columns(swarm.velocity, order, count);
+}
+
+}  // namespace columba::pio

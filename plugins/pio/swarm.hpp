@@ -1,0 +1,60 @@
+#pragma once
+// The swarm of a pigeon-inspired run and the phases every variant shares: the initial population
+// (uniform or chaotic, with a pipeline's start put in place of the worst), evaluation with greedy
+// best bookkeeping, clipping to the bounds and the choice of the landmark survivors.
+//
+// Positions are D x n matrices, one column a pigeon. Every random number comes from the Random
+// passed in, drawn on the calling thread in column-major order (pigeon by pigeon, dimension by
+// dimension), so a seed fixes the run whatever the evaluator's thread count.
+
+#include <cstdint>
+#include <vector>
+
+#include "columba/context.hpp"
+#include "columba/problem.hpp"
+#include "columba/random.hpp"
+#include "settings.hpp"
+
+namespace columba::pio {
+
+struct Swarm {
+  Population x;          // current positions X_i
+  Vector cost;           // f(X_i)
+  Population best_x;     // personal bests Xp_i
+  Vector best_cost;      // f(Xp_i)
+  Vector global_x;       // Xg, the best point of the run so far
+  double global_cost = std::numeric_limits<double>::infinity();
+  Population velocity;   // V_i, PIO only (Eq. 7); the quantum variants keep none
+
+  Eigen::Index size() const { return x.cols(); }
+};
+
+// Columns of `count` points drawn uniformly in the bounds.
+Population uniform_population(const Bounds& bounds, Eigen::Index count, Random& random);
+// Eq. (17): X = X_min + u_n·(X_max − X_min) for the logistic sequence u_1..u_count (Eq. 16).
+Population chaotic_population(const Bounds& bounds, Eigen::Index count, double mu, Random& random);
+
+// Throws a usage error naming the solver and the problem when a bound is not finite (a swarm
+// draws its start inside the box) or a start point has the wrong dimension.
+void check_inputs(const Problem& problem, const std::vector<Vector>& start,
+                  const std::string& solver);
+
+// The evaluated initial swarm: N uniform points, or the best N of chaotic_pool·N chaotic ones;
+// then each start point (clipped to the bounds) replaces the worst member left, one by one.
+// Every evaluation, the pool's and the starts' included, goes through the context's evaluator.
+Swarm initial_swarm(const Settings& settings, const std::vector<Vector>& start, Context& context);
+
+// Clips every column of `x` to the bounds.
+void clip(Population& x, const Bounds& bounds);
+
+// Evaluates swarm.x in one batch and updates the personal bests and Xg greedily (a strictly
+// lower cost replaces; ties keep the incumbent).
+void evaluate(Swarm& swarm, Context& context);
+
+// Column indices sorted by cost, ascending; ties keep index order.
+std::vector<Eigen::Index> ranking(const Vector& cost);
+
+// Keeps the `count` best pigeons by current cost (ties by index), in that order. Xg is kept.
+void keep_best(Swarm& swarm, Eigen::Index count);
+
+}  // namespace columba::pio
