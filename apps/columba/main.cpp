@@ -1,1 +1,37 @@
-int main() { return 0; }
+// columba: run solvers and problems loaded by name from plugins.
+
+#include <exception>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "columba/error.hpp"
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Columba: plugin-based optimisation for UAV path planning (AOQPIO, PIO, QPIO, PSO, "
+               "NLopt and Ceres refiners)",
+               "columba"};
+  app.require_subcommand(1);
+  app.set_help_all_flag("--help-all", "Print help for every subcommand");
+  columba::cli::add_plugins_command(app);
+  columba::cli::add_run_command(app);
+  columba::cli::add_evaluate_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  } catch (const columba::Error& e) {
+    std::cerr << "columba: error: " << e.what() << '\n';
+    return e.is_usage() ? 2 : 1;
+  } catch (const std::exception& e) {
+    std::cerr << "columba: error: " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}

@@ -21,6 +21,11 @@ void Problem::residuals(ConstVectorRef, VectorRef, double*) const {
   throw Error("problem '" + name() + "' has no least-squares form");
 }
 
+Vector Problem::import_point(const nlohmann::json&) const {
+  throw usage_error("problem '" + name() + "' cannot import a point from a description; give the " +
+                    "decision vector instead");
+}
+
 nlohmann::json Problem::report(ConstVectorRef x) const { return {{"cost", evaluate(x)}}; }
 
 }  // namespace columba

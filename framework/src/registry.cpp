@@ -116,7 +116,8 @@ std::vector<fs::path> Registry::default_search_path() {
   std::vector<fs::path> folders;
   // libcolumba sits in <prefix>/lib in the build tree and in an install alike; its plugins are in
   // <prefix>/lib/columba/plugins.
-  const fs::path beside = boost::dll::this_line_location().parent_path().string() + "/columba/plugins";
+  const fs::path library = boost::dll::this_line_location().string();
+  const fs::path beside = (library.parent_path() / "columba" / "plugins").lexically_normal();
   std::error_code ec;
   if (fs::is_directory(beside, ec)) {
     folders.push_back(beside);

@@ -61,6 +61,12 @@ class COLUMBA_EXPORT Problem {
   // --- Reporting (optional) ---
   // Problem-specific metrics of a point; the default gives {"cost": evaluate(x)}.
   virtual nlohmann::json report(ConstVectorRef x) const;
+  // Converts a problem-specific description of a point into the decision vector: for the UAV
+  // problems {"waypoints": [[x, y, z], ...]} in world coordinates, so that a user can score a path
+  // they already have (`columba evaluate --waypoints FILE.csv`). The default refuses.
+  virtual bool can_import() const { return false; }
+  virtual Vector import_point(const nlohmann::json& description) const;
+
   // The best cost known for this instance (a benchmark's optimum, a map's best known path).
   virtual std::optional<double> best_known_cost() const { return std::nullopt; }
 };

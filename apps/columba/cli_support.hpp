@@ -1,0 +1,36 @@
+#pragma once
+// What several subcommands share: the registry (with its load failures reported), files read and
+// written with errors that name them, and the --problem / --problem-opt pair.
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "columba/registry.hpp"
+
+namespace columba::cli {
+
+// The registry over the default search path; every plugin file that failed to load is reported
+// on stderr as a warning (the other plugins stay usable).
+Registry open_registry();
+
+std::string read_text(const std::filesystem::path& path);
+// Parses a JSON file; a syntax error names the file, line and column.
+nlohmann::json read_json(const std::filesystem::path& path);
+// Writes text atomically enough for results: to path.tmp, then renamed over path.
+void write_text(const std::filesystem::path& path, const std::string& text);
+
+struct ProblemArguments {
+  std::string name;
+  std::vector<std::string> options;  // KEY=VALUE
+
+  void add_to(CLI::App& command);
+  nlohmann::json option_json() const { return parse_key_values(options, "--problem-opt"); }
+  std::shared_ptr<Problem> make(const Registry& registry) const;
+};
+
+}  // namespace columba::cli

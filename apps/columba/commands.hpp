@@ -1,0 +1,14 @@
+#pragma once
+// The subcommands of `columba`. Each add_*_command registers its options and its action on the
+// application; actions throw columba::Error, which main() turns into a message and an exit code
+// (2 for usage errors, 1 for failures during a run).
+
+#include <CLI/CLI.hpp>
+
+namespace columba::cli {
+
+void add_plugins_command(CLI::App& app);
+void add_run_command(CLI::App& app);
+void add_evaluate_command(CLI::App& app);
+
+}  // namespace columba::cli

@@ -1,0 +1,75 @@
+#include "path_output.hpp"
+
+#include <charconv>
+#include <sstream>
+
+#include "cli_support.hpp"
+#include "columba/error.hpp"
+
+namespace columba::cli {
+
+nlohmann::json path_from_report(const nlohmann::json& report, const std::string& problem) {
+  if (report.is_object() && report.contains("path")) return report["path"];
+  if (report.is_object() && report.contains("waypoints") && report.contains("start") &&
+      report.contains("goal")) {
+    nlohmann::json path = nlohmann::json::array({report["start"]});
+    for (const auto& p : report["waypoints"]) path.push_back(p);
+    path.push_back(report["goal"]);
+    return path;
+  }
+  throw usage_error("problem '" + problem + "' reports no path, so --path-out has nothing to write");
+}
+
+void write_path_csv(const nlohmann::json& report, const std::string& problem,
+                    const std::filesystem::path& file) {
+  std::ostringstream csv;
+  csv.precision(17);
+  csv << "x,y,z\n";
+  for (const auto& p : path_from_report(report, problem))
+    csv << p.at(0).get<double>() << ',' << p.at(1).get<double>() << ',' << p.at(2).get<double>() << '\n';
+  write_text(file, csv.str());
+}
+
+namespace {
+
+bool parse_number(const std::string& text, double& value) {
+  const auto first = text.find_first_not_of(" \t\r");
+  const auto last = text.find_last_not_of(" \t\r");
+  if (first == std::string::npos) return false;
+  const char* begin = text.data() + first;
+  const char* end = text.data() + last + 1;
+  const auto [stop, error] = std::from_chars(begin, end, value);
+  return error == std::errc() && stop == end;
+}
+
+}  // namespace
+
+nlohmann::json read_points_csv(const std::filesystem::path& file) {
+  std::istringstream lines(read_text(file));
+  nlohmann::json points = nlohmann::json::array();
+  std::string line;
+  for (int number = 1; std::getline(lines, line); ++number) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') continue;
+    std::vector<double> values;
+    std::istringstream fields(line);
+    std::string field;
+    while (std::getline(fields, field, ',')) {
+      double v = 0.0;
+      if (!parse_number(field, v)) {
+        values.clear();
+        break;
+      }
+      values.push_back(v);
+    }
+    if (values.size() != 3) {
+      if (number == 1 && points.empty()) continue;  // a header line such as "x,y,z"
+      throw usage_error(file.string() + ":" + std::to_string(number) +
+                        ": expected three numbers x,y,z, got '" + line + "'");
+    }
+    points.push_back(values);
+  }
+  if (points.empty()) throw usage_error(file.string() + ": no x,y,z points");
+  return points;
+}
+
+}  // namespace columba::cli

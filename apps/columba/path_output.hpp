@@ -1,0 +1,23 @@
+#pragma once
+// Path problems (uav_path, spso_uav) report their vertices; these helpers move paths between
+// reports and CSV files of x,y,z lines.
+
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace columba::cli {
+
+// The path's vertices from a report: its "path" (every vertex), else "start", "waypoints" and
+// "goal". A usage error naming the problem when the report has no path.
+nlohmann::json path_from_report(const nlohmann::json& report, const std::string& problem);
+
+// Writes the report's path as CSV with a header line "x,y,z".
+void write_path_csv(const nlohmann::json& report, const std::string& problem,
+                    const std::filesystem::path& file);
+
+// Reads x,y,z lines (an optional header line, '#' comments) into [[x, y, z], ...].
+nlohmann::json read_points_csv(const std::filesystem::path& file);
+
+}  // namespace columba::cli
