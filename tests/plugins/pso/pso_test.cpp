@@ -47,12 +47,17 @@ std::string option_error(const nlohmann::json& options) {
   return {};
 }
 
+// The paper's 200 iterations (30 000 evaluations) leave sphere-30 near 1e-4; here the evaluation
+// budget is the binding limit, and the target ends each run as soon as it succeeds.
 TEST(Pso, ReachesSphere30Below1e8Within200000EvaluationsFor10Seeds) {
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     PsoRun setup;
     setup.seed = seed;
+    setup.solver_options = {{"iterations", 200000 / 150 + 1}};
     setup.budget.evaluations = 200000;
+    setup.budget.target = 1e-8;
     const Result result = run(setup);
+    EXPECT_EQ(result.stop_reason, StopReason::target) << "seed " << seed;
     EXPECT_LT(result.best_cost, 1e-8) << "seed " << seed;
     EXPECT_LE(result.evaluations, 200000) << "seed " << seed;
   }
