@@ -25,7 +25,7 @@ class Pso final : public Solver {
     return OptionSet()
         .integer("population", 150, 2, 1e6, "swarm size N")
         .integer("iterations", 200, 1, std::nullopt,
-                 "iterations; the first evaluates the initial swarm, so a run costs N x this")
+                 "moves after the initial swarm; a run costs N x (iterations + 1) evaluations")
         .real("w", 0.7298, 0.0, 1.0, "inertia weight (Clerc's constriction factor)")
         .real("c1", 1.49618, 0.0, 4.0, "cognitive weight: pull towards the particle's own best")
         .real("c2", 1.49618, 0.0, 4.0, "social weight: pull towards the swarm's best")
@@ -54,16 +54,13 @@ class Pso final : public Solver {
     for (const Vector& point : start) check_dimension(point, problem);
     const Bounds& bounds = problem.bounds();
     const Vector vmax = vmax_fraction_ * (bounds.upper - bounds.lower);
-    Swarm swarm;
+    Swarm swarm = initial_swarm(bounds, vmax, context.random());
+    context.evaluator().evaluate(swarm.x, swarm.cost);
+    admit_start(swarm, start, bounds, context.evaluator());
+    remember_bests(swarm);
     for (std::int64_t t = 1; t <= iterations_ && context.next_iteration_allowed(); ++t) {
-      if (t == 1) {
-        initialise(swarm, bounds, vmax, context.random());
-        context.evaluator().evaluate(swarm.x, swarm.cost);
-        admit_start(swarm, start, bounds, context.evaluator());
-      } else {
-        move(swarm, bounds, vmax, context.random());
-        context.evaluator().evaluate(swarm.x, swarm.cost);
-      }
+      move(swarm, bounds, vmax, context.random());
+      context.evaluator().evaluate(swarm.x, swarm.cost);
       remember_bests(swarm);
       context.end_iteration(population_);
     }
@@ -84,14 +81,14 @@ class Pso final : public Solver {
                       std::to_string(problem.dimension()));
   }
 
-  // SPEC §1.1 leaves the initial velocity open: we draw it uniformly in [-vmax, vmax], the common
-  // choice, right after the particle's position.
-  void initialise(Swarm& s, const Bounds& bounds, const Vector& vmax, Random& random) const {
-    const Eigen::Index d = bounds.dimension();
-    s.x.resize(d, population_);
-    s.v.resize(d, population_);
+  // The initial swarm is uniform in the bounds. SPEC §1.1 leaves the initial velocity open: we
+  // draw it uniformly in [-vmax, vmax], the common choice, right after each position coordinate.
+  Swarm initial_swarm(const Bounds& bounds, const Vector& vmax, Random& random) const {
+    Swarm s;
+    s.x.resize(bounds.dimension(), population_);
+    s.v.resize(bounds.dimension(), population_);
     for (Eigen::Index j = 0; j < population_; ++j) {
-      for (Eigen::Index i = 0; i < d; ++i) {
+      for (Eigen::Index i = 0; i < bounds.dimension(); ++i) {
         s.x(i, j) = random.uniform(bounds.lower(i), bounds.upper(i));
         s.v(i, j) = random.uniform(-vmax(i), vmax(i));
       }
@@ -99,6 +96,7 @@ class Pso final : public Solver {
     s.cost.resize(population_);
     s.best_x = s.x;
     s.best_cost = Vector::Constant(population_, std::numeric_limits<double>::infinity());
+    return s;
   }
 
   // A pipeline's start points take the places of the worst initial particles, so the swarm keeps

@@ -47,7 +47,7 @@ std::string option_error(const nlohmann::json& options) {
   return {};
 }
 
-// The paper's 200 iterations (30 000 evaluations) leave sphere-30 near 1e-4; here the evaluation
+// The paper's 200 iterations (30 150 evaluations) leave sphere-30 near 1e-4; here the evaluation
 // budget is the binding limit, and the target ends each run as soon as it succeeds.
 TEST(Pso, ReachesSphere30Below1e8Within200000EvaluationsFor10Seeds) {
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
@@ -85,17 +85,18 @@ TEST(Pso, SameSeedGivesTheSameRunOnOneAndTwoThreads) {
   EXPECT_FALSE(run(setup).best_x == a.best_x) << "the seed has no effect";
 }
 
-TEST(Pso, RunsItsOwnScheduleOfNTimesIterationsEvaluations) {
+// The initial swarm, then one batch per iteration, as the pigeon solvers count them.
+TEST(Pso, RunsItsOwnScheduleOfNTimesIterationsPlusOneEvaluations) {
   PsoRun setup;
   setup.solver_options = {{"population", 20}, {"iterations", 10}};
   const Result result = run(setup);
   EXPECT_EQ(result.stop_reason, StopReason::finished);
   EXPECT_EQ(result.iterations, 10);
-  EXPECT_EQ(result.evaluations, 200);
+  EXPECT_EQ(result.evaluations, 220);
   ASSERT_EQ(result.trace.size(), 10u);
   for (std::size_t k = 0; k < result.trace.size(); ++k) {
     EXPECT_EQ(result.trace[k].iteration, static_cast<std::int64_t>(k) + 1);
-    EXPECT_EQ(result.trace[k].evaluations, 20 * (static_cast<std::int64_t>(k) + 1));
+    EXPECT_EQ(result.trace[k].evaluations, 20 * (static_cast<std::int64_t>(k) + 2));
     EXPECT_EQ(result.trace[k].population, 20);
     if (k > 0) {
       EXPECT_LE(result.trace[k].best_cost, result.trace[k - 1].best_cost);
@@ -118,7 +119,7 @@ TEST(Pso, StopsAtTheIterationBudget) {
   const Result result = run(setup);
   EXPECT_EQ(result.stop_reason, StopReason::iterations);
   EXPECT_EQ(result.iterations, 5);
-  EXPECT_EQ(result.evaluations, 5 * 150);
+  EXPECT_EQ(result.evaluations, (1 + 5) * 150);
 }
 
 TEST(Pso, StopsAtTheTimeBudget) {
@@ -150,14 +151,19 @@ TEST(Pso, FindsANegativeOptimum) {
 
 TEST(Pso, StartReplacesTheWorstInitialParticle) {
   PsoRun setup;
-  setup.budget.iterations = 1;
+  setup.budget.evaluations = 150;  // the initial swarm only
   const Result cold = run(setup);
   EXPECT_GT(cold.best_cost, 1.0);
+  setup.budget.evaluations = 150 + 1;          // and the start
+  setup.start = {Vector::Constant(30, 5.12)};  // worse than any initial particle
+  const Result poor = run(setup);
+  EXPECT_EQ(poor.best_cost, cold.best_cost) << "the start displaced a good particle";
+  EXPECT_TRUE(poor.best_x == cold.best_x);
   setup.start = {Vector::Zero(30)};
-  const Result warm = run(setup);
-  EXPECT_EQ(warm.best_cost, 0.0);
-  EXPECT_EQ(warm.best_x, Vector::Zero(30));
-  EXPECT_EQ(warm.evaluations, 150 + 1);
+  const Result good = run(setup);
+  EXPECT_EQ(good.best_cost, 0.0);
+  EXPECT_TRUE(good.best_x == Vector::Zero(30));
+  EXPECT_EQ(good.evaluations, 150 + 1);
 }
 
 TEST(Pso, RejectsAStartOfTheWrongDimension) {
