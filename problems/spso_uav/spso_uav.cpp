@@ -1,0 +1,107 @@
+#include "spso_uav.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "columba/error.hpp"
+#include "columba/plugin.hpp"
+
+namespace columba::spso {
+namespace {
+
+std::filesystem::path terrain_file(const Options& options) {
+  const std::string given = options.text("terrain");
+  return given.empty() ? bundled_terrain() : std::filesystem::path(given);
+}
+
+void require_indexable(const Terrain& terrain, double x, double y, const char* what) {
+  if (!terrain.indexable(x, y)) {
+    throw usage_error("problem 'spso_uav': the " + std::string(what) + " (" + std::to_string(x) +
+                      ", " + std::to_string(y) + ") lies outside terrain '" +
+                      terrain.file().string() + "' (" + std::to_string(terrain.columns()) +
+                      " x " + std::to_string(terrain.rows()) + " cells)");
+  }
+}
+
+nlohmann::json finite_or_null(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+}  // namespace
+
+OptionSet SpsoUavProblem::options() {
+  return OptionSet()
+      .integer("nodes", 10, 1, 10000, "path nodes between start and goal (the benchmark's n)")
+      .text("terrain", "",
+            "elevation raster to fly over (any GDAL format); empty: the bundled "
+            "ChrismasTerrain.tif")
+      .choice("heights", "single", {"single", "double", "octave_imread"},
+              "how z + H is computed: single (MATLAB with the float32 grid), double, or "
+              "octave_imread (unmodified Octave: a flat grid of uint16 65535)");
+}
+
+SpsoUavProblem::SpsoUavProblem(const Options& options)
+    : terrain_(std::make_shared<const Terrain>(terrain_file(options),
+                                               parse_height_arithmetic(options.text("heights")))),
+      heights_(options.text("heights")) {
+  require_indexable(*terrain_, scenario_.start_x, scenario_.start_y, "start");
+  require_indexable(*terrain_, scenario_.goal_x, scenario_.goal_y, "goal");
+  const auto n = static_cast<Eigen::Index>(options.integer("nodes"));
+  bounds_.lower.resize(3 * n);
+  bounds_.upper.resize(3 * n);
+  bounds_.lower << Vector::Constant(n, 1.0), Vector::Constant(n, 1.0),
+      Vector::Constant(n, scenario_.z_min);
+  bounds_.upper << Vector::Constant(n, static_cast<double>(terrain_->columns())),
+      Vector::Constant(n, static_cast<double>(terrain_->rows())),
+      Vector::Constant(n, scenario_.z_max);
+}
+
+std::string SpsoUavProblem::extra_info() const {
+  return "spso_uav, " + std::to_string(dimension() / 3) + " nodes over " +
+         terrain_->file().filename().string() + " (" + std::to_string(terrain_->columns()) +
+         " x " + std::to_string(terrain_->rows()) + "), heights " + heights_;
+}
+
+std::size_t SpsoUavProblem::first_outside(const PathView& path) const {
+  for (std::size_t k = 0; k < path.points(); ++k) {
+    if (!path.indexable(k)) return k;
+  }
+  return path.points();
+}
+
+double SpsoUavProblem::evaluate(ConstVectorRef x) const {
+  const PathView path(scenario_, *terrain_, x);
+  if (first_outside(path) != path.points()) return std::numeric_limits<double>::infinity();
+  return cost_terms(path).total();
+}
+
+nlohmann::json SpsoUavProblem::report(ConstVectorRef x) const {
+  const PathView path(scenario_, *terrain_, x);
+  const std::size_t outside = first_outside(path);
+  if (outside != path.points()) {
+    return {{"cost", nullptr},
+            {"feasible", false},
+            {"outside_terrain",
+             "node " + std::to_string(outside) + " at (" + std::to_string(path.x(outside)) +
+                 ", " + std::to_string(path.y(outside)) + ") is outside the terrain grid"}};
+  }
+  const CostTerms terms = cost_terms(path);
+  nlohmann::json vertices = nlohmann::json::array();
+  for (std::size_t k = 0; k < path.points(); ++k) {
+    vertices.push_back({path.x(k), path.y(k), path.z_abs(k)});
+  }
+  return {{"cost", finite_or_null(terms.total())},
+          {"length_cost", terms.length},
+          {"threat_cost", finite_or_null(terms.threat)},
+          {"altitude_cost", finite_or_null(terms.altitude)},
+          {"smoothness_cost", terms.smoothness},
+          {"feasible", std::isfinite(terms.total())},
+          {"path_length", terms.length},
+          {"path", vertices}};
+}
+
+}  // namespace columba::spso
+
+COLUMBA_PLUGIN(columba::problem_component<columba::spso::SpsoUavProblem>(
+    "spso_uav", "1.0.0",
+    "SPSO benchmark (Phung & Ha 2021): n nodes over a real elevation grid, cost of MyCost.m"))
