@@ -1,0 +1,153 @@
+#include "json_reader.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+
+#include "columba/error.hpp"
+
+namespace columba::uav {
+
+namespace {
+
+const char* type_name(const nlohmann::json& value) {
+  if (value.is_number()) return "number";
+  return value.type_name();
+}
+
+// nlohmann's message starts "[json.exception.parse_error.101] parse error at line L, column C: ";
+// keep only the reason after it, since the position is reported separately.
+std::string parse_reason(const std::string& what) {
+  const auto column = what.find("column ");
+  if (column == std::string::npos) return what;
+  const auto colon = what.find(": ", column);
+  return colon == std::string::npos ? what : what.substr(colon + 2);
+}
+
+}  // namespace
+
+TextPosition position_of_byte(std::string_view text, std::size_t byte) {
+  TextPosition position;
+  const std::size_t end = std::min(byte > 0 ? byte - 1 : 0, text.size());
+  for (std::size_t i = 0; i < end; ++i) {
+    if (text[i] == '\n') {
+      ++position.line;
+      position.column = 1;
+    } else {
+      ++position.column;
+    }
+  }
+  return position;
+}
+
+std::string format_number(double value) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
+}
+
+nlohmann::json JsonReader::parse(std::string_view text) const {
+  const auto fail_at = [&](std::size_t byte, const std::string& what) {
+    const TextPosition at = position_of_byte(text, byte);
+    return usage_error("scenario '" + source_ + "': JSON syntax error at line " +
+                       std::to_string(at.line) + ", column " + std::to_string(at.column) + ": " +
+                       what);
+  };
+  try {
+    return nlohmann::json::parse(text.begin(), text.end());
+  } catch (const nlohmann::json::parse_error& e) {
+    throw fail_at(e.byte, parse_reason(e.what()));
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number too large for a double (1e999), which would be infinite. nlohmann names the token
+    // but not its position; the token's first occurrence is where the parser met it.
+    const std::string what = e.what();
+    const auto open = what.find('\''), close = what.rfind('\'');
+    const std::string token = open < close ? what.substr(open + 1, close - open - 1) : "";
+    const auto at = token.empty() ? std::string_view::npos : text.find(token);
+    if (at == std::string_view::npos) throw usage_error("scenario '" + source_ + "': " + what);
+    throw fail_at(at + 1, "non-finite number " + token);
+  }
+}
+
+void JsonReader::fail(const std::string& key, const std::string& message) const {
+  throw usage_error("scenario '" + source_ + "': key '" + key + "': " + message);
+}
+
+void JsonReader::expect_object(const nlohmann::json& value, const std::string& key,
+                               std::initializer_list<const char*> required,
+                               std::initializer_list<const char*> optional) const {
+  if (!value.is_object()) {
+    fail(key.empty() ? "(root)" : key, std::string("must be an object (got ") + type_name(value) + ")");
+  }
+  for (const char* name : required) {
+    if (!value.contains(name)) fail(child(key, name), "missing");
+  }
+  for (const auto& [name, member] : value.items()) {
+    const auto is = [&name](const char* candidate) { return name == candidate; };
+    if (std::none_of(required.begin(), required.end(), is) &&
+        std::none_of(optional.begin(), optional.end(), is)) {
+      std::string valid;
+      for (const auto* list : {&required, &optional}) {
+        for (const char* candidate : *list) valid += (valid.empty() ? "" : ", ") + std::string(candidate);
+      }
+      fail(child(key, name.c_str()), "unknown key (valid keys: " + valid + ")");
+    }
+  }
+}
+
+double JsonReader::number(const nlohmann::json& object, const std::string& parent,
+                          const char* name) const {
+  const std::string key = child(parent, name);
+  const nlohmann::json& value = object.at(name);
+  if (!value.is_number()) fail(key, std::string("must be a number (got ") + type_name(value) + ")");
+  const double number = value.get<double>();
+  if (!std::isfinite(number)) fail(key, "must be finite (got " + format_number(number) + ")");
+  return number;
+}
+
+long long JsonReader::integer(const nlohmann::json& object, const std::string& parent,
+                              const char* name) const {
+  const std::string key = child(parent, name);
+  const nlohmann::json& value = object.at(name);
+  if (!value.is_number_integer()) {
+    fail(key, std::string("must be an integer (got ") +
+                  (value.is_number() ? value.dump() : type_name(value)) + ")");
+  }
+  return value.get<long long>();
+}
+
+std::string JsonReader::text(const nlohmann::json& object, const std::string& parent,
+                             const char* name) const {
+  const nlohmann::json& value = object.at(name);
+  if (!value.is_string()) {
+    fail(child(parent, name), std::string("must be a string (got ") + type_name(value) + ")");
+  }
+  return value.get<std::string>();
+}
+
+const nlohmann::json& JsonReader::array(const nlohmann::json& object, const std::string& parent,
+                                        const char* name) const {
+  const nlohmann::json& value = object.at(name);
+  if (!value.is_array()) {
+    fail(child(parent, name), std::string("must be an array (got ") + type_name(value) + ")");
+  }
+  return value;
+}
+
+void JsonReader::require_positive(double value, const std::string& key) const {
+  if (!(value > 0)) fail(key, "must be > 0 (got " + format_number(value) + ")");
+}
+
+void JsonReader::require_non_negative(double value, const std::string& key) const {
+  if (!(value >= 0)) fail(key, "must be >= 0 (got " + format_number(value) + ")");
+}
+
+std::string JsonReader::child(const std::string& parent, const char* name) {
+  return parent.empty() ? std::string(name) : parent + "." + name;
+}
+
+std::string JsonReader::element(const std::string& parent, std::size_t index) {
+  return parent + "[" + std::to_string(index) + "]";
+}
+
+}  // namespace columba::uav

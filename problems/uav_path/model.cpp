@@ -1,0 +1,62 @@
+#include "model.hpp"
+
+#include <cmath>
+
+#include "columba/error.hpp"
+#include "json_reader.hpp"
+
+namespace columba::uav {
+
+namespace {
+
+void check_endpoint(const Model& m, const Point3& p, const char* key) {
+  const Scenario& s = m.scenario;
+  const double ground = m.terrain->height(p.x, p.y);
+  if (p.z < ground + s.clearance) {
+    throw usage_error("scenario '" + s.source + "': key '" + key + "': z = " + format_number(p.z) +
+                      " is below the terrain plus clearance (" + format_number(ground) + " + " +
+                      format_number(s.clearance) + "), so no path could be feasible");
+  }
+  for (std::size_t k = 0; k < s.threats.size(); ++k) {
+    const Threat& t = s.threats[k];
+    if (std::hypot(p.x - t.x, p.y - t.y) < t.radius) {
+      throw usage_error("scenario '" + s.source + "': key '" + key + "': the point lies inside " +
+                        "threats[" + std::to_string(k) + "] (centre " + format_number(t.x) + ", " +
+                        format_number(t.y) + ", radius " + format_number(t.radius) + ")");
+    }
+  }
+}
+
+}  // namespace
+
+Model build_model(Scenario scenario, std::optional<int> waypoints) {
+  Model m;
+  m.scenario = std::move(scenario);
+  const Scenario& s = m.scenario;
+  m.waypoints = waypoints.value_or(s.waypoints);
+  m.start = s.start;
+  m.goal = s.goal;
+  const double dx = s.goal.x - s.start.x, dy = s.goal.y - s.start.y;
+  m.track_length = std::hypot(dx, dy);
+  m.ex = dx / m.track_length;
+  m.ey = dy / m.track_length;
+  m.nx = -m.ey;
+  m.ny = m.ex;
+  for (const Threat& t : s.threats) {
+    m.threat_x.push_back(t.x);
+    m.threat_y.push_back(t.y);
+    m.threat_radius.push_back(t.radius);
+    m.threat_level.push_back(t.level);
+  }
+  m.c_length = s.weight_length;
+  m.c_threat = s.weight_threat;
+  m.c_altitude = s.weight_altitude;
+  m.clearance = s.clearance;
+  m.penalty = s.penalty;
+  m.terrain = std::make_shared<AnalyticTerrain>(s.terrain);
+  check_endpoint(m, m.start, "start");
+  check_endpoint(m, m.goal, "goal");
+  return m;
+}
+
+}  // namespace columba::uav

@@ -1,0 +1,156 @@
+#include "scenario.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "columba/error.hpp"
+#include "json_reader.hpp"
+
+namespace columba::uav {
+
+namespace {
+
+// Largest accepted waypoint count: beyond it the scratch buffers of one evaluation stop fitting
+// in cache and no solver of this project can search the 3·W dimensions anyway.
+constexpr long long kMaxWaypoints = 100000;
+constexpr double kWeightSumTolerance = 1e-9;
+
+using nlohmann::json;
+
+Point3 read_point(const JsonReader& reader, const json& root, const char* name) {
+  const json& value = reader.array(root, "", name);
+  if (value.size() != 3) {
+    reader.fail(name, "must be an array of 3 numbers [x, y, z] (got " +
+                          std::to_string(value.size()) + " entries)");
+  }
+  double xyz[3];
+  for (std::size_t i = 0; i < 3; ++i) {
+    const std::string key = JsonReader::element(name, i);
+    if (!value[i].is_number()) reader.fail(key, "must be a number");
+    xyz[i] = value[i].get<double>();
+    if (!std::isfinite(xyz[i])) reader.fail(key, "must be finite");
+  }
+  return {xyz[0], xyz[1], xyz[2]};
+}
+
+AnalyticTerrainSpec read_terrain(const JsonReader& reader, const json& root) {
+  const json& terrain = root.at("terrain");
+  reader.expect_object(terrain, "terrain", {"alpha", "beta", "amplitude"});
+  AnalyticTerrainSpec spec;
+  spec.alpha = reader.number(terrain, "terrain", "alpha");
+  spec.beta = reader.number(terrain, "terrain", "beta");
+  spec.amplitude = reader.number(terrain, "terrain", "amplitude");
+  reader.require_non_negative(spec.amplitude, "terrain.amplitude");
+  return spec;
+}
+
+std::vector<Threat> read_threats(const JsonReader& reader, const json& root) {
+  const json& list = reader.array(root, "", "threats");
+  std::vector<Threat> threats;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string key = JsonReader::element("threats", i);
+    reader.expect_object(list[i], key, {"x", "y", "radius", "level"});
+    Threat t;
+    t.x = reader.number(list[i], key, "x");
+    t.y = reader.number(list[i], key, "y");
+    t.radius = reader.number(list[i], key, "radius");
+    t.level = reader.number(list[i], key, "level");
+    reader.require_positive(t.radius, JsonReader::child(key, "radius"));
+    reader.require_non_negative(t.level, JsonReader::child(key, "level"));
+    threats.push_back(t);
+  }
+  return threats;
+}
+
+void read_weights(const JsonReader& reader, const json& root, Scenario& s) {
+  const json& weights = root.at("weights");
+  reader.expect_object(weights, "weights", {"length", "threat", "altitude"});
+  s.weight_length = reader.number(weights, "weights", "length");
+  s.weight_threat = reader.number(weights, "weights", "threat");
+  s.weight_altitude = reader.number(weights, "weights", "altitude");
+  reader.require_non_negative(s.weight_length, "weights.length");
+  reader.require_non_negative(s.weight_threat, "weights.threat");
+  reader.require_non_negative(s.weight_altitude, "weights.altitude");
+  const double sum = s.weight_length + s.weight_threat + s.weight_altitude;
+  if (std::abs(sum - 1.0) > kWeightSumTolerance) {
+    reader.fail("weights", "length + threat + altitude must be 1 (got " + format_number(sum) + ")");
+  }
+}
+
+void read_bounds(const JsonReader& reader, const json& root, Scenario& s) {
+  const json& bounds = root.at("bounds");
+  reader.expect_object(bounds, "bounds", {"half_width", "z_min", "z_max"});
+  s.half_width = reader.number(bounds, "bounds", "half_width");
+  s.z_min = reader.number(bounds, "bounds", "z_min");
+  s.z_max = reader.number(bounds, "bounds", "z_max");
+  reader.require_positive(s.half_width, "bounds.half_width");
+  if (!(s.z_min < s.z_max)) {
+    reader.fail("bounds", "z_min must be < z_max (got z_min = " + format_number(s.z_min) +
+                              ", z_max = " + format_number(s.z_max) + ")");
+  }
+}
+
+int read_waypoints(const JsonReader& reader, const json& root) {
+  const long long w = reader.integer(root, "", "waypoints");
+  if (w < 1 || w > kMaxWaypoints) {
+    reader.fail("waypoints", "must be in [1, " + std::to_string(kMaxWaypoints) + "] (got " +
+                                 std::to_string(w) + ")");
+  }
+  return static_cast<int>(w);
+}
+
+void read_optional(const JsonReader& reader, const json& root, Scenario& s) {
+  if (root.contains("description")) s.description = reader.text(root, "", "description");
+  if (root.contains("penalty")) {
+    s.penalty = reader.number(root, "", "penalty");
+    reader.require_non_negative(s.penalty, "penalty");
+  }
+  if (root.contains("best_known_cost")) {
+    s.best_known_cost = reader.number(root, "", "best_known_cost");
+  }
+}
+
+void check_endpoints_apart(const JsonReader& reader, const Scenario& s) {
+  if (s.start.x == s.goal.x && s.start.y == s.goal.y) {
+    reader.fail("goal", "must differ from start in x or y (the along-track axis points from "
+                        "start to goal)");
+  }
+}
+
+}  // namespace
+
+Scenario parse_scenario(std::string_view text, const std::string& source) {
+  const JsonReader reader(source);
+  const json root = reader.parse(text);
+  reader.expect_object(root, "",
+                       {"name", "start", "goal", "terrain", "threats", "weights", "waypoints",
+                        "bounds", "clearance"},
+                       {"description", "penalty", "best_known_cost"});
+  Scenario s;
+  s.source = source;
+  s.name = reader.text(root, "", "name");
+  s.start = read_point(reader, root, "start");
+  s.goal = read_point(reader, root, "goal");
+  s.terrain = read_terrain(reader, root);
+  s.threats = read_threats(reader, root);
+  read_weights(reader, root, s);
+  s.waypoints = read_waypoints(reader, root);
+  read_bounds(reader, root, s);
+  s.clearance = reader.number(root, "", "clearance");
+  reader.require_non_negative(s.clearance, "clearance");
+  read_optional(reader, root, s);
+  check_endpoints_apart(reader, s);
+  return s;
+}
+
+Scenario load_scenario_file(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw usage_error("scenario '" + file.string() + "': cannot open the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw usage_error("scenario '" + file.string() + "': cannot read the file");
+  return parse_scenario(text.str(), file.string());
+}
+
+}  // namespace columba::uav

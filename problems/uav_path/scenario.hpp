@@ -1,0 +1,48 @@
+#pragma once
+// A UAV scenario: start, goal, terrain, threats, weights, bounds (SPEC §2), read from a JSON file
+// and validated key by key. The format is documented in problems/uav_path/README.md.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace columba::uav {
+
+struct Point3 {
+  double x = 0, y = 0, z = 0;
+};
+
+// A vertical no-fly cylinder of infinite height; level t_k scales its threat cost.
+struct Threat {
+  double x = 0, y = 0, radius = 1, level = 0;
+};
+
+// The paper's sinusoidal terrain, SPEC §2.1: z = A·|sin(x/5 + 1) + sin(y/5) + cos(α·r) + sin(β·r)|.
+struct AnalyticTerrainSpec {
+  double alpha = 0, beta = 0, amplitude = 1;
+};
+
+struct Scenario {
+  std::string source;  // where it came from, for messages: a path or "bundled map 'map1'"
+  std::string name;
+  std::string description;
+  Point3 start, goal;
+  AnalyticTerrainSpec terrain;
+  std::vector<Threat> threats;
+  double weight_length = 0, weight_threat = 0, weight_altitude = 0;  // c1, c2, c3
+  int waypoints = 1;
+  double half_width = 1, z_min = 0, z_max = 1;
+  double clearance = 0;
+  double penalty = 1e4;  // μ
+  std::optional<double> best_known_cost;
+};
+
+// Parses and validates a scenario; every error is a usage error naming `source` and the key.
+// Checks that need the terrain (start or goal below it) are made by build_model().
+Scenario parse_scenario(std::string_view text, const std::string& source);
+// Reads a file; an unreadable file is a usage error naming it.
+Scenario load_scenario_file(const std::filesystem::path& file);
+
+}  // namespace columba::uav

@@ -1,0 +1,40 @@
+#pragma once
+// The ground under the path: a height field z_g(x, y) with its gradient, evaluated in batches so
+// that one virtual call serves every check point of a path.
+
+#include <cstddef>
+
+#include "scenario.hpp"
+
+namespace columba::uav {
+
+class Terrain {
+ public:
+  virtual ~Terrain() = default;
+
+  // Writes z_g at the n points (x[i], y[i]) into z; when dzdx and dzdy are not null, also the
+  // gradient. Must be thread-safe and must not allocate.
+  virtual void heights(std::size_t n, const double* x, const double* y, double* z, double* dzdx,
+                       double* dzdy) const = 0;
+
+  double height(double x, double y) const {
+    double z = 0;
+    heights(1, &x, &y, &z, nullptr, nullptr);
+    return z;
+  }
+};
+
+// SPEC §2.1: z_g = A·|sin(x/5 + 1) + sin(y/5) + cos(α·r) + sin(β·r)|, r = √(x² + y²).
+// The gradient is undefined where the sum inside |·| is 0 (a crease of the terrain; we use 0,
+// the midpoint of the one-sided slopes' signs) and at the origin, where ∂r/∂x is taken as 0.
+class AnalyticTerrain final : public Terrain {
+ public:
+  explicit AnalyticTerrain(const AnalyticTerrainSpec& spec) : spec_(spec) {}
+  void heights(std::size_t n, const double* x, const double* y, double* z, double* dzdx,
+               double* dzdy) const override;
+
+ private:
+  AnalyticTerrainSpec spec_;
+};
+
+}  // namespace columba::uav

@@ -1,0 +1,52 @@
+#pragma once
+// The `uav_path` problem: SPEC §2's UAV path planning over a terrain with cylinder threats, on a
+// bundled map or a user's scenario file, with the exact gradient, the least-squares form and a
+// report of the path.
+
+#include <optional>
+#include <string>
+
+#include "columba/options.hpp"
+#include "columba/problem.hpp"
+#include "model.hpp"
+
+namespace columba::uav {
+
+class UavPathProblem final : public Problem {
+ public:
+  // map (a bundled map), scenario (a file; overrides map), waypoints (overrides the scenario's W).
+  static OptionSet options();
+  explicit UavPathProblem(const Options& options);
+  explicit UavPathProblem(Model model);
+
+  std::string name() const override { return "uav_path"; }
+  std::string extra_info() const override;
+  const Bounds& bounds() const override { return bounds_; }
+  double evaluate(ConstVectorRef x) const override;
+
+  bool has_gradient() const override { return true; }
+  double evaluate_with_gradient(ConstVectorRef x, VectorRef gradient) const override;
+
+  bool has_least_squares() const override { return true; }
+  Eigen::Index residual_count() const override;
+  void residuals(ConstVectorRef x, VectorRef residuals, double* jacobian) const override;
+
+  nlohmann::json report(ConstVectorRef x) const override;
+  // {"waypoints": [[x, y, z], ...]}: W points in world coordinates (start and goal excluded) to
+  // the decision vector, by u = (p − start)·ê, v = (p − start)·n̂, h = z. A point off the track's
+  // box gives a vector outside the bounds, which evaluate() still scores.
+  bool can_import() const override { return true; }
+  Vector import_point(const nlohmann::json& description) const override;
+  std::optional<double> best_known_cost() const override;
+
+  const Model& model() const { return model_; }
+
+ private:
+  Model model_;
+  Bounds bounds_;
+};
+
+// The model the options describe: the scenario file when given, else the bundled map.
+Model model_from_options(const Options& options);
+
+}  // namespace columba::uav

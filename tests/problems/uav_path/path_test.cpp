@@ -1,0 +1,90 @@
+// The decision vector → path transform: frame orientation, the stable sort, the check points.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "cost.hpp"
+#include "path.hpp"
+#include "uav_test_util.hpp"
+
+namespace columba::uav {
+namespace {
+
+TEST(Path, NormalIsAlongTrackTurnedPlus90Degrees) {
+  auto s = test::small_scenario();
+  s["start"] = {0, 0, 2};
+  s["goal"] = {0, 10, 2};  // ê = north, so n̂ = west
+  s["threats"] = nlohmann::json::array();
+  const Model m = test::model_of(s);
+  EXPECT_DOUBLE_EQ(m.ex, 0);
+  EXPECT_DOUBLE_EQ(m.ey, 1);
+  EXPECT_DOUBLE_EQ(m.nx, -1);
+  EXPECT_DOUBLE_EQ(m.ny, 0);
+  double x = 0, y = 0;
+  frame_to_world(m, 2, 3, x, y);
+  EXPECT_DOUBLE_EQ(x, -3);
+  EXPECT_DOUBLE_EQ(y, 2);
+}
+
+TEST(Path, FrameOfMap1PointsAtTheGoal) {
+  const Model m = test::bundled_model("map1");
+  EXPECT_NEAR(m.track_length, std::hypot(72.0, 85.0), 1e-12);
+  double x = 0, y = 0;
+  frame_to_world(m, m.track_length, 0, x, y);
+  EXPECT_NEAR(x, 90, 1e-12);
+  EXPECT_NEAR(y, 105, 1e-12);
+  EXPECT_NEAR(m.ex * m.ny - m.ey * m.nx, 1, 1e-15);  // right-handed: n̂ is to the left
+  double u = 0, v = 0;
+  frame_to_world(m, 17, -4, x, y);
+  world_to_frame(m, x, y, u, v);
+  EXPECT_NEAR(u, 17, 1e-12);
+  EXPECT_NEAR(v, -4, 1e-12);
+}
+
+TEST(Path, WaypointsAreVisitedInIncreasingUAndTiesKeepIndexOrder) {
+  auto s = test::small_scenario();
+  s["waypoints"] = 4;
+  s["threats"] = nlohmann::json::array();
+  const Model m = test::model_of(s);
+  // u = (3, 1, 3, 2); v tells the waypoints apart.
+  const double x[12] = {3, 1, 3, 2, 0.1, 0.2, 0.3, 0.4, 1, 1, 1, 1};
+  Workspace& ws = thread_workspace(m);
+  place_vertices(m, x, ws);
+  EXPECT_EQ(ws.order[0], 1);
+  EXPECT_EQ(ws.order[1], 3);
+  EXPECT_EQ(ws.order[2], 0);
+  EXPECT_EQ(ws.order[3], 2);
+  const double expected_y[6] = {0, 0.2, 0.4, 0.1, 0.3, 0};
+  for (int j = 0; j < 6; ++j) EXPECT_DOUBLE_EQ(ws.y[j], expected_y[j]) << j;
+}
+
+TEST(Path, CheckPointsAreVerticesThenFiveSamplesPerSegment) {
+  auto s = test::small_scenario();
+  s["waypoints"] = 2;
+  const Model m = test::model_of(s);
+  ASSERT_EQ(m.check_count(), 6 * 2 + 7);
+  // Waypoints (4, 1, 3) and (7, -1, 5).
+  const double x[6] = {7, 4, -1, 1, 5, 3};
+  Workspace& ws = thread_workspace(m);
+  forward(m, x, ws, false);
+  const double vx[4] = {0, 4, 7, 10}, vy[4] = {0, 1, -1, 0}, vz[4] = {2, 3, 5, 2};
+  for (int j = 0; j < 4; ++j) {
+    EXPECT_DOUBLE_EQ(ws.x[j], vx[j]);
+    EXPECT_DOUBLE_EQ(ws.y[j], vy[j]);
+    EXPECT_DOUBLE_EQ(ws.z[j], vz[j]);
+  }
+  const double fractions[5] = {0.1, 0.3, 0.5, 0.7, 0.9};
+  for (int i = 1; i <= 3; ++i) {
+    for (int k = 0; k < 5; ++k) {
+      const int j = 4 + 5 * (i - 1) + k;
+      const double f = fractions[k];
+      EXPECT_NEAR(ws.x[j], vx[i - 1] + f * (vx[i] - vx[i - 1]), 1e-14) << j;
+      EXPECT_NEAR(ws.y[j], vy[i - 1] + f * (vy[i] - vy[i - 1]), 1e-14) << j;
+      EXPECT_NEAR(ws.z[j], vz[i - 1] + f * (vz[i] - vz[i - 1]), 1e-14) << j;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace columba::uav

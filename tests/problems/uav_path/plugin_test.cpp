@@ -1,0 +1,89 @@
+// The uav_path plugin through the registry: options, bundled maps, scenario files, import.
+
+#include <gtest/gtest.h>
+
+#include "columba/error.hpp"
+#include "test_support.hpp"
+#include "uav_test_util.hpp"
+
+namespace columba::uav {
+namespace {
+
+using columba::test::bundled_registry;
+
+TEST(Plugin, DefaultsToMap1WithThirtyWaypoints) {
+  const auto problem = bundled_registry().make_problem("uav_path");
+  EXPECT_EQ(problem->name(), "uav_path");
+  EXPECT_EQ(problem->dimension(), 90);
+  EXPECT_EQ(problem->best_known_cost(), 125.19533643);
+  EXPECT_TRUE(problem->has_gradient());
+  EXPECT_TRUE(problem->has_least_squares());
+  EXPECT_FALSE(problem->may_return_infinity());
+  EXPECT_EQ(problem->extra_info(), "uav_path, map1, W = 30, 3 threats");
+}
+
+TEST(Plugin, BoundsFollowTheScenario) {
+  const auto problem = bundled_registry().make_problem("uav_path", {{"map", "map3"}, {"waypoints", 2}});
+  const Bounds& b = problem->bounds();
+  ASSERT_EQ(b.dimension(), 6);
+  const double track = std::hypot(72.0, 85.0);
+  const Vector lower = (Vector(6) << 0, 0, -40, -40, 0, 0).finished();
+  const Vector upper = (Vector(6) << track, track, 40, 40, 12, 12).finished();
+  EXPECT_TRUE(b.lower.isApprox(lower));
+  EXPECT_TRUE(b.upper.isApprox(upper));
+  EXPECT_EQ(problem->best_known_cost(), 132.34562871);
+}
+
+TEST(Plugin, ScenarioFileOverridesTheMap) {
+  columba::test::TempDir dir("uav_plugin");
+  columba::test::write_file(dir / "mine.json", test::small_scenario().dump());
+  const auto problem = bundled_registry().make_problem(
+      "uav_path", {{"map", "map2"}, {"scenario", (dir / "mine.json").string()}});
+  EXPECT_EQ(problem->dimension(), 3);
+  EXPECT_EQ(problem->best_known_cost(), std::nullopt);
+  EXPECT_EQ(problem->extra_info(), "uav_path, small, W = 1, 1 threats");
+}
+
+TEST(Plugin, ScenarioErrorsNameTheFile) {
+  columba::test::TempDir dir("uav_plugin_error");
+  auto s = test::small_scenario();
+  s["threats"][0]["radius"] = -2;
+  columba::test::write_file(dir / "bad.json", s.dump());
+  try {
+    bundled_registry().make_problem("uav_path", {{"scenario", (dir / "bad.json").string()}});
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_TRUE(e.is_usage());
+    const std::string message = e.what();
+    EXPECT_NE(message.find("bad.json': key 'threats[0].radius': must be > 0"), std::string::npos)
+        << message;
+  }
+}
+
+TEST(Plugin, UnknownMapIsAUsageError) {
+  EXPECT_THROW(bundled_registry().make_problem("uav_path", {{"map", "map7"}}), Error);
+}
+
+TEST(Plugin, ImportsWorldWaypoints) {
+  const auto problem = bundled_registry().make_problem("uav_path", {{"waypoints", 2}});
+  const Vector x = (Vector(6) << 30, 70, -5, 8, 3, 6).finished();
+  const nlohmann::json r = problem->report(x);
+  ASSERT_TRUE(problem->can_import());
+  const Vector back = problem->import_point({{"waypoints", r["waypoints"]}});
+  EXPECT_TRUE(back.isApprox(x, 1e-13)) << back.transpose();
+  EXPECT_THROW(problem->import_point({{"waypoints", {{1, 2, 3}}}}), Error);
+  EXPECT_THROW(problem->import_point({{"points", r["waypoints"]}}), Error);
+}
+
+TEST(Plugin, EvaluateIsPureAcrossCallsAndThreads) {
+  const auto problem = bundled_registry().make_problem("uav_path", {{"map", "map3"}});
+  const Vector x = test::straight_line(test::bundled_model("map3"), 5);
+  const double first = problem->evaluate(x);
+  double from_thread = 0;
+  std::thread([&] { from_thread = problem->evaluate(x); }).join();
+  EXPECT_EQ(first, from_thread);
+  EXPECT_EQ(first, problem->evaluate(x));
+}
+
+}  // namespace
+}  // namespace columba::uav

@@ -1,0 +1,49 @@
+#pragma once
+// Shared helpers of the uav_path tests: a small scenario to mutate, models built from JSON, and
+// the straight-line decision vector.
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "bundled_maps.hpp"
+#include "columba/types.hpp"
+#include "model.hpp"
+#include "scenario.hpp"
+
+namespace columba::uav::test {
+
+// Flat terrain (amplitude 0), start (0, 0, 2), goal (10, 0, 2), one threat off the track.
+inline nlohmann::json small_scenario() {
+  return nlohmann::json::parse(R"({
+    "name": "small", "start": [0, 0, 2], "goal": [10, 0, 2],
+    "terrain": {"alpha": 0.2, "beta": 0.3, "amplitude": 0},
+    "threats": [{"x": 5, "y": 3, "radius": 1, "level": 2}],
+    "weights": {"length": 0.5, "threat": 0.3, "altitude": 0.2},
+    "waypoints": 1,
+    "bounds": {"half_width": 5, "z_min": 0, "z_max": 10},
+    "clearance": 0.5, "penalty": 100
+  })");
+}
+
+inline Model model_of(const nlohmann::json& scenario) {
+  return build_model(parse_scenario(scenario.dump(), "test.json"), std::nullopt);
+}
+
+inline Model bundled_model(const std::string& map) {
+  return build_model(parse_scenario(bundled_map(map), map), std::nullopt);
+}
+
+// All waypoints on the segment start → goal, evenly spaced, at altitude h.
+inline Vector straight_line(const Model& m, double h) {
+  const int w = m.waypoints;
+  Vector x(3 * w);
+  for (int i = 0; i < w; ++i) {
+    x[i] = m.track_length * (i + 1) / (w + 1);
+    x[w + i] = 0;
+    x[2 * w + i] = h;
+  }
+  return x;
+}
+
+}  // namespace columba::uav::test
