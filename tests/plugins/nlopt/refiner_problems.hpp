@@ -1,0 +1,125 @@
+#pragma once
+// Test problems for the local refiners (the nlopt and ceres suites share this header):
+// a shifted sphere whose optimum can be put outside a narrowed box, with switchable capabilities
+// and a count of the points evaluated outside the box; and a faulty problem that throws or
+// returns NaN after a number of healthy evaluations. Rosenbrock itself comes from the benchmarks
+// plugin through the registry, like any user would get it.
+
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "columba/budget.hpp"
+#include "columba/problem.hpp"
+#include "columba/run.hpp"
+#include "test_support.hpp"
+
+namespace columba::test {
+
+struct Capabilities {
+  bool gradient = true;
+  bool least_squares = true;
+};
+
+// f(x) = sum (x_i - centre_i)^2 on [lower, upper]^D, residuals x_i - centre_i.
+class ShiftedSphere : public Problem {
+ public:
+  ShiftedSphere(Vector centre, double lower, double upper, Capabilities capabilities = {})
+      : centre_(std::move(centre)),
+        bounds_{Vector::Constant(centre_.size(), lower), Vector::Constant(centre_.size(), upper)},
+        capabilities_(capabilities) {}
+
+  std::string name() const override { return "shifted_sphere"; }
+  const Bounds& bounds() const override { return bounds_; }
+  double evaluate(ConstVectorRef x) const override {
+    count(x);
+    return (x - centre_).squaredNorm();
+  }
+  bool has_gradient() const override { return capabilities_.gradient; }
+  double evaluate_with_gradient(ConstVectorRef x, VectorRef gradient) const override {
+    gradient = 2.0 * (x - centre_);
+    return evaluate(x);
+  }
+  bool has_least_squares() const override { return capabilities_.least_squares; }
+  Eigen::Index residual_count() const override { return centre_.size(); }
+  void residuals(ConstVectorRef x, VectorRef r, double* jacobian) const override {
+    count(x);
+    r = x - centre_;
+    if (jacobian != nullptr) Eigen::Map<Eigen::MatrixXd>(jacobian, x.size(), x.size()).setIdentity();
+  }
+
+  int evaluations() const { return evaluations_; }
+  int outside() const { return outside_; }
+
+ private:
+  void count(ConstVectorRef x) const {
+    ++evaluations_;
+    if (!bounds_.contains(x)) ++outside_;
+  }
+
+  Vector centre_;
+  Bounds bounds_;
+  Capabilities capabilities_;
+  mutable std::atomic<int> evaluations_{0};
+  mutable std::atomic<int> outside_{0};
+};
+
+enum class Fault { exception, nan };
+
+// A sphere on [-5, 5]^D that fails (throws "sensor offline" or returns NaN) from call
+// `healthy + 1` on, whichever entry point Ceres or NLopt uses.
+class FaultyProblem : public Problem {
+ public:
+  FaultyProblem(Eigen::Index dimension, Fault fault, int healthy)
+      : bounds_{Vector::Constant(dimension, -5.0), Vector::Constant(dimension, 5.0)},
+        fault_(fault),
+        healthy_(healthy) {}
+
+  std::string name() const override { return "faulty_problem"; }
+  const Bounds& bounds() const override { return bounds_; }
+  double evaluate(ConstVectorRef x) const override { return checked(x.squaredNorm()); }
+  bool has_gradient() const override { return true; }
+  double evaluate_with_gradient(ConstVectorRef x, VectorRef gradient) const override {
+    gradient = 2.0 * x;
+    return evaluate(x);
+  }
+  bool has_least_squares() const override { return true; }
+  Eigen::Index residual_count() const override { return dimension(); }
+  void residuals(ConstVectorRef x, VectorRef r, double* jacobian) const override {
+    r = x;
+    r[0] = checked(r[0]);
+    if (jacobian != nullptr) Eigen::Map<Eigen::MatrixXd>(jacobian, x.size(), x.size()).setIdentity();
+  }
+
+ private:
+  double checked(double value) const {
+    if (++calls_ <= healthy_) return value;
+    if (fault_ == Fault::exception) throw std::runtime_error("sensor offline");
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+
+  Bounds bounds_;
+  Fault fault_;
+  int healthy_;
+  mutable std::atomic<int> calls_{0};
+};
+
+// One refiner run from `start` through the registry, as a pipeline stage would make it.
+inline Result refine(const std::string& solver, const nlohmann::json& options,
+                     const Problem& problem, const Vector& start, Budget budget = {}) {
+  auto refiner = bundled_registry().make_solver(solver, options);
+  RunSettings settings;
+  settings.budget = budget;
+  return run_solver(problem, *refiner, {start}, settings);
+}
+
+inline Budget evaluation_budget(std::int64_t evaluations) {
+  Budget budget;
+  budget.evaluations = evaluations;
+  return budget;
+}
+
+}  // namespace columba::test
