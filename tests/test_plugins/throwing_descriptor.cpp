@@ -1,0 +1,20 @@
+// A plugin whose descriptor function throws a std::exception: the registry must record the file
+// as a failure and carry on.
+
+#include <stdexcept>
+
+#include <boost/config.hpp>
+#include <boost/dll/alias.hpp>
+
+#include "columba/plugin.hpp"
+
+extern "C" BOOST_SYMBOL_EXPORT const int columba_abi_version;
+extern "C" BOOST_SYMBOL_EXPORT const int columba_abi_version = COLUMBA_ABI_VERSION;
+
+namespace {
+const columba::PluginDescriptor& throwing_descriptor() {
+  throw std::runtime_error("deliberate failure while building the descriptor");
+}
+}  // namespace
+
+BOOST_DLL_ALIAS(throwing_descriptor, columba_plugin)
