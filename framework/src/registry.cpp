@@ -180,23 +180,32 @@ auto make_guarded(const std::string& owner, Make&& make) {
 
 }  // namespace
 
+namespace {
+
+// The deleter holds the library: the object's code stays loaded as long as the object lives.
+template <class T>
+std::shared_ptr<T> holding_library(std::unique_ptr<T> object, const Library& library) {
+  return std::shared_ptr<T>(object.release(), [library](T* p) { delete p; });
+}
+
+}  // namespace
+
 std::shared_ptr<Problem> Registry::make_problem(const std::string& name,
                                                 const nlohmann::json& options) const {
   const Entry& e = impl_->entry(ComponentKind::problem, name);
   const Options resolved = resolve_options(ComponentKind::problem, name, options);
-  auto problem = make_guarded(owner_text(ComponentKind::problem, name),
-                              [&] { return e.component->make_problem(resolved); });
-  // The deleter holds the library: the object's code stays loaded as long as the object lives.
-  return std::shared_ptr<Problem>(problem.release(), [library = e.library](Problem* p) { delete p; });
+  return holding_library(make_guarded(owner_text(ComponentKind::problem, name),
+                                      [&] { return e.component->make_problem(resolved); }),
+                         e.library);
 }
 
 std::shared_ptr<Solver> Registry::make_solver(const std::string& name,
                                               const nlohmann::json& options) const {
   const Entry& e = impl_->entry(ComponentKind::solver, name);
   const Options resolved = resolve_options(ComponentKind::solver, name, options);
-  auto solver = make_guarded(owner_text(ComponentKind::solver, name),
-                             [&] { return e.component->make_solver(resolved); });
-  return std::shared_ptr<Solver>(solver.release(), [library = e.library](Solver* s) { delete s; });
+  return holding_library(make_guarded(owner_text(ComponentKind::solver, name),
+                                      [&] { return e.component->make_solver(resolved); }),
+                         e.library);
 }
 
 }  // namespace columba

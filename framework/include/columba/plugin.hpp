@@ -51,33 +51,40 @@ struct PluginDescriptor {
   std::vector<Component> components;
 };
 
+namespace detail {
+template <class Base, class T>
+Component component(ComponentKind kind, std::string name, std::string version,
+                    std::string summary) {
+  static_assert(std::is_base_of_v<Base, T>, "the component's class must derive from its kind");
+  Component c;
+  c.kind = kind;
+  c.name = std::move(name);
+  c.version = std::move(version);
+  c.summary = std::move(summary);
+  c.options = [] { return T::options(); };
+  auto make = [](const Options& o) -> std::unique_ptr<Base> { return std::make_unique<T>(o); };
+  if constexpr (std::is_same_v<Base, Solver>) {
+    c.make_solver = make;
+  } else {
+    c.make_problem = make;
+  }
+  return c;
+}
+}  // namespace detail
+
 // A solver component from a class with `static OptionSet options()` and a constructor taking
 // `const Options&`.
 template <class S>
 Component solver_component(std::string name, std::string version, std::string summary) {
-  static_assert(std::is_base_of_v<Solver, S>, "solver_component<S>: S must derive from Solver");
-  Component c;
-  c.kind = ComponentKind::solver;
-  c.name = std::move(name);
-  c.version = std::move(version);
-  c.summary = std::move(summary);
-  c.options = [] { return S::options(); };
-  c.make_solver = [](const Options& o) -> std::unique_ptr<Solver> { return std::make_unique<S>(o); };
-  return c;
+  return detail::component<Solver, S>(ComponentKind::solver, std::move(name), std::move(version),
+                                      std::move(summary));
 }
 
 // A problem component, likewise.
 template <class P>
 Component problem_component(std::string name, std::string version, std::string summary) {
-  static_assert(std::is_base_of_v<Problem, P>, "problem_component<P>: P must derive from Problem");
-  Component c;
-  c.kind = ComponentKind::problem;
-  c.name = std::move(name);
-  c.version = std::move(version);
-  c.summary = std::move(summary);
-  c.options = [] { return P::options(); };
-  c.make_problem = [](const Options& o) -> std::unique_ptr<Problem> { return std::make_unique<P>(o); };
-  return c;
+  return detail::component<Problem, P>(ComponentKind::problem, std::move(name),
+                                       std::move(version), std::move(summary));
 }
 
 namespace detail {
