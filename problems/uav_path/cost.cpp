@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fast_math.hpp"
 #include "path.hpp"
 
 namespace columba::uav {
@@ -17,27 +18,25 @@ void place_segments_and_samples(const Model& m, Workspace& ws) {
     ws.seg_dx[i - 1] = dx;
     ws.seg_dy[i - 1] = dy;
     ws.seg_dz[i - 1] = dz;
-    ws.seg_len[i - 1] = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const double len = std::sqrt(dx * dx + dy * dy + dz * dz);
+    ws.seg_len[i - 1] = len;
     for (int k = 0; k < kSamplesPerSegment; ++k) {
       const int j = m.sample_index(i, k);
       const double s = kSampleFractions[static_cast<std::size_t>(k)];
       ws.x[j] = ws.x[i - 1] + s * dx;
       ws.y[j] = ws.y[i - 1] + s * dy;
       ws.z[j] = ws.z[i - 1] + s * dz;
+      ws.sample_len[j - m.vertex_count()] = len;
     }
   }
 }
 
 // Per check point, Σ_k max(0, r_k − d); per sample, also Σ_k t_k / d⁴. One pass over the points
 // per threat keeps the inner loops free of dependencies, so they vectorise.
-void threat_sums(const Model& m, Workspace& ws) {
+COLUMBA_UAV_VECTOR_CLONES
+void add_threats(const Model& m, const double* __restrict x, const double* __restrict y,
+                 double* __restrict hinge, double* __restrict density) {
   const int vertices = m.vertex_count(), checks = m.check_count();
-  std::fill_n(ws.threat_hinge.begin(), checks, 0.0);
-  std::fill_n(ws.threat_density.begin(), m.sample_count(), 0.0);
-  const double* x = ws.x.data();
-  const double* y = ws.y.data();
-  double* hinge = ws.threat_hinge.data();
-  double* density = ws.threat_density.data();  // indexed by check index − vertices
   for (int k = 0; k < m.threat_count(); ++k) {
     const double cx = m.threat_x[k], cy = m.threat_y[k];
     const double radius = m.threat_radius[k], level = m.threat_level[k];
@@ -54,6 +53,12 @@ void threat_sums(const Model& m, Workspace& ws) {
       hinge[j] += std::max(radius - std::sqrt(d2), 0.0);
     }
   }
+}
+
+void threat_sums(const Model& m, Workspace& ws) {
+  std::fill_n(ws.threat_hinge.begin(), m.check_count(), 0.0);
+  std::fill_n(ws.threat_density.begin(), m.sample_count(), 0.0);
+  add_threats(m, ws.x.data(), ws.y.data(), ws.threat_hinge.data(), ws.threat_density.data());
 }
 
 CostTerms sum_terms(const Model& m, const Workspace& ws) {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "cost.hpp"
+#include "fast_math.hpp"
 #include "path.hpp"
 #include "workspace.hpp"
 
@@ -11,43 +12,66 @@ namespace columba::uav {
 
 namespace {
 
-// Penalty adjoints at every check point: μ·∇ of the terrain and threat hinges.
-void penalty_adjoints(const Model& m, Workspace& ws) {
-  for (int j = 0; j < m.check_count(); ++j) {
-    const bool below = terrain_hinge(m, ws, j) > 0;
-    ws.adj_x[j] = below ? m.penalty * ws.ground_dx[j] : 0.0;
-    ws.adj_y[j] = below ? m.penalty * ws.ground_dy[j] : 0.0;
-    ws.adj_z[j] = below ? -m.penalty : 0.0;
+// Penalty adjoints at every check point: μ·∇ of the terrain hinge (this sets the adjoints), then
+// of the threat hinges. Branch-free and on raw arrays, so the loops vectorise.
+COLUMBA_UAV_VECTOR_CLONES
+void terrain_penalty_adjoints(int n, double mu, double clearance, const double* __restrict z,
+                              const double* __restrict ground, const double* __restrict ground_dx,
+                              const double* __restrict ground_dy, double* __restrict ax,
+                              double* __restrict ay, double* __restrict az) {
+  for (int j = 0; j < n; ++j) {
+    const double weight = ground[j] + clearance - z[j] > 0 ? mu : 0.0;
+    ax[j] = weight * ground_dx[j];
+    ay[j] = weight * ground_dy[j];
+    az[j] = -weight;
   }
+}
+
+COLUMBA_UAV_VECTOR_CLONES
+void threat_penalty_adjoints(const Model& m, const double* __restrict x, const double* __restrict y,
+                             double* __restrict ax, double* __restrict ay) {
+  const int checks = m.check_count();
+  const double mu = m.penalty;  // a local, so the stores below cannot alias it
   for (int k = 0; k < m.threat_count(); ++k) {
-    const double cx = m.threat_x[k], cy = m.threat_y[k], radius = m.threat_radius[k];
-    for (int j = 0; j < m.check_count(); ++j) {
-      const double ox = ws.x[j] - cx, oy = ws.y[j] - cy;
+    const double cx = m.threat_x[k], cy = m.threat_y[k], r2 = m.threat_radius[k] * m.threat_radius[k];
+    for (int j = 0; j < checks; ++j) {
+      const double ox = x[j] - cx, oy = y[j] - cy;
       const double d2 = ox * ox + oy * oy;
-      if (d2 <= kMinThreatDistanceSquared || d2 >= radius * radius) continue;
-      const double scale = m.penalty / std::sqrt(d2);
-      ws.adj_x[j] -= scale * ox;
-      ws.adj_y[j] -= scale * oy;
+      const bool inside = (d2 > kMinThreatDistanceSquared) & (d2 < r2);
+      const double scale = inside ? mu / std::sqrt(d2) : 0.0;
+      ax[j] -= scale * ox;
+      ay[j] -= scale * oy;
     }
   }
 }
 
+void penalty_adjoints(const Model& m, Workspace& ws) {
+  terrain_penalty_adjoints(m.check_count(), m.penalty, m.clearance, ws.z.data(), ws.ground.data(),
+                           ws.ground_dx.data(), ws.ground_dy.data(), ws.adj_x.data(),
+                           ws.adj_y.data(), ws.adj_z.data());
+  threat_penalty_adjoints(m, ws.x.data(), ws.y.data(), ws.adj_x.data(), ws.adj_y.data());
+}
+
 // Adjoints of the samples from c2·(l_i/5)·Σ_k t_k/d⁴: ∂(1/d⁴)/∂p = −4·(p − c)/d⁶.
+COLUMBA_UAV_VECTOR_CLONES
 void threat_cost_adjoints(const Model& m, Workspace& ws) {
+  const int vertices = m.vertex_count(), checks = m.check_count();
+  const double* __restrict x = ws.x.data();
+  const double* __restrict y = ws.y.data();
+  const double* __restrict len = ws.sample_len.data();
+  double* __restrict ax = ws.adj_x.data();
+  double* __restrict ay = ws.adj_y.data();
   for (int k = 0; k < m.threat_count(); ++k) {
     const double cx = m.threat_x[k], cy = m.threat_y[k];
-    const double weight = m.c_threat * m.threat_level[k] / kSamplesPerSegment;
-    for (int i = 1; i <= m.segment_count(); ++i) {
-      const double scale = -4.0 * weight * ws.seg_len[i - 1];
-      for (int s = 0; s < kSamplesPerSegment; ++s) {
-        const int j = m.sample_index(i, s);
-        const double ox = ws.x[j] - cx, oy = ws.y[j] - cy;
-        const double d2 = ox * ox + oy * oy;
-        if (d2 <= kMinThreatDistanceSquared) continue;
-        const double f = scale / (d2 * d2 * d2);
-        ws.adj_x[j] += f * ox;
-        ws.adj_y[j] += f * oy;
-      }
+    const double weight = -4.0 * m.c_threat * m.threat_level[k] / kSamplesPerSegment;
+    for (int j = vertices; j < checks; ++j) {
+      const double ox = x[j] - cx, oy = y[j] - cy;
+      const double d2 = ox * ox + oy * oy;
+      const double d2_floored = std::max(d2, kMinThreatDistanceSquared);
+      const double f_free = weight * len[j - vertices] / (d2_floored * d2_floored * d2_floored);
+      const double f = d2 > kMinThreatDistanceSquared ? f_free : 0.0;
+      ax[j] += f * ox;
+      ay[j] += f * oy;
     }
   }
 }

@@ -1,12 +1,29 @@
 #include "path.hpp"
 
+#include "fast_math.hpp"
+
 namespace columba::uav {
 
 namespace {
 
-// Insertion sort of waypoint indices by u: stable (an element moves only past strictly larger
-// ones), allocation-free and the fastest choice for the few dozen waypoints of a path.
-void sort_by_along_track(const double* u, int count, int* order) {
+// Up to this many waypoints, ranks by counting beat insertion sort: W² branch-free comparisons
+// vectorise, where insertion sort mispredicts a branch on almost every step of a random vector.
+constexpr int kMaxCountingSort = 64;
+
+// Stable: waypoint i goes after every j with u_j < u_i, and after equal u_j with j < i.
+COLUMBA_UAV_VECTOR_CLONES
+void sort_by_counting(const double* __restrict u, int count, int* __restrict order) {
+  for (int i = 0; i < count; ++i) {
+    const double ui = u[i];
+    long rank = 0;
+    for (int j = 0; j < i; ++j) rank += u[j] <= ui;
+    for (int j = i + 1; j < count; ++j) rank += u[j] < ui;
+    order[rank] = i;
+  }
+}
+
+// Stable too: an element moves only past strictly larger ones.
+void sort_by_insertion(const double* u, int count, int* order) {
   for (int i = 0; i < count; ++i) {
     int j = i;
     while (j > 0 && u[order[j - 1]] > u[i]) {
@@ -14,6 +31,14 @@ void sort_by_along_track(const double* u, int count, int* order) {
       --j;
     }
     order[j] = i;
+  }
+}
+
+void sort_by_along_track(const double* u, int count, int* order) {
+  if (count <= kMaxCountingSort) {
+    sort_by_counting(u, count, order);
+  } else {
+    sort_by_insertion(u, count, order);
   }
 }
 

@@ -2,45 +2,49 @@
 
 #include <cmath>
 
+#include "fast_math.hpp"
+
 namespace columba::uav {
 
 namespace {
 
-struct Sum {
-  double value;  // sin(x/5 + 1) + sin(y/5) + cos(α·r) + sin(β·r)
-  double ddx, ddy;
-};
-
-inline double sum_only(const AnalyticTerrainSpec& s, double x, double y) {
-  const double r = std::sqrt(x * x + y * y);
-  return std::sin(x / 5 + 1) + std::sin(y / 5) + std::cos(s.alpha * r) + std::sin(s.beta * r);
+COLUMBA_UAV_VECTOR_CLONES
+void heights_only(AnalyticTerrainSpec s, std::size_t n, const double* __restrict x,
+                  const double* __restrict y, double* __restrict z) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = std::sqrt(x[i] * x[i] + y[i] * y[i]);
+    const double sum = sin_cos(x[i] / 5 + 1).sin + sin_cos(y[i] / 5).sin +
+                       sin_cos(s.alpha * r).cos + sin_cos(s.beta * r).sin;
+    z[i] = s.amplitude * std::abs(sum);
+  }
 }
 
-inline Sum sum_with_gradient(const AnalyticTerrainSpec& s, double x, double y) {
-  const double r = std::sqrt(x * x + y * y);
-  const double a = x / 5 + 1, b = y / 5;
-  const double sin_ar = std::sin(s.alpha * r), cos_ar = std::cos(s.alpha * r);
-  const double sin_br = std::sin(s.beta * r), cos_br = std::cos(s.beta * r);
-  const double radial = r > 0 ? (s.beta * cos_br - s.alpha * sin_ar) / r : 0.0;
-  return {std::sin(a) + std::sin(b) + cos_ar + sin_br, std::cos(a) / 5 + radial * x,
-          std::cos(b) / 5 + radial * y};
+COLUMBA_UAV_VECTOR_CLONES
+void heights_and_gradient(AnalyticTerrainSpec s, std::size_t n, const double* __restrict x,
+                          const double* __restrict y, double* __restrict z,
+                          double* __restrict dzdx, double* __restrict dzdy) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = std::sqrt(x[i] * x[i] + y[i] * y[i]);
+    const SinCos a = sin_cos(x[i] / 5 + 1), b = sin_cos(y[i] / 5);
+    const SinCos ar = sin_cos(s.alpha * r), br = sin_cos(s.beta * r);
+    const double sum = a.sin + b.sin + ar.cos + br.sin;
+    // d(cos αr + sin βr)/dr, divided by r so that times x (or y) it is the partial derivative.
+    const double radial = r > 0 ? (s.beta * br.cos - s.alpha * ar.sin) / r : 0.0;
+    const double slope = sum > 0 ? s.amplitude : (sum < 0 ? -s.amplitude : 0.0);
+    z[i] = s.amplitude * std::abs(sum);
+    dzdx[i] = slope * (a.cos / 5 + radial * x[i]);
+    dzdy[i] = slope * (b.cos / 5 + radial * y[i]);
+  }
 }
 
 }  // namespace
 
 void AnalyticTerrain::heights(std::size_t n, const double* x, const double* y, double* z,
                               double* dzdx, double* dzdy) const {
-  const double amplitude = spec_.amplitude;
   if (dzdx == nullptr) {
-    for (std::size_t i = 0; i < n; ++i) z[i] = amplitude * std::abs(sum_only(spec_, x[i], y[i]));
-    return;
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    const Sum g = sum_with_gradient(spec_, x[i], y[i]);
-    const double slope = g.value > 0 ? amplitude : (g.value < 0 ? -amplitude : 0.0);
-    z[i] = amplitude * std::abs(g.value);
-    dzdx[i] = slope * g.ddx;
-    dzdy[i] = slope * g.ddy;
+    heights_only(spec_, n, x, y, z);
+  } else {
+    heights_and_gradient(spec_, n, x, y, z, dzdx, dzdy);
   }
 }
 

@@ -19,6 +19,7 @@ void Workspace::fit(const Model& m) {
   }
   for (auto* v : {&seg_dx, &seg_dy, &seg_dz, &seg_len}) grow(*v, m.segment_count());
   grow(threat_density, m.sample_count());
+  grow(sample_len, m.sample_count());
 }
 
 Workspace& thread_workspace(const Model& model) {
