@@ -190,6 +190,7 @@ Result NloptSolver::solve(const Problem& problem, const std::vector<Vector>& sta
   double cost = 0.0;
   const nlopt_result code = nlopt_optimize(optimizer.get(), x.data(), &cost);
   objective.rethrow_if_failed();
+  objective.finish();
   return context.finish(stop_reason(code, optimizer.get()));
 }
 

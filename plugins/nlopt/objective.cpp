@@ -1,5 +1,7 @@
 #include "objective.hpp"
 
+#include <cmath>
+
 #include <Eigen/Core>
 
 namespace columba::nlopt {
@@ -22,7 +24,7 @@ double Objective::value(ConstVectorRef x, double* gradient) {
   }
   const double cost = gradient == nullptr ? context_.evaluator().evaluate(x)
                                           : gradient_value(x, gradient);
-  record_progress();
+  record_progress(false);
   // The budget may have run out during this call (a finite-difference gradient is 1 + 2D
   // evaluations); stopping now keeps NLopt from stepping along a gradient made of +inf.
   if (context_.evaluator().exhausted()) stop();
@@ -45,13 +47,20 @@ double Objective::gradient_value(ConstVectorRef x, double* gradient) {
                                     g);
 }
 
-void Objective::record_progress() {
-  const double best = context_.evaluator().best_cost();
-  if (best < recorded_best_) {
-    recorded_best_ = best;
+void Objective::record_progress(bool closing) {
+  // Relative to |best| so that negative costs are thinned alike; the first finite best always
+  // makes a row (recorded_best_ starts at +inf).
+  constexpr double kResolution = 0.01;
+  const bool first = recorded_best_ == std::numeric_limits<double>::infinity();
+  const double needed =
+      closing || first ? recorded_best_ : recorded_best_ - kResolution * std::abs(recorded_best_);
+  if (context_.evaluator().best_cost() < needed) {
+    recorded_best_ = context_.evaluator().best_cost();
     context_.end_iteration();
   }
 }
+
+void Objective::finish() { record_progress(true); }
 
 void Objective::stop() {
   interrupted_ = true;

@@ -6,9 +6,11 @@
 // evaluator's checks) is stored, NLopt is told to stop (nlopt_force_stop) and solve() rethrows it
 // once nlopt_optimize has returned: a failing objective is reported, never swallowed.
 //
-// Trace: a row (Context::end_iteration) each time a call improves the best cost, not one per
-// call; a refinement makes thousands of calls and would swamp the result files with rows that
-// repeat the same best cost. The run's iteration count is therefore the number of improving calls.
+// Trace: a row (Context::end_iteration) when a call has lowered the best cost by at least 1% since
+// the last row, and a last row at the end (finish()) if the best improved after it. One row per
+// call would swamp the result files: BOBYQA on the 90-variable UAV problem makes ~18000 calls,
+// half of them tiny improvements. A 1% resolution is finer than any convergence plot shows. The
+// run's iteration count is therefore the number of trace rows, not of NLopt iterations.
 
 #include <exception>
 #include <limits>
@@ -36,6 +38,8 @@ class Objective {
   void attach(nlopt_opt optimizer) { optimizer_ = optimizer; }
   // True when this objective interrupted NLopt (a budget, an observer or an exception).
   bool interrupted() const { return interrupted_; }
+  // The closing trace row; call once nlopt_optimize has returned.
+  void finish();
   void rethrow_if_failed() const {
     if (error_) std::rethrow_exception(error_);
   }
@@ -43,7 +47,7 @@ class Objective {
  private:
   double value(ConstVectorRef x, double* gradient);
   double gradient_value(ConstVectorRef x, double* gradient);
-  void record_progress();
+  void record_progress(bool closing);
   void stop();
 
   const Problem& problem_;

@@ -144,18 +144,20 @@ TEST(NloptPlugin, StopsAtTheTargetCost) {
   EXPECT_LE(result.best_cost, 1e-2);
 }
 
-TEST(NloptPlugin, TraceHasARowPerImprovement) {
+TEST(NloptPlugin, TraceHasARowPerPercentOfImprovementAndEndsOnTheBest) {
   const auto problem = rosenbrock(4);
   const Result result = refine("nlopt:LN_BOBYQA", nlohmann::json::object(), *problem,
                                classic_start(4), evaluation_budget(2000));
-  ASSERT_GE(result.trace.size(), 2u);
-  EXPECT_LT(result.trace.size(), static_cast<std::size_t>(result.evaluations));
-  EXPECT_EQ(result.iterations, static_cast<std::int64_t>(result.trace.size()));
-  for (std::size_t i = 1; i < result.trace.size(); ++i) {
-    EXPECT_LT(result.trace[i].best_cost, result.trace[i - 1].best_cost) << i;
-    EXPECT_GT(result.trace[i].evaluations, result.trace[i - 1].evaluations) << i;
+  const auto& trace = result.trace;
+  ASSERT_GE(trace.size(), 3u);
+  EXPECT_LT(trace.size(), static_cast<std::size_t>(result.evaluations) / 2);
+  EXPECT_EQ(result.iterations, static_cast<std::int64_t>(trace.size()));
+  for (std::size_t i = 1; i + 1 < trace.size(); ++i) {
+    EXPECT_LE(trace[i].best_cost, 0.99 * trace[i - 1].best_cost) << i;
+    EXPECT_GT(trace[i].evaluations, trace[i - 1].evaluations) << i;
   }
-  EXPECT_EQ(result.trace.back().best_cost, result.best_cost);
+  EXPECT_LT(trace.back().best_cost, trace[trace.size() - 2].best_cost);
+  EXPECT_EQ(trace.back().best_cost, result.best_cost);
 }
 
 struct FaultCase {
