@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
+#include <random>
 
 #include "cost.hpp"
 #include "path.hpp"
@@ -57,6 +60,26 @@ TEST(Path, WaypointsAreVisitedInIncreasingUAndTiesKeepIndexOrder) {
   EXPECT_EQ(ws.order[3], 2);
   const double expected_y[6] = {0, 0.2, 0.4, 0.1, 0.3, 0};
   for (int j = 0; j < 6; ++j) EXPECT_DOUBLE_EQ(ws.y[j], expected_y[j]) << j;
+}
+
+// Both sorts (counting up to 64 waypoints, insertion beyond) agree with std::stable_sort, ties
+// included.
+TEST(Path, SortMatchesStableSortAtEverySize) {
+  std::mt19937_64 engine(17);
+  std::uniform_int_distribution<int> coarse(0, 9);  // many ties
+  for (int w : {1, 2, 7, 40, 64, 65, 100}) {
+    auto s = test::small_scenario();
+    s["waypoints"] = w;
+    const Model m = test::model_of(s);
+    std::vector<double> x(static_cast<std::size_t>(3 * w), 1.0);
+    for (int i = 0; i < w; ++i) x[static_cast<std::size_t>(i)] = coarse(engine);
+    std::vector<int> expected(static_cast<std::size_t>(w));
+    std::iota(expected.begin(), expected.end(), 0);
+    std::stable_sort(expected.begin(), expected.end(), [&x](int a, int b) { return x[a] < x[b]; });
+    Workspace& ws = thread_workspace(m);
+    place_vertices(m, x.data(), ws);
+    EXPECT_TRUE(std::equal(expected.begin(), expected.end(), ws.order.begin())) << "W = " << w;
+  }
 }
 
 TEST(Path, CheckPointsAreVerticesThenFiveSamplesPerSegment) {
