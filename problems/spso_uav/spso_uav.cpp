@@ -31,35 +31,34 @@ nlohmann::json finite_or_null(double value) {
 
 OptionSet SpsoUavProblem::options() {
   return OptionSet()
-      .integer("nodes", 10, 1, 10000, "path nodes between start and goal (the benchmark's n)")
+      .integer("nodes", 10, 1, kMaxNodes, "path nodes between start and goal (the benchmark's n)")
       .text("terrain", "",
             "elevation raster to fly over (any GDAL format); empty: the bundled "
             "ChrismasTerrain.tif")
       .choice("heights", "single", {"single", "double", "octave_imread"},
               "how z + H is computed: single (MATLAB with the float32 grid), double, or "
-              "octave_imread (unmodified Octave: a flat grid of uint16 65535)");
+              "octave_imread (unmodified Octave: a flat grid of uint16 65535)")
+      .choice("encoding", "cartesian", {"cartesian", "spherical"},
+              "decision vector: cartesian [x.., y.., z..] nodes, or spherical [r.., psi.., phi..] "
+              "steps from node to node (the benchmark's own search space)");
 }
 
 SpsoUavProblem::SpsoUavProblem(const Options& options)
     : terrain_(std::make_shared<const Terrain>(terrain_file(options),
                                                parse_height_arithmetic(options.text("heights")))),
-      heights_(options.text("heights")) {
+      heights_(options.text("heights")),
+      encoding_(parse_encoding(options.text("encoding"))) {
   require_indexable(*terrain_, scenario_.start_x, scenario_.start_y, "start");
   require_indexable(*terrain_, scenario_.goal_x, scenario_.goal_y, "goal");
-  const auto n = static_cast<Eigen::Index>(options.integer("nodes"));
-  bounds_.lower.resize(3 * n);
-  bounds_.upper.resize(3 * n);
-  bounds_.lower << Vector::Constant(n, 1.0), Vector::Constant(n, 1.0),
-      Vector::Constant(n, scenario_.z_min);
-  bounds_.upper << Vector::Constant(n, static_cast<double>(terrain_->columns())),
-      Vector::Constant(n, static_cast<double>(terrain_->rows())),
-      Vector::Constant(n, scenario_.z_max);
+  bounds_ = encoding_bounds(encoding_, scenario_, static_cast<std::size_t>(options.integer("nodes")),
+                            terrain_->columns(), terrain_->rows());
 }
 
 std::string SpsoUavProblem::extra_info() const {
   return "spso_uav, " + std::to_string(dimension() / 3) + " nodes over " +
          terrain_->file().filename().string() + " (" + std::to_string(terrain_->columns()) +
-         " x " + std::to_string(terrain_->rows()) + "), heights " + heights_;
+         " x " + std::to_string(terrain_->rows()) + "), heights " + heights_ +
+         (encoding_ == Encoding::spherical ? ", spherical encoding" : "");
 }
 
 std::size_t SpsoUavProblem::first_outside(const PathView& path) const {
@@ -70,13 +69,21 @@ std::size_t SpsoUavProblem::first_outside(const PathView& path) const {
 }
 
 double SpsoUavProblem::evaluate(ConstVectorRef x) const {
-  const PathView path(scenario_, *terrain_, x);
+  return with_nodes(x, [this](ConstVectorRef nodes) { return cost(nodes); });
+}
+
+nlohmann::json SpsoUavProblem::report(ConstVectorRef x) const {
+  return with_nodes(x, [this](ConstVectorRef nodes) { return path_report(nodes); });
+}
+
+double SpsoUavProblem::cost(ConstVectorRef nodes) const {
+  const PathView path(scenario_, *terrain_, nodes);
   if (first_outside(path) != path.points()) return std::numeric_limits<double>::infinity();
   return cost_terms(path).total();
 }
 
-nlohmann::json SpsoUavProblem::report(ConstVectorRef x) const {
-  const PathView path(scenario_, *terrain_, x);
+nlohmann::json SpsoUavProblem::path_report(ConstVectorRef nodes) const {
+  const PathView path(scenario_, *terrain_, nodes);
   const std::size_t outside = first_outside(path);
   if (outside != path.points()) {
     return {{"cost", nullptr},

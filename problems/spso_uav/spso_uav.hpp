@@ -8,11 +8,16 @@
 #include "columba/options.hpp"
 #include "columba/problem.hpp"
 #include "spso_cost.hpp"
+#include "spso_encoding.hpp"
 
 namespace columba::spso {
 
 class SpsoUavProblem final : public Problem {
  public:
+  // The most nodes a path may have: spherical vectors are converted in a buffer of this size on
+  // the stack, so evaluate() never allocates.
+  static constexpr std::size_t kMaxNodes = 1000;
+
   static OptionSet options();
   explicit SpsoUavProblem(const Options& options);
 
@@ -26,12 +31,25 @@ class SpsoUavProblem final : public Problem {
   nlohmann::json report(ConstVectorRef x) const override;
 
  private:
+  using NodeBuffer = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, 3 * kMaxNodes, 1>;
+
   // The first point of the path that H(round(y), round(x)) cannot index, or points() if none.
   std::size_t first_outside(const PathView& path) const;
+  // Calls f with the Cartesian nodes of x, converted first when the encoding is spherical.
+  template <class F>
+  auto with_nodes(ConstVectorRef x, F&& f) const {
+    if (encoding_ == Encoding::cartesian) return f(x);
+    NodeBuffer nodes(x.size());
+    spherical_to_cartesian(scenario_, terrain_->columns(), terrain_->rows(), x, nodes);
+    return f(ConstVectorRef(nodes));
+  }
+  double cost(ConstVectorRef nodes) const;
+  nlohmann::json path_report(ConstVectorRef nodes) const;
 
   Scenario scenario_;
   std::shared_ptr<const Terrain> terrain_;
   std::string heights_;
+  Encoding encoding_;
   Bounds bounds_;
 };
 

@@ -29,7 +29,7 @@ class QuietGdalErrors {
 };
 
 [[noreturn]] void fail(const std::filesystem::path& path, const std::string& what) {
-  throw Error("elevation raster '" + path.string() + "': " + what);
+  throw usage_error("elevation raster '" + path.string() + "': " + what);
 }
 
 std::string gdal_reason(const std::string& fallback) {

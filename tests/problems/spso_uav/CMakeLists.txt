@@ -4,4 +4,5 @@ columba_add_test(spso_uav_test
   LIBRARIES GDAL::GDAL
   DEPENDS columba_plugin_spso_uav)
 target_compile_definitions(spso_uav_test PRIVATE
-  SPSO_OCTAVE_REFERENCE="${CMAKE_CURRENT_SOURCE_DIR}/octave_reference.txt")
+  SPSO_OCTAVE_REFERENCE="${CMAKE_CURRENT_SOURCE_DIR}/octave_reference.txt"
+  SPSO_OCTAVE_SPHERICAL_REFERENCE="${CMAKE_CURRENT_SOURCE_DIR}/octave_spherical_reference.txt")

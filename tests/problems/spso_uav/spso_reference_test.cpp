@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -21,9 +22,11 @@ struct ReferencePoint {
   std::vector<double> octave_imread;  // cost, J1..J4 with Octave's imread grid
 };
 
-std::vector<ReferencePoint> load_reference() {
-  std::ifstream in(SPSO_OCTAVE_REFERENCE);
-  std::vector<ReferencePoint> points;
+// The numbers of every line of a reference file, comments skipped.
+std::vector<std::vector<double>> load_lines(const char* file) {
+  std::ifstream in(file);
+  EXPECT_TRUE(in.good()) << file;
+  std::vector<std::vector<double>> lines;
   std::string line;
   while (std::getline(in, line)) {
     if (line.empty() || line[0] == '#') continue;
@@ -32,7 +35,15 @@ std::vector<ReferencePoint> load_reference() {
     std::string token;
     // strtod, unlike operator>>, reads Octave's "Inf".
     while (fields >> token) v.push_back(std::strtod(token.c_str(), nullptr));
-    EXPECT_EQ(v.size(), 40u) << line;
+    lines.push_back(std::move(v));
+  }
+  return lines;
+}
+
+std::vector<ReferencePoint> load_reference() {
+  std::vector<ReferencePoint> points;
+  for (const auto& v : load_lines(SPSO_OCTAVE_REFERENCE)) {
+    EXPECT_EQ(v.size(), 40u);
     if (v.size() != 40u) continue;
     points.push_back({Eigen::Map<const Vector>(v.data(), 30), {v.begin() + 30, v.begin() + 35},
                       {v.begin() + 35, v.end()}});
@@ -78,6 +89,21 @@ TEST(SpsoReference, MatchesOctaveOnTheFloatGrid) { check("single", &ReferencePoi
 
 TEST(SpsoReference, MatchesUnmodifiedOctave) {
   check("octave_imread", &ReferencePoint::octave_imread);
+}
+
+// The benchmark's own search space: SphericalToCart.m, then MyCost.m.
+TEST(SpsoReference, MatchesOctaveInTheSphericalEncoding) {
+  const auto lines = load_lines(SPSO_OCTAVE_SPHERICAL_REFERENCE);
+  ASSERT_GE(lines.size(), 15u);
+  const auto problem = make_spso({{"encoding", "spherical"}});
+  int finite = 0;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    ASSERT_EQ(lines[i].size(), 31u);
+    const Vector x = Eigen::Map<const Vector>(lines[i].data(), 30);
+    expect_same(problem->evaluate(x), lines[i][30], "spherical point " + std::to_string(i));
+    finite += std::isfinite(lines[i][30]) ? 1 : 0;
+  }
+  EXPECT_GE(finite, 10);
 }
 
 }  // namespace

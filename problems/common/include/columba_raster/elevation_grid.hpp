@@ -118,10 +118,10 @@ struct RasterOptions {
   std::optional<double> nodata;
 };
 
-// Reads band options.band of the raster at path. Throws columba::Error naming the file and, where
-// GDAL gives one, its reason, when the file is missing or unreadable, is not a raster, has no such
-// band, holds colour (palette, RGB, alpha, ...) or complex values rather than heights, or has a
-// rotated geotransform.
+// Reads band options.band of the raster at path. Throws a usage columba::Error naming the file
+// and, where GDAL gives one, its reason, when the file is missing or unreadable, is not a raster,
+// has no such band, holds colour (palette, RGB, alpha, ...) or complex values rather than heights,
+// or has a rotated geotransform.
 ElevationGrid read_elevation_grid(const std::filesystem::path& path,
                                   const RasterOptions& options = {});
 

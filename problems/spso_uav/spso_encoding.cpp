@@ -1,0 +1,77 @@
+#include "spso_encoding.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "columba/error.hpp"
+
+namespace columba::spso {
+namespace {
+
+// SPSO_MAIN.m's AngleRange: both angles stay within 45 degrees of their centre.
+constexpr double kAngleRange = std::numbers::pi / 4.0;
+
+// The benchmark's clipping: `if v > max, v = max; end; if v < min, v = min; end`.
+double clip(double value, double low, double high) {
+  if (value > high) value = high;
+  if (value < low) value = low;
+  return value;
+}
+
+}  // namespace
+
+Encoding parse_encoding(const std::string& name) {
+  if (name == "cartesian") return Encoding::cartesian;
+  if (name == "spherical") return Encoding::spherical;
+  throw usage_error("problem 'spso_uav': unknown encoding '" + name +
+                    "'; valid: cartesian, spherical");
+}
+
+Bounds encoding_bounds(Encoding encoding, const Scenario& scenario, std::size_t nodes,
+                       std::size_t columns, std::size_t rows) {
+  const auto n = static_cast<Eigen::Index>(nodes);
+  Bounds b;
+  b.lower.resize(3 * n);
+  b.upper.resize(3 * n);
+  if (encoding == Encoding::cartesian) {
+    b.lower << Vector::Constant(n, 1.0), Vector::Constant(n, 1.0),
+        Vector::Constant(n, scenario.z_min);
+    b.upper << Vector::Constant(n, static_cast<double>(columns)),
+        Vector::Constant(n, static_cast<double>(rows)), Vector::Constant(n, scenario.z_max);
+    return b;
+  }
+  // VarMax.r = 2·norm(start − end)/n over the 3-vectors; phi centred on atan2(dy, dx).
+  const double dx = scenario.goal_x - scenario.start_x;
+  const double dy = scenario.goal_y - scenario.start_y;
+  const double dz = scenario.goal_z - scenario.start_z;
+  const double r_max = 2.0 * std::sqrt(dx * dx + dy * dy + dz * dz) / static_cast<double>(nodes);
+  const double phi0 = std::atan2(dy, dx);
+  b.lower << Vector::Zero(n), Vector::Constant(n, -kAngleRange),
+      Vector::Constant(n, phi0 - kAngleRange);
+  b.upper << Vector::Constant(n, r_max), Vector::Constant(n, kAngleRange),
+      Vector::Constant(n, phi0 + kAngleRange);
+  return b;
+}
+
+void spherical_to_cartesian(const Scenario& scenario, std::size_t columns, std::size_t rows,
+                            ConstVectorRef spherical, VectorRef cartesian) {
+  const Eigen::Index n = spherical.size() / 3;
+  double x = scenario.start_x;
+  double y = scenario.start_y;
+  double z = scenario.start_z;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const double r = spherical[k];
+    const double psi = spherical[n + k];
+    const double phi = spherical[2 * n + k];
+    // phi is measured from the y-axis here (x uses sin), although its range is centred on the
+    // start-goal azimuth measured from the x-axis: the benchmark's own mismatch, kept.
+    x = clip(x + r * std::cos(psi) * std::sin(phi), 1.0, static_cast<double>(columns));
+    y = clip(y + r * std::cos(psi) * std::cos(phi), 1.0, static_cast<double>(rows));
+    z = clip(z + r * std::sin(psi), scenario.z_min, scenario.z_max);
+    cartesian[k] = x;
+    cartesian[n + k] = y;
+    cartesian[2 * n + k] = z;
+  }
+}
+
+}  // namespace columba::spso
