@@ -22,6 +22,7 @@ StageSpec stage_from_json(const nlohmann::json& json, const std::string& where) 
   if (!json.is_object() || !json.contains("solver") || !json["solver"].is_string())
     throw usage_error(where + ": a stage must be a solver name or an object with a \"solver\" key");
   StageSpec stage;
+  stage.solver = json["solver"].get<std::string>();  // before "budget", which sorts first
   for (const auto& [key, value] : json.items()) {
     if (key == "solver") {
       stage.solver = value.get<std::string>();
@@ -118,7 +119,7 @@ Budget remaining_of(const Budget& total, std::int64_t evaluations_used, double s
   Budget left = total;
   if (left.evaluations) left.evaluations = *left.evaluations - evaluations_used;
   if (left.seconds) left.seconds = *left.seconds - seconds_used;
-  left.iterations.reset();  // iterations are counted per stage: solvers count them differently
+  // left.iterations stays whole: each stage gets it, as solvers count iterations differently
   return left;
 }
 
