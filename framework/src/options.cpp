@@ -134,7 +134,9 @@ class ValueParser {
   }
 
   std::int64_t integer(const nlohmann::json& given) const {
-    if (given.is_number_integer()) return given.get<std::int64_t>();
+    // An unsigned JSON value above INT64_MAX would wrap to a negative int64.
+    if (given.is_number_integer() && !(given.is_number_unsigned() && given.get<std::int64_t>() < 0))
+      return given.get<std::int64_t>();
     if (given.is_number_float()) {
       const double v = given.get<double>();
       if (std::isfinite(v) && v == std::floor(v) && std::fabs(v) < 9e15)
