@@ -7,8 +7,10 @@
 #   faulty/     the problems throwing, nan_cost and inf_cost (faulty.cpp)
 #   abi/        a plugin claiming ABI version 999
 #   duplicate/  two libraries both defining the solver "twin"
-#   broken/     a text file named broken.so, a truncated ELF, a library without descriptor, a
-#               plugin whose descriptor throws, and one sound plugin (survivor)
+#   broken/     a text file named broken.so, an ELF cut after its 64-byte header, a library
+#               without descriptor, a plugin whose descriptor throws, and one sound plugin
+#   truncated/  a plugin cut after 4 KiB: intact program headers whose segments run past the end
+#               of the file (glibc's dlopen dies of SIGBUS on it unless the registry checks first)
 #   misdeclared/  a plugin whose solver declares an option twice
 set(root ${PROJECT_BINARY_DIR}/tests/plugins)
 
@@ -33,17 +35,18 @@ set_target_properties(columba_test_not_a_plugin PROPERTIES
   PREFIX "" OUTPUT_NAME not_a_plugin LIBRARY_OUTPUT_DIRECTORY ${root}/broken)
 add_dependencies(columba_test_plugins columba_test_not_a_plugin)
 
-# broken.so is text; truncated.so is the first 4 KiB of a sound plugin, a genuine ELF header whose
-# segments run past the end of the file.
+# Cut copies of a sound plugin (dd: CMake cannot write a byte prefix of a file by itself).
+set(broken_files ${root}/broken/broken.so ${root}/broken/truncated.so ${root}/truncated/truncated.so)
 add_custom_command(
-  OUTPUT ${root}/broken/broken.so ${root}/broken/truncated.so
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${root}/broken
+  OUTPUT ${broken_files}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${root}/broken ${root}/truncated
   COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/broken.so.txt ${root}/broken/broken.so
   COMMAND dd if=$<TARGET_FILE:columba_plugin_test_survivor> of=${root}/broken/truncated.so
+          bs=64 count=1 status=none
+  COMMAND dd if=$<TARGET_FILE:columba_plugin_test_survivor> of=${root}/truncated/truncated.so
           bs=4096 count=1 status=none
   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/broken.so.txt columba_plugin_test_survivor
   COMMENT "Writing the broken test plugins"
   VERBATIM)
-add_custom_target(columba_test_broken_files
-  DEPENDS ${root}/broken/broken.so ${root}/broken/truncated.so)
+add_custom_target(columba_test_broken_files DEPENDS ${broken_files})
 add_dependencies(columba_test_plugins columba_test_broken_files)

@@ -1,0 +1,20 @@
+# The framework's own contracts, tested through its public headers: registry (with the test-only
+# plugins of tests/test_plugins), options, budgets, random engine, thread pool, evaluator,
+# context, pipelines and run records.
+columba_add_test(framework_test
+  SOURCES
+    registry_test.cpp
+    options_test.cpp
+    budget_test.cpp
+    random_test.cpp
+    thread_pool_test.cpp
+    evaluator_test.cpp
+    context_test.cpp
+    pipeline_spec_test.cpp
+    pipeline_run_test.cpp
+    record_test.cpp
+  LIBRARIES GTest::gmock
+  DEPENDS columba_plugin_pso columba_plugin_benchmarks columba_test_plugins)
+target_include_directories(framework_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/test_plugins)
+target_compile_definitions(framework_test PRIVATE
+  COLUMBA_TEST_PLUGINS_ROOT="${PROJECT_BINARY_DIR}/tests/plugins")
