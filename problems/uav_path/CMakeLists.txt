@@ -20,6 +20,7 @@ add_library(columba_uav_path_core STATIC
   json_reader.cpp
   scenario.cpp
   terrain.cpp
+  raster_terrain.cpp
   model.cpp
   workspace.cpp
   path.cpp
@@ -30,7 +31,7 @@ add_library(columba_uav_path_core STATIC
   uav_problem.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/bundled_maps.cpp)
 target_include_directories(columba_uav_path_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(columba_uav_path_core PUBLIC Columba::framework)
+target_link_libraries(columba_uav_path_core PUBLIC Columba::framework columba_raster)
 # No errno from sqrt (we never pass it a negative), so the loops over check points vectorise; no
 # contraction into FMA, so every clone of a target_clones loop (fast_math.hpp) rounds alike and a
 # cost is the same to the last bit on every x86-64.

@@ -1,16 +1,33 @@
 #include "model.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "columba/error.hpp"
 #include "json_reader.hpp"
+#include "raster_terrain.hpp"
 
 namespace columba::uav {
 
 namespace {
 
+std::shared_ptr<const Terrain> make_terrain(const Scenario& s) {
+  if (const auto* analytic = std::get_if<AnalyticTerrainSpec>(&s.terrain)) {
+    return std::make_shared<AnalyticTerrain>(*analytic);
+  }
+  const auto& spec = std::get<RasterTerrainSpec>(s.terrain);
+  const double wall = std::max({s.z_max, s.start.z, s.goal.z}) + 1;
+  return std::make_shared<RasterTerrain>(read_raster_terrain(spec, s.source), wall);
+}
+
 void check_endpoint(const Model& m, const Point3& p, const char* key) {
   const Scenario& s = m.scenario;
+  if (!m.terrain->defined_at(p.x, p.y)) {
+    throw usage_error("scenario '" + s.source + "': key '" + key + "': (" + format_number(p.x) +
+                      ", " + format_number(p.y) + ") lies outside the terrain raster '" +
+                      std::get<RasterTerrainSpec>(s.terrain).file.string() +
+                      "' or next to a nodata cell");
+  }
   const double ground = m.terrain->height(p.x, p.y);
   if (p.z < ground + s.clearance) {
     throw usage_error("scenario '" + s.source + "': key '" + key + "': z = " + format_number(p.z) +
@@ -53,7 +70,7 @@ Model build_model(Scenario scenario, std::optional<int> waypoints) {
   m.c_altitude = s.weight_altitude;
   m.clearance = s.clearance;
   m.penalty = s.penalty;
-  m.terrain = std::make_shared<AnalyticTerrain>(s.terrain);
+  m.terrain = make_terrain(s);
   check_endpoint(m, m.start, "start");
   check_endpoint(m, m.goal, "goal");
   return m;

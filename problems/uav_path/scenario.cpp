@@ -34,8 +34,41 @@ Point3 read_point(const JsonReader& reader, const json& root, const char* name) 
   return {xyz[0], xyz[1], xyz[2]};
 }
 
-AnalyticTerrainSpec read_terrain(const JsonReader& reader, const json& root) {
+std::array<double, 2> read_pair(const JsonReader& reader, const json& object, const char* name) {
+  const std::string key = JsonReader::child("terrain", name);
+  const json& value = reader.array(object, "terrain", name);
+  if (value.size() != 2 || !value[0].is_number() || !value[1].is_number()) {
+    reader.fail(key, "must be an array of 2 numbers");
+  }
+  const std::array<double, 2> pair{value[0].get<double>(), value[1].get<double>()};
+  if (!std::isfinite(pair[0]) || !std::isfinite(pair[1])) reader.fail(key, "must be finite");
+  return pair;
+}
+
+RasterTerrainSpec read_raster(const JsonReader& reader, const json& terrain,
+                              const std::filesystem::path& base_dir) {
+  reader.expect_object(terrain, "terrain", {"raster"}, {"scale", "offset", "origin", "cell_size"});
+  RasterTerrainSpec spec;
+  const std::filesystem::path file = reader.text(terrain, "terrain", "raster");
+  if (file.empty()) reader.fail("terrain.raster", "must name a raster file");
+  spec.file = file.is_absolute() ? file : base_dir / file;
+  if (terrain.contains("scale")) spec.scale = reader.number(terrain, "terrain", "scale");
+  if (terrain.contains("offset")) spec.offset = reader.number(terrain, "terrain", "offset");
+  if (spec.scale == 0) reader.fail("terrain.scale", "must not be 0");
+  if (terrain.contains("origin")) spec.origin = read_pair(reader, terrain, "origin");
+  if (terrain.contains("cell_size")) {
+    spec.cell_size = read_pair(reader, terrain, "cell_size");
+    if ((*spec.cell_size)[0] == 0 || (*spec.cell_size)[1] == 0) {
+      reader.fail("terrain.cell_size", "must not be 0 in either direction");
+    }
+  }
+  return spec;
+}
+
+TerrainSpec read_terrain(const JsonReader& reader, const json& root,
+                         const std::filesystem::path& base_dir) {
   const json& terrain = root.at("terrain");
+  if (terrain.is_object() && terrain.contains("raster")) return read_raster(reader, terrain, base_dir);
   reader.expect_object(terrain, "terrain", {"alpha", "beta", "amplitude"});
   AnalyticTerrainSpec spec;
   spec.alpha = reader.number(terrain, "terrain", "alpha");
@@ -120,7 +153,8 @@ void check_endpoints_apart(const JsonReader& reader, const Scenario& s) {
 
 }  // namespace
 
-Scenario parse_scenario(std::string_view text, const std::string& source) {
+Scenario parse_scenario(std::string_view text, const std::string& source,
+                        const std::filesystem::path& base_dir) {
   const JsonReader reader(source);
   const json root = reader.parse(text);
   reader.expect_object(root, "",
@@ -132,7 +166,7 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
   s.name = reader.text(root, "", "name");
   s.start = read_point(reader, root, "start");
   s.goal = read_point(reader, root, "goal");
-  s.terrain = read_terrain(reader, root);
+  s.terrain = read_terrain(reader, root, base_dir);
   s.threats = read_threats(reader, root);
   read_weights(reader, root, s);
   s.waypoints = read_waypoints(reader, root);
@@ -150,7 +184,7 @@ Scenario load_scenario_file(const std::filesystem::path& file) {
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw usage_error("scenario '" + file.string() + "': cannot read the file");
-  return parse_scenario(text.str(), file.string());
+  return parse_scenario(text.str(), file.string(), file.parent_path());
 }
 
 }  // namespace columba::uav

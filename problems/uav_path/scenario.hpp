@@ -2,10 +2,12 @@
 // A UAV scenario: start, goal, terrain, threats, weights, bounds (SPEC §2), read from a JSON file
 // and validated key by key. The format is documented in problems/uav_path/README.md.
 
+#include <array>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <variant>
 #include <vector>
 
 namespace columba::uav {
@@ -24,12 +26,24 @@ struct AnalyticTerrainSpec {
   double alpha = 0, beta = 0, amplitude = 1;
 };
 
+// An elevation raster read through GDAL (problems/common, columba_raster): heights are the file's
+// values · scale + offset, placed by the file's geotransform unless origin (the outer corner of
+// cell (0, 0)) or cell_size ((width, height) of a cell; negative height: row 0 is north) is given.
+struct RasterTerrainSpec {
+  std::filesystem::path file;  // resolved against the scenario file's folder
+  double scale = 1, offset = 0;
+  std::optional<std::array<double, 2>> origin;
+  std::optional<std::array<double, 2>> cell_size;
+};
+
+using TerrainSpec = std::variant<AnalyticTerrainSpec, RasterTerrainSpec>;
+
 struct Scenario {
   std::string source;  // where it came from, for messages: a path or "bundled map 'map1'"
   std::string name;
   std::string description;
   Point3 start, goal;
-  AnalyticTerrainSpec terrain;
+  TerrainSpec terrain;
   std::vector<Threat> threats;
   double weight_length = 0, weight_threat = 0, weight_altitude = 0;  // c1, c2, c3
   int waypoints = 1;
@@ -40,8 +54,10 @@ struct Scenario {
 };
 
 // Parses and validates a scenario; every error is a usage error naming `source` and the key.
-// Checks that need the terrain (start or goal below it) are made by build_model().
-Scenario parse_scenario(std::string_view text, const std::string& source);
+// A relative raster path is resolved against base_dir. Checks that need the terrain (start or
+// goal below it) are made by build_model().
+Scenario parse_scenario(std::string_view text, const std::string& source,
+                        const std::filesystem::path& base_dir = {});
 // Reads a file; an unreadable file is a usage error naming it.
 Scenario load_scenario_file(const std::filesystem::path& file);
 

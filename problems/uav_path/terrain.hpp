@@ -17,6 +17,10 @@ class Terrain {
   virtual void heights(std::size_t n, const double* x, const double* y, double* z, double* dzdx,
                        double* dzdy) const = 0;
 
+  // False where the terrain is unknown (outside a raster, on a nodata cell); start and goal must
+  // lie where it is known.
+  virtual bool defined_at(double /*x*/, double /*y*/) const { return true; }
+
   double height(double x, double y) const {
     double z = 0;
     heights(1, &x, &y, &z, nullptr, nullptr);

@@ -176,7 +176,7 @@ TEST(Scenario, BundledMapsLoadWithTheirBestKnownCosts) {
     EXPECT_EQ(m.scenario.best_known_cost, cost_and_threats.first);
     EXPECT_EQ(m.threat_count(), cost_and_threats.second);
     EXPECT_EQ(m.waypoints, 30);
-    EXPECT_EQ(m.scenario.terrain.amplitude, 2);
+    EXPECT_EQ(std::get<AnalyticTerrainSpec>(m.scenario.terrain).amplitude, 2);
   }
 }
 
