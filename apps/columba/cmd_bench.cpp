@@ -1,0 +1,165 @@
+// `columba bench CAMPAIGN.json`: every run of a campaign, appended to DIR/results.jsonl, resumable,
+// optionally spread over the ranks of an MPI job.
+
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <limits>
+#include <set>
+
+#include "campaign_cluster.hpp"
+#include "campaign_diff.hpp"
+#include "campaign_progress.hpp"
+#include "campaign_results.hpp"
+#include "campaign_runner.hpp"
+#include "campaign_spec.hpp"
+#include "cli_support.hpp"
+#include "columba/error.hpp"
+#include "commands.hpp"
+
+namespace columba::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct BenchArguments {
+  std::string campaign_file;
+  std::string out;
+  int threads = 0;
+  bool fresh = false;
+
+  fs::path directory(const Campaign& campaign) const {
+    return out.empty() ? fs::path("results-" + campaign.name) : fs::path(out);
+  }
+};
+
+// Rank 0: checks DIR against the campaign, stores the campaign, and returns the indices (into
+// campaign.all_runs()) of the runs not yet in results.jsonl.
+std::vector<long long> prepare_directory(const Campaign& campaign, const fs::path& dir, bool fresh) {
+  const fs::path stored = dir / "campaign.json", results = dir / "results.jsonl";
+  fs::create_directories(dir);
+  if (fresh) {
+    fs::remove(results);
+    fs::remove(stored);
+  }
+  if (fs::exists(stored))
+    check_resumable(read_json(stored), campaign.source, dir.string());
+  else if (fs::exists(results))
+    throw usage_error("'" + results.string() + "' exists without the campaign.json beside it, so "
+                      "it cannot be resumed safely; use --fresh or another --out");
+  write_text(stored, campaign.source.dump(2) + "\n");
+
+  const ResultsScan scan = scan_results(results);
+  drop_torn_line(results, scan);
+  const auto keys = campaign.all_runs();
+  std::set<std::string> wanted, done;
+  for (const auto& key : keys) wanted.insert(run_identity(campaign, key));
+  for (std::size_t i = 0; i < scan.records.size(); ++i) {
+    const auto where = results.string() + ":" + std::to_string(i + 1);
+    const auto identity = run_identity(scan.records[i], where);
+    if (!wanted.count(identity))
+      throw usage_error(where + ": run '" + identity + "' is not part of campaign '" + campaign.name + "'");
+    done.insert(identity);
+  }
+  std::vector<long long> pending;
+  for (std::size_t i = 0; i < keys.size(); ++i)
+    if (!done.count(run_identity(campaign, keys[i]))) pending.push_back(static_cast<long long>(i));
+  return pending;
+}
+
+double cost_of(const nlohmann::json& record) {
+  const auto& cost = record["best_cost"];
+  return cost.is_number() ? cost.get<double>() : std::numeric_limits<double>::infinity();
+}
+
+// Rank 0's share: its own runs, plus the records the other ranks send, all written here.
+void run_as_root(const Campaign& campaign, const CampaignRunner& runner, Cluster& cluster,
+                 const fs::path& dir, const std::vector<long long>& pending) {
+  const auto keys = campaign.all_runs();
+  ResultsWriter writer(dir / "results.jsonl");
+  CampaignProgress progress(std::cerr, ::isatty(2) != 0, keys.size(), keys.size() - pending.size());
+  std::size_t written = 0;
+  auto write = [&](const nlohmann::json& record) {
+    writer.append(record);
+    progress.finished(run_identity(record, "record"), cost_of(record), record["seconds"].get<double>());
+    ++written;
+  };
+  auto write_remote = [&](const std::string& text) { write(nlohmann::json::parse(text)); };
+  ProgressObserver observer(progress, [&] { cluster.poll(write_remote); });
+  for (std::size_t i = 0; i < pending.size(); i += static_cast<std::size_t>(cluster.size())) {
+    const RunKey& key = keys[static_cast<std::size_t>(pending[i])];
+    progress.started(run_identity(campaign, key));
+    write(runner.run(key, &observer));
+    cluster.poll(write_remote);
+  }
+  cluster.receive(pending.size() - written, write_remote);
+  progress.close();
+}
+
+void run_as_worker(const Campaign& campaign, const CampaignRunner& runner, Cluster& cluster,
+                   const std::vector<long long>& pending) {
+  const auto keys = campaign.all_runs();
+  for (std::size_t i = static_cast<std::size_t>(cluster.rank()); i < pending.size();
+       i += static_cast<std::size_t>(cluster.size()))
+    cluster.send_record(runner.run(keys[static_cast<std::size_t>(pending[i])], nullptr).dump());
+  cluster.wait_for_sends();
+}
+
+void bench_on(Cluster& cluster, const BenchArguments& args) {
+  const Campaign campaign = campaign_from_json(read_json(args.campaign_file), args.campaign_file);
+  const Registry registry = open_registry();
+  check_against_registry(campaign, registry);
+  const fs::path dir = args.directory(campaign);
+  std::vector<long long> pending;
+  if (cluster.is_root()) pending = prepare_directory(campaign, dir, args.fresh);
+  pending = cluster.broadcast(std::move(pending));
+  // Several ranks on one machine would oversubscribe it if each took every core.
+  const int threads = args.threads == 0 && cluster.size() > 1 ? 1 : args.threads;
+  const CampaignRunner runner(campaign, registry, threads);
+  const auto start = std::chrono::steady_clock::now();
+  if (!cluster.is_root()) return run_as_worker(campaign, runner, cluster, pending);
+  run_as_root(campaign, runner, cluster, dir, pending);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cout << "campaign '" << campaign.name << "': all " << campaign.all_runs().size()
+            << " runs in " << (dir / "results.jsonl").string() << " (" << pending.size()
+            << " new, " << format_duration(seconds) << " wall, " << cluster.size() << " process"
+            << (cluster.size() > 1 ? "es" : "") << " x " << runner.threads() << " thread"
+            << (runner.threads() > 1 ? "s" : "") << ")\n";
+}
+
+void bench(const BenchArguments& args) {
+  Cluster cluster;
+  try {
+    bench_on(cluster, args);
+  } catch (const std::exception& e) {
+    if (cluster.size() == 1) throw;
+    // The other ranks may be blocked waiting for this one: report, then end the whole job.
+    std::cerr << "columba: error (MPI rank " << cluster.rank() << "): " << e.what() << std::endl;
+    const auto* error = dynamic_cast<const Error*>(&e);
+    cluster.abort(error != nullptr && error->is_usage() ? 2 : 1);
+  }
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& app) {
+  auto args = std::make_shared<BenchArguments>();
+  auto* cmd = app.add_subcommand(
+      "bench", "Run a campaign (problems x pipelines x runs) into DIR/results.jsonl, resuming "
+               "where an earlier invocation stopped; under mpirun the runs are spread over the ranks");
+  cmd->add_option("campaign", args->campaign_file, "Campaign JSON file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--out", args->out, "Results directory (default: results-NAME)");
+  cmd->add_option("--threads", args->threads,
+                  "Evaluation threads per process (0: all cores; 1 per rank under MPI)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_flag("--fresh", args->fresh, "Discard the directory's results and start over");
+  cmd->callback([args] { bench(*args); });
+}
+
+}  // namespace columba::cli
