@@ -8,11 +8,13 @@ add_library(columba_cli STATIC
   campaign_results.cpp
   campaign_runner.cpp
   campaign_spec.cpp
+  campaign_table.cpp
   cmd_bench.cpp
   cli_support.cpp
   cmd_evaluate.cpp
   cmd_plugins.cpp
   cmd_run.cpp
+  cmd_table.cpp
   path_output.cpp
   statistics.cpp
   text_table.cpp)

@@ -1,0 +1,64 @@
+// `columba table DIR/results.jsonl`: the statistics of a campaign per problem and pipeline.
+
+#include <algorithm>
+#include <iostream>
+
+#include "campaign_results.hpp"
+#include "campaign_table.hpp"
+#include "columba/error.hpp"
+#include "commands.hpp"
+
+namespace columba::cli {
+
+namespace {
+
+struct TableArguments {
+  std::string results;
+  std::string reference;
+  std::string format = "text";
+  std::string layout = "long";
+};
+
+void print(const TextTable& table, const std::string& format) {
+  if (format == "md") {
+    table.print_markdown(std::cout);
+  } else if (format == "csv") {
+    table.print_csv(std::cout);
+  } else {
+    table.print(std::cout);
+  }
+}
+
+void tabulate(const TableArguments& args) {
+  const CampaignTable table = build_table(read_results(args.results), args.reference);
+  print(args.layout == "paper" ? paper_layout(table) : long_layout(table), args.format);
+  if (args.layout == "long" && args.format != "csv")
+    std::cout << "\np: two-sided Wilcoxon rank-sum test of the best costs against " << table.reference
+              << " on the same problem (normal approximation, tie and continuity corrections); "
+                 "p (Holm): Holm-corrected over the table's "
+              << std::count_if(table.rows.begin(), table.rows.end(), [](const TableRow& r) { return r.test.has_value(); })
+              << " comparisons.\n";
+}
+
+}  // namespace
+
+void add_table_command(CLI::App& app) {
+  auto args = std::make_shared<TableArguments>();
+  auto* cmd = app.add_subcommand("table", "Statistics of a campaign's results per problem and pipeline");
+  cmd->add_option("results", args->results, "DIR/results.jsonl written by `columba bench`")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--reference", args->reference,
+                  "Pipeline label the others are tested against (default: the first in the file)");
+  cmd->add_option("--format", args->format, "Output format")
+      ->check(CLI::IsMember({"text", "md", "csv"}))
+      ->capture_default_str();
+  cmd->add_option("--layout", args->layout,
+                  "long: a row per problem x pipeline with every statistic; paper: Table 2 of the "
+                  "paper (mean path length, cost and time per problem)")
+      ->check(CLI::IsMember({"long", "paper"}))
+      ->capture_default_str();
+  cmd->callback([args] { tabulate(*args); });
+}
+
+}  // namespace columba::cli
