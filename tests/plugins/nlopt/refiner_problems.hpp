@@ -123,3 +123,21 @@ inline Budget evaluation_budget(std::int64_t evaluations) {
 }
 
 }  // namespace columba::test
+
+namespace columba::test {
+
+// A fixed start on a bundled UAV map: the W waypoints evenly spaced along the start-goal line at
+// mid altitude (decision layout u_1..u_W, v_1..v_W, h_1..h_W, SPEC §2.2).
+inline Vector straight_uav_start(const Problem& uav) {
+  const Bounds& b = uav.bounds();
+  const Eigen::Index w = uav.dimension() / 3;
+  Vector x(uav.dimension());
+  for (Eigen::Index i = 0; i < w; ++i) {
+    x[i] = b.upper[i] * static_cast<double>(i + 1) / static_cast<double>(w + 1);
+    x[w + i] = 0.0;
+    x[2 * w + i] = 0.5 * (b.lower[2 * w + i] + b.upper[2 * w + i]);
+  }
+  return x;
+}
+
+}  // namespace columba::test
