@@ -28,6 +28,7 @@ add_library(Columba::framework ALIAS columba_framework)
 target_include_directories(columba_framework PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(columba_framework PUBLIC cxx_std_20)
 target_link_libraries(columba_framework
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Boost::headers
   PRIVATE Boost::filesystem Threads::Threads ${CMAKE_DL_LIBS})

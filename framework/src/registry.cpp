@@ -75,26 +75,31 @@ struct Registry::Impl {
                                     std::to_string(kAbiVersion) + "; rebuild the plugin"});
       return;
     }
+    // Everything the plugin runs to describe itself is guarded: a plugin that throws there is
+    // one failed file, never a failed registry.
+    std::vector<Entry> described;
     try {
       const auto& descriptor = library->get_alias<const PluginDescriptor&()>("columba_plugin")();
-      for (const auto& component : descriptor.components) add(file, component, library);
-    } catch (const Error&) {
-      throw;
+      for (const auto& component : descriptor.components) {
+        ComponentInfo info{component.kind, component.name, component.version, component.summary,
+                           file, component.options ? component.options() : OptionSet()};
+        described.push_back({std::move(info), &component, library});
+      }
     } catch (const std::exception& e) {
       failures.push_back({file, std::string("failed while describing itself: ") + e.what()});
+      return;
     }
+    for (auto& entry : described) add(std::move(entry));
   }
 
-  void add(const fs::path& file, const Component& component, const Library& library) {
-    for (const auto& entry : entries)
-      if (entry.info.name == component.name && entry.info.kind == component.kind)
-        throw Error("two plugins define the " + owner_text(component.kind, component.name) + ": " +
-                    entry.info.file.string() + " and " + file.string() +
+  void add(Entry entry) {
+    for (const auto& known : entries)
+      if (known.info.name == entry.info.name && known.info.kind == entry.info.kind)
+        throw Error("two plugins define the " + owner_text(entry.info.kind, entry.info.name) +
+                    ": " + known.info.file.string() + " and " + entry.info.file.string() +
                     "; remove one of them from the plugin path");
-    ComponentInfo info{component.kind, component.name, component.version, component.summary,
-                       file, component.options ? component.options() : OptionSet()};
-    entries.push_back({info, &component, library});
-    infos.push_back(std::move(info));
+    infos.push_back(entry.info);
+    entries.push_back(std::move(entry));
   }
 
   const Entry& entry(ComponentKind kind, const std::string& name) const {

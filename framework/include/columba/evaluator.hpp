@@ -26,6 +26,8 @@ class Evaluator {
 
   // One point. When no evaluation budget is left, returns +inf without evaluating.
   double evaluate(ConstVectorRef x);
+  // The same for a Vector, which would otherwise match both this and the population overload.
+  double evaluate(const Vector& x) { return evaluate(ConstVectorRef(x)); }
   // Every column of a D x N population, in parallel. When the budget allows only k < N more
   // evaluations, columns k..N-1 are not evaluated and get +inf.
   void evaluate(const Population& population, VectorRef costs);
