@@ -1,9 +1,11 @@
 // ns per uav_path evaluate / gradient / residuals for W = 30 on each bundled map, one thread.
+// Run: build/tests/bin/uav_bench --benchmark_min_time=0.2
 // The points are 64 uniform draws from the bounds (what a swarm's first iterations evaluate),
 // visited in turn so that no single path's branches are learnt by the predictor.
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <random>
 #include <vector>
 
@@ -61,6 +63,20 @@ void BM_Evaluate(benchmark::State& state) {
   label(state, m);
 }
 
+// evaluate() with a workspace allocated for every call, as a straightforward implementation would:
+// what the thread_local workspace saves.
+void BM_EvaluateFreshWorkspace(benchmark::State& state) {
+  const Model& m = model(static_cast<int>(state.range(0)));
+  const auto xs = points(m);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    columba::uav::Workspace ws;
+    ws.fit(m);
+    benchmark::DoNotOptimize(columba::uav::forward(m, xs[i++ % xs.size()].data(), ws, false).total);
+  }
+  label(state, m);
+}
+
 void BM_Gradient(benchmark::State& state) {
   const Model& m = model(static_cast<int>(state.range(0)));
   const auto xs = points(m);
@@ -101,10 +117,18 @@ void BM_TerrainHeights(benchmark::State& state) {
   }
 }
 
-BENCHMARK(BM_TerrainHeights);
-BENCHMARK(BM_Evaluate)->DenseRange(0, 2);
-BENCHMARK(BM_Gradient)->DenseRange(0, 2);
-BENCHMARK(BM_ResidualsWithJacobian)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
+// On a shared machine other processes inflate some repetitions; the fastest repetition ("_min")
+// is the figure that compares across runs.
+void fastest_of_repetitions(benchmark::internal::Benchmark* b) {
+  b->Repetitions(7)->ReportAggregatesOnly(true)->ComputeStatistics(
+      "min", [](const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); });
+}
+
+BENCHMARK(BM_TerrainHeights)->Apply(fastest_of_repetitions);
+BENCHMARK(BM_Evaluate)->DenseRange(0, 2)->Apply(fastest_of_repetitions);
+BENCHMARK(BM_EvaluateFreshWorkspace)->DenseRange(0, 2)->Apply(fastest_of_repetitions);
+BENCHMARK(BM_Gradient)->DenseRange(0, 2)->Apply(fastest_of_repetitions);
+BENCHMARK(BM_ResidualsWithJacobian)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond)->Apply(fastest_of_repetitions);
 
 }  // namespace
 
