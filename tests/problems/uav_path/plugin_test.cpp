@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <thread>
+
 #include "columba/error.hpp"
+#include "columba/run.hpp"
 #include "test_support.hpp"
 #include "uav_test_util.hpp"
 
@@ -73,6 +76,21 @@ TEST(Plugin, ImportsWorldWaypoints) {
   EXPECT_TRUE(back.isApprox(x, 1e-13)) << back.transpose();
   EXPECT_THROW(problem->import_point({{"waypoints", {{1, 2, 3}}}}), Error);
   EXPECT_THROW(problem->import_point({{"points", r["waypoints"]}}), Error);
+}
+
+// What `columba run --problem uav_path --problem-opt map=map1 --solver pso --seed 1` does: PSO
+// with its paper defaults (N = 150, 200 iterations) finds a feasible path on map1.
+TEST(Plugin, PsoWithDefaultsFindsAFeasiblePathOnMap1) {
+  const auto problem = bundled_registry().make_problem("uav_path", {{"map", "map1"}});
+  const auto solver = bundled_registry().make_solver("pso");
+  RunSettings settings;
+  settings.seed = 1;
+  const Result result = run_solver(*problem, *solver, {}, settings);
+  const nlohmann::json r = problem->report(result.best_x);
+  EXPECT_EQ(r["feasible"], true) << r.dump();
+  EXPECT_EQ(r["cost"].get<double>(), result.best_cost);
+  EXPECT_GE(result.best_cost, *problem->best_known_cost() * (1 - 1e-9));
+  RecordProperty("cost", std::to_string(result.best_cost));
 }
 
 TEST(Plugin, EvaluateIsPureAcrossCallsAndThreads) {
