@@ -1,6 +1,6 @@
 #include "settings.hpp"
 
-#include <limits>
+#include <optional>
 #include <sstream>
 
 #include "columba/error.hpp"
@@ -8,8 +8,6 @@
 namespace columba::pio {
 
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 Range open_unit() { return Range{0.0, 1.0, true, true}; }
 
@@ -48,8 +46,8 @@ OptionSet& declare_adaptive(OptionSet& set) {
       .real("mu", 4.0, Range{0.0, 4.0, true, false}, "logistic map parameter mu (Eq. 16)")
       .boolean("adaptive_r", true,
                "R(t) = 1/(a + b e^-tau), tau = -10 + 20 t/Nc1 (Eq. 18-19); false: constant R")
-      .real("a", 1.0, Range{0.0, kInf, true, false}, "a of Eq. (18); R tends to 1/a")
-      .real("b", 100.0, 0.0, kInf, "b of Eq. (18): how late R rises")
+      .real("a", 1.0, Range{0.0, std::nullopt, true, false}, "a of Eq. (18); R tends to 1/a")
+      .real("b", 100.0, 0.0, std::nullopt, "b of Eq. (18): how late R rises")
       .choice("landmark", "adaptive", {"adaptive", "halving"},
               "adaptive = gradual decrease + compression omega (Eq. 20-22); halving = PIO's "
               "N_p/2 (Eq. 13, 15)")
