@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -24,8 +25,9 @@ class Pso final : public Solver {
   static OptionSet options() {
     return OptionSet()
         .integer("population", 150, 2, 1e6, "swarm size N")
-        .integer("iterations", 200, 1, std::nullopt,
-                 "moves after the initial swarm; a run costs N x (iterations + 1) evaluations")
+        .optional_integer("iterations", 1, std::nullopt,
+                          "moves after the initial swarm (N x (iterations + 1) evaluations); "
+                          "unset: 200, or until the run's evaluation or time budget if it has one")
         .real("w", 0.7298, 0.0, 1.0, "inertia weight (Clerc's constriction factor)")
         .real("c1", 1.49618, 0.0, 4.0, "cognitive weight: pull towards the particle's own best")
         .real("c2", 1.49618, 0.0, 4.0, "social weight: pull towards the swarm's best")
@@ -35,7 +37,8 @@ class Pso final : public Solver {
 
   explicit Pso(const Options& options)
       : population_(options.integer("population")),
-        iterations_(options.integer("iterations")),
+        iterations_(options.has("iterations") ? std::optional(options.integer("iterations"))
+                                              : std::nullopt),
         w_(options.real("w")),
         c1_(options.real("c1")),
         c2_(options.real("c2")),
@@ -44,7 +47,8 @@ class Pso final : public Solver {
   std::string name() const override { return "pso"; }
   std::string extra_info() const override {
     std::ostringstream out;
-    out << "N = " << population_ << ", " << iterations_ << " iterations, w = " << w_
+    out << "N = " << population_ << ", "
+        << (iterations_ ? std::to_string(*iterations_) : std::string("default")) << " iterations, w = " << w_
         << ", c1 = " << c1_ << ", c2 = " << c2_ << ", vmax = " << vmax_fraction_ << " x width";
     return out.str();
   }
@@ -58,7 +62,8 @@ class Pso final : public Solver {
     context.evaluator().evaluate(swarm.x, swarm.cost);
     admit_start(swarm, start, bounds, context.evaluator());
     remember_bests(swarm);
-    for (std::int64_t t = 1; t <= iterations_ && context.next_iteration_allowed(); ++t) {
+    const std::int64_t iterations = iterations_.value_or(default_iterations(context.budget()));
+    for (std::int64_t t = 1; t <= iterations && context.next_iteration_allowed(); ++t) {
       move(swarm, bounds, vmax, context.random());
       context.evaluator().evaluate(swarm.x, swarm.cost);
       remember_bests(swarm);
@@ -73,6 +78,13 @@ class Pso final : public Solver {
     Vector cost, best_cost;
     Eigen::Index leader = 0;  // column of the global best in best_x
   };
+
+  // PSO's constant coefficients give it no schedule to finish: unless told a number of
+  // iterations, it flies until the run's budget, or the paper's 200 iterations without one.
+  static std::int64_t default_iterations(const Budget& budget) {
+    if (budget.evaluations || budget.seconds) return std::numeric_limits<std::int64_t>::max();
+    return 200;
+  }
 
   static void check_dimension(const Vector& point, const Problem& problem) {
     if (point.size() == problem.dimension()) return;
@@ -145,7 +157,7 @@ class Pso final : public Solver {
   }
 
   std::int64_t population_;
-  std::int64_t iterations_;
+  std::optional<std::int64_t> iterations_;
   double w_, c1_, c2_, vmax_fraction_;
 };
 

@@ -187,11 +187,27 @@ TEST(Pso, RejectsBadOptionsNamingTheKey) {
   EXPECT_NE(unknown.find("population"), std::string::npos) << "valid keys not listed: " << unknown;
 }
 
+TEST(Pso, WithoutIterationsRunsThePapers200OrUntilTheBudget) {
+  PsoRun setup;
+  setup.solver_options = {{"population", 10}};
+  const Result unbudgeted = run(setup);
+  EXPECT_EQ(unbudgeted.iterations, 200);
+  EXPECT_EQ(unbudgeted.stop_reason, StopReason::finished);
+  setup.budget.evaluations = 5000;
+  const Result budgeted = run(setup);
+  EXPECT_EQ(budgeted.evaluations, 5000);
+  EXPECT_EQ(budgeted.stop_reason, StopReason::evaluations);
+  setup.solver_options["iterations"] = 20;
+  const Result explicit_iterations = run(setup);
+  EXPECT_EQ(explicit_iterations.iterations, 20);
+  EXPECT_EQ(explicit_iterations.evaluations, 10 * 21);
+}
+
 TEST(Pso, DeclaresThePaperDefaults) {
   const Options options =
       test::bundled_registry().resolve_options(ComponentKind::solver, "pso", nullptr);
   EXPECT_EQ(options.integer("population"), 150);
-  EXPECT_EQ(options.integer("iterations"), 200);
+  EXPECT_FALSE(options.has("iterations")) << "unset: 200, or until the budget";
   EXPECT_EQ(options.real("w"), 0.7298);
   EXPECT_EQ(options.real("c1"), 1.49618);
   EXPECT_EQ(options.real("c2"), 1.49618);
