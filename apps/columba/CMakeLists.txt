@@ -8,10 +8,16 @@ add_library(columba_cli STATIC
   campaign_results.cpp
   campaign_runner.cpp
   campaign_spec.cpp
+  campaign_plot_convergence.cpp
+  campaign_plot_data.cpp
+  campaign_plot_gnuplot.cpp
+  campaign_plot_paths.cpp
+  campaign_plot_world.cpp
   campaign_table.cpp
   cmd_bench.cpp
   cli_support.cpp
   cmd_evaluate.cpp
+  cmd_plot.cpp
   cmd_plugins.cpp
   cmd_run.cpp
   cmd_table.cpp

@@ -12,5 +12,6 @@ void add_run_command(CLI::App& app);
 void add_evaluate_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 void add_table_command(CLI::App& app);
+void add_plot_command(CLI::App& app);
 
 }  // namespace columba::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   columba::cli::add_evaluate_command(app);
   columba::cli::add_bench_command(app);
   columba::cli::add_table_command(app);
+  columba::cli::add_plot_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

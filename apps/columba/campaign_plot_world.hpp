@@ -1,0 +1,48 @@
+#pragma once
+// What a path figure draws under the paths: the terrain and the threat cylinders of a path
+// problem's world. The problem describes it in its report as an optional "world" object, or the
+// user gives the same object in a file (`columba plot --world LABEL=FILE.json`); a uav_path
+// scenario file is such an object (its other keys are ignored):
+//
+//   {"terrain": {"alpha": 0.21, "beta": 0.27, "amplitude": 2},        SPEC §2.1's formula, or
+//    "terrain": {"grid": {"x": [x0, ...], "y": [y0, ...], "z": [[z(x0,y0), z(x1,y0), ...], ...]}},
+//    "threats": [{"x": 36, "y": 42, "radius": 8}, ...],
+//    "start": [18, 20, 2], "goal": [90, 105, 2]}
+//
+// Every key is optional: a figure draws what is there.
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace columba::cli {
+
+struct ThreatCircle {
+  double x = 0, y = 0, radius = 0;
+};
+
+class Terrain2D {
+ public:
+  // Either form above; `where` names the source in errors.
+  static Terrain2D from_json(const nlohmann::json& json, const std::string& where);
+  double height(double x, double y) const;
+
+ private:
+  bool analytic_ = true;
+  double alpha_ = 0, beta_ = 0, amplitude_ = 1;
+  std::vector<double> xs_, ys_;
+  std::vector<std::vector<double>> z_;  // z_[j][i] at (xs_[i], ys_[j])
+};
+
+struct World {
+  std::optional<Terrain2D> terrain;
+  std::vector<ThreatCircle> threats;
+  std::optional<std::array<double, 3>> start, goal;
+};
+
+World world_from_json(const nlohmann::json& json, const std::string& where);
+
+}  // namespace columba::cli

@@ -1,0 +1,94 @@
+// `columba plot DIR/results.jsonl`: the campaign's figures (gnuplot, PNG and SVG).
+
+#include <filesystem>
+#include <iostream>
+#include <map>
+
+#include "campaign_plot_data.hpp"
+#include "campaign_plot_figures.hpp"
+#include "campaign_plot_gnuplot.hpp"
+#include "campaign_results.hpp"
+#include "cli_support.hpp"
+#include "columba/error.hpp"
+#include "commands.hpp"
+
+namespace columba::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct PlotArguments {
+  std::string results;
+  std::string out;
+  std::vector<std::string> worlds;  // LABEL=FILE
+
+  fs::path folder() const {
+    return out.empty() ? fs::path(results).parent_path() / "figures" : fs::path(out);
+  }
+};
+
+std::map<std::string, World> read_worlds(const std::vector<std::string>& arguments) {
+  std::map<std::string, World> worlds;
+  for (const auto& argument : arguments) {
+    const auto equals = argument.find('=');
+    if (equals == std::string::npos || equals == 0 || equals + 1 == argument.size())
+      throw usage_error("--world " + argument + ": expected LABEL=FILE.json (a problem label of the results)");
+    const std::string file = argument.substr(equals + 1);
+    worlds[argument.substr(0, equals)] = world_from_json(read_json(file), file);
+  }
+  return worlds;
+}
+
+void check_labels(const PlotData& data, const std::map<std::string, World>& worlds) {
+  for (const auto& [label, world] : worlds) {
+    bool known = false;
+    std::string labels;
+    for (const auto& problem : data.problems) {
+      known = known || problem.label == label;
+      labels += (labels.empty() ? "" : ", ") + problem.label;
+    }
+    if (!known) throw usage_error("--world " + label + "=...: no problem label '" + label + "' in the results; known: " + labels);
+  }
+}
+
+void plot(const PlotArguments& args) {
+  require_gnuplot();
+  const auto worlds = read_worlds(args.worlds);
+  const PlotData data = collect_plot_data(read_results(args.results), worlds);
+  check_labels(data, worlds);
+  const fs::path folder = args.folder();
+  fs::create_directories(folder);
+  for (const auto& problem : data.problems) {
+    std::vector<std::string> names{plot_convergence(data, problem, folder)};
+    if (!problem.paths.empty()) {
+      if (!problem.world.terrain && problem.world.threats.empty())
+        std::cerr << "columba: note: " << problem.label << ": no world (terrain, threats) in the "
+                  << "reports; give one with --world " << problem.label << "=FILE.json\n";
+      names.push_back(plot_top_view(data, problem, folder));
+      names.push_back(plot_3d_view(data, problem, folder));
+      names.push_back(plot_altitude(data, problem, folder));
+    }
+    for (const auto& name : names)
+      std::cout << (folder / name).string() << ".png  " << (folder / name).string() << ".svg\n";
+  }
+}
+
+}  // namespace
+
+void add_plot_command(CLI::App& app) {
+  auto args = std::make_shared<PlotArguments>();
+  auto* cmd = app.add_subcommand(
+      "plot", "Figures of a campaign (gnuplot, PNG and SVG): convergence per problem; for path "
+              "problems the best paths from above and in 3-D, and their altitude profiles");
+  cmd->add_option("results", args->results, "DIR/results.jsonl written by `columba bench`")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--out", args->out, "Folder for the figures, scripts and data (default: DIR/figures)");
+  cmd->add_option("--world", args->worlds,
+                  "LABEL=FILE.json: terrain and threats to draw under problem LABEL's paths when "
+                  "its reports carry no \"world\" (a uav_path scenario file will do; repeatable)");
+  cmd->callback([args] { plot(*args); });
+}
+
+}  // namespace columba::cli
