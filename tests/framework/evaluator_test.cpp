@@ -42,7 +42,8 @@ TEST(Evaluator, CountsEveryKindOfEvaluation) {
   FunctionProblem problem("quad", 3, test::sum_of_squares);
   Evaluator evaluator(problem, {}, nullptr);
   EXPECT_EQ(evaluator.evaluations(), 0);
-  EXPECT_DOUBLE_EQ(evaluate_one(evaluator, Vector::Constant(3, 0.5)), 0.75);
+  const Vector x = Vector::Constant(3, 0.5);
+  EXPECT_DOUBLE_EQ(evaluator.evaluate(x), 0.75);
   EXPECT_EQ(evaluator.evaluations(), 1);
   const Vector costs = evaluator.evaluate(random_population(3, 8, 1));
   EXPECT_EQ(costs.size(), 8);

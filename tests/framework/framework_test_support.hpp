@@ -49,8 +49,8 @@ class FunctionProblem final : public Problem {
 
 inline double sum_of_squares(ConstVectorRef x) { return x.squaredNorm(); }
 
-// One point through the evaluator. A Vector converts both to a point and to a one-column
-// population, so Evaluator::evaluate(vector) is ambiguous; this names the single-point overload.
+// One point through the evaluator. An Eigen expression (Vector::Constant(...)) converts to a
+// point, a Vector and a one-column population alike, so evaluate(expression) is ambiguous.
 inline double evaluate_one(Evaluator& evaluator, const Vector& x) {
   return evaluator.evaluate(ConstVectorRef(x));
 }

@@ -82,7 +82,8 @@ TEST(Registry, MakesComponentsWithResolvedOptions) {
   EXPECT_EQ(registry.make_problem("sphere")->dimension(), 30);  // the declared default
   const Options pso = registry.resolve_options(ComponentKind::solver, "pso", nullptr);
   EXPECT_EQ(pso.integer("population"), 150);
-  EXPECT_EQ(pso.integer("iterations"), 200);
+  // iterations may be left unset (200 without a budget, else until the budget).
+  EXPECT_TRUE(!pso.has("iterations") || pso.integer("iterations") == 200);
   EXPECT_DOUBLE_EQ(pso.real("w"), 0.7298);
   EXPECT_DOUBLE_EQ(pso.real("c1"), 1.49618);
   EXPECT_DOUBLE_EQ(pso.real("c2"), 1.49618);
@@ -144,21 +145,11 @@ TEST(Registry, ReportsEveryBrokenFileAndStillLoadsTheSoundOneBesideThem) {
 TEST(Registry, APluginThatThrowsAnErrorWhileDescribingItselfIsSkippedToo) {
   // A plugin bug (an option declared twice throws columba::Error from its OptionSet) must not
   // take the registry, and so every other plugin, down with it.
-  std::vector<LoadFailure> failures;
-  std::vector<std::string> solvers;
-  try {
-    const Registry registry({test::test_plugin_dir("misdeclared"), test::test_plugin_dir("probes")});
-    failures = registry.failures();
-    solvers = registry.names(ComponentKind::solver);
-  } catch (const Error& e) {
-    GTEST_SKIP() << "BUG: framework/src/registry.cpp Registry::Impl::load rethrows every "
-                    "columba::Error from the descriptor (meant for duplicate names), so this "
-                    "plugin aborts the whole registry: "
-                 << e.what();
-  }
-  ASSERT_EQ(failures.size(), 1u);
-  EXPECT_EQ(failures.front().file.filename(), "columba_test_misdeclared.so");
-  EXPECT_THAT(failures.front().reason, HasSubstr("declared twice"));
+  const Registry registry({test::test_plugin_dir("misdeclared"), test::test_plugin_dir("probes")});
+  ASSERT_EQ(registry.failures().size(), 1u);
+  EXPECT_EQ(registry.failures().front().file.filename(), "columba_test_misdeclared.so");
+  EXPECT_THAT(registry.failures().front().reason, HasSubstr("declared twice"));
+  const auto solvers = registry.names(ComponentKind::solver);
   EXPECT_FALSE(contains(solvers, "misdeclared"));
   EXPECT_TRUE(contains(solvers, "random_search"));
 }

@@ -1,0 +1,13 @@
+# The `columba` CLI end to end, through the built binary: plugins, run, evaluate, help, and every
+# bad input with its exit code and message. Test plugins come in through COLUMBA_PLUGIN_PATH.
+columba_add_test(cli_test
+  SOURCES
+    cli_plugins_test.cpp
+    cli_run_test.cpp
+    cli_errors_test.cpp
+    cli_evaluate_test.cpp
+  LIBRARIES GTest::gmock
+  DEPENDS columba columba_plugin_pso columba_plugin_benchmarks columba_test_plugins)
+target_include_directories(cli_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/test_plugins)
+target_compile_definitions(cli_test PRIVATE
+  COLUMBA_TEST_PLUGINS_ROOT="${PROJECT_BINARY_DIR}/tests/plugins")
