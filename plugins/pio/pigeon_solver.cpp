@@ -1,5 +1,7 @@
 #include "pigeon_solver.hpp"
 
+#include <utility>
+
 #include "landmark.hpp"
 
 namespace columba::pio {

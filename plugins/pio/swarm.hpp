@@ -8,6 +8,8 @@
 // dimension), so a seed fixes the run whatever the evaluator's thread count.
 
 #include <cstdint>
+#include <limits>
+#include <string>
 #include <vector>
 
 #include "columba/context.hpp"

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "columba/error.hpp"
 #include "columba/run.hpp"
@@ -161,6 +163,51 @@ TEST(PioSchedule, AoqpioWithItsChangesRevertedIsQpio) {
   for (const char* problem : {"sphere", "rastrigin"})
     expect_identical(run(Job("aoqpio").with(reverted).on(problem)),
                      run(Job("qpio").on(problem)));
+}
+
+// Every option must reach the run: changing any one of them from its default changes the result.
+TEST(PioSchedule, EveryOptionChangesTheRun) {
+  // A short run with an early landmark, so that the landmark switches have a swarm to act on.
+  const nlohmann::json base = {{"Nc1", 2}, {"Nc2", 30}};
+  const auto fingerprint = [&](const char* solver, nlohmann::json change) {
+    nlohmann::json options = base;
+    options.update(change);
+    const Result r = run(Job(solver).with(options).on("shifted_sphere"));
+    std::vector<double> trace;
+    for (const TraceRow& row : r.trace) trace.push_back(row.best_cost + 1e-3 * row.population);
+    return std::make_pair(r.evaluations, trace);
+  };
+  const std::vector<std::pair<const char*, nlohmann::json>> changes = {
+      {"pio", {{"R", 0.5}}},
+      {"pio", {{"landmark_center", "paper"}}},
+      {"pio", {{"population", 100}}},
+      {"qpio", {{"R", 0.5}}},
+      {"qpio", {{"q", 0.3}}},
+      {"qpio", {{"sign_draw", "paper"}}},
+      {"qpio", {{"landmark_center", "paper"}}},
+      {"aoqpio", {{"init", "uniform"}}},
+      {"aoqpio", {{"chaotic_pool", 2}}},
+      {"aoqpio", {{"mu", 3.9}}},
+      {"aoqpio", {{"adaptive_r", false}}},
+      {"aoqpio", {{"a", 2.0}}},
+      {"aoqpio", {{"b", 50.0}}},
+      {"aoqpio", {{"landmark", "halving"}}},
+      {"aoqpio", {{"population_schedule", "paper"}}},
+      {"aoqpio", {{"compression_clock", "global"}}},
+      {"aoqpio", {{"w", 0.6}}},
+      {"aoqpio", {{"s", 0.3}}},
+      {"aoqpio", {{"N_dec", 5}}},
+      {"aoqpio", {{"q", 0.3}}},
+      {"aoqpio", {{"sign_draw", "paper"}}},
+      {"aoqpio", {{"landmark_center", "paper"}}},
+      {"aoqpio", {{"Nc1", 3}}},
+  };
+  for (const auto& [solver, change] : changes)
+    EXPECT_NE(fingerprint(solver, change), fingerprint(solver, nlohmann::json::object()))
+        << solver << " ignores " << change.dump();
+  // R is the constant factor: AOQPIO reads it only with adaptive_r = false.
+  EXPECT_NE(fingerprint("aoqpio", {{"adaptive_r", false}, {"R", 0.5}}),
+            fingerprint("aoqpio", {{"adaptive_r", false}}));
 }
 
 // --- Determinism and budgets ---
