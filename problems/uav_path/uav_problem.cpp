@@ -10,6 +10,7 @@
 #include "least_squares.hpp"
 #include "report.hpp"
 #include "scenario.hpp"
+#include "world.hpp"
 
 namespace columba::uav {
 
@@ -48,7 +49,8 @@ Model model_from_options(const Options& options) {
 
 UavPathProblem::UavPathProblem(const Options& options) : UavPathProblem(model_from_options(options)) {}
 
-UavPathProblem::UavPathProblem(Model model) : model_(std::move(model)), bounds_(bounds_of(model_)) {}
+UavPathProblem::UavPathProblem(Model model)
+    : model_(std::move(model)), bounds_(bounds_of(model_)), world_(describe_world(model_)) {}
 
 std::string UavPathProblem::extra_info() const {
   return name() + ", " + model_.scenario.name + ", W = " + std::to_string(model_.waypoints) +
@@ -67,7 +69,11 @@ void UavPathProblem::residuals(ConstVectorRef x, VectorRef r, double* jacobian) 
   uav::residuals(model_, x.data(), r.data(), jacobian);
 }
 
-nlohmann::json UavPathProblem::report(ConstVectorRef x) const { return uav::report(model_, x.data()); }
+nlohmann::json UavPathProblem::report(ConstVectorRef x) const {
+  nlohmann::json metrics = uav::report(model_, x.data());
+  metrics["world"] = world_;
+  return metrics;
+}
 
 Vector UavPathProblem::import_point(const nlohmann::json& description) const {
   const int w = model_.waypoints;

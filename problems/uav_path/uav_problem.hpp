@@ -44,6 +44,7 @@ class UavPathProblem final : public Problem {
  private:
   Model model_;
   Bounds bounds_;
+  nlohmann::json world_;  // describe_world(model_), added to every report
 };
 
 // The model the options describe: the scenario file when given, else the bundled map.

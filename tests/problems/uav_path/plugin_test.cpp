@@ -78,6 +78,17 @@ TEST(Plugin, ImportsWorldWaypoints) {
   EXPECT_THROW(problem->import_point({{"points", r["waypoints"]}}), Error);
 }
 
+TEST(Plugin, ReportsTheWorldTheFiguresDraw) {
+  const auto problem = bundled_registry().make_problem("uav_path", {{"map", "map2"}});
+  const Vector x = test::straight_line(test::bundled_model("map2"), 2);
+  const nlohmann::json world = problem->report(x)["world"];
+  EXPECT_EQ(world["terrain"], nlohmann::json({{"alpha", 0.21}, {"beta", 0.27}, {"amplitude", 2.0}}));
+  ASSERT_EQ(world["threats"].size(), 5u);
+  EXPECT_EQ(world["threats"][2], nlohmann::json({{"x", 62.0}, {"y", 66.0}, {"radius", 10.0}, {"level", 60000.0}}));
+  EXPECT_EQ(world["start"], nlohmann::json({18.0, 20.0, 2.0}));
+  EXPECT_EQ(world["goal"], nlohmann::json({90.0, 105.0, 2.0}));
+}
+
 // What `columba run --problem uav_path --problem-opt map=map1 --solver pso --seed 1` does: PSO
 // with its paper defaults (N = 150, 200 iterations) finds a feasible path on map1.
 TEST(Plugin, PsoWithDefaultsFindsAFeasiblePathOnMap1) {
