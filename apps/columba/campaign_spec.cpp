@@ -146,7 +146,7 @@ Campaign campaign_from_json(const nlohmann::json& json, const std::string& where
     throw usage_error(where + ": \"runs\" must be an integer >= 1");
   campaign.runs = runs.get<std::int64_t>();
   const auto& seed = required(json, "seed", where);
-  if (!seed.is_number_unsigned())
+  if (!seed.is_number_unsigned() && !(seed.is_number_integer() && seed.get<std::int64_t>() >= 0))
     throw usage_error(where + ": \"seed\" must be a non-negative integer");
   campaign.seed = seed.get<std::uint64_t>();
   campaign.problems = labelled_list<CampaignProblem>(json, "problems", where, problem_from_json);
