@@ -68,10 +68,18 @@ TEST(Registry, UnknownProblemListsTheProblemsNotTheSolvers) {
   const Error e = test::expect_error([] { test::bundled_registry().make_problem("pso"); });
   EXPECT_TRUE(e.is_usage());
   const std::string message = e.what();
-  EXPECT_THAT(message, HasSubstr("unknown problem 'pso'"));
-  const std::string available = message.substr(message.find("available"));
-  for (const auto& name : kBenchmarks) EXPECT_THAT(available, HasSubstr(name));
-  EXPECT_THAT(available, ::testing::Not(HasSubstr("pso")));
+  EXPECT_THAT(message, HasSubstr("unknown problem 'pso'; available: "));
+  // The list itself, up to the end or the note about failed files.
+  std::string list = message.substr(message.find("available: ") + 11);
+  list = list.substr(0, list.find(" ("));
+  std::vector<std::string> available;
+  for (std::size_t start = 0, comma = 0; comma != std::string::npos; start = comma + 2) {
+    comma = list.find(", ", start);
+    available.push_back(list.substr(start, comma - start));
+  }
+  for (const auto& name : kBenchmarks) EXPECT_TRUE(contains(available, name)) << name;
+  EXPECT_FALSE(contains(available, "pso"));
+  EXPECT_EQ(available, test::bundled_registry().names(ComponentKind::problem));
 }
 
 TEST(Registry, MakesComponentsWithResolvedOptions) {
