@@ -170,6 +170,7 @@ std::string plot_3d_view(const PlotData& data, const ProblemPlots& problem, cons
          << "set colorbox vertical user origin 0.92, 0.15 size 0.02, 0.4\n";
   axes(script, e);
   terrain_palette(script, problem, e);
+  script << "set cblabel offset 2.5, 0\n";  // clear of the narrow colour box's tic labels
   std::string clauses;
   if (problem.world.terrain)
     clauses += ", \\\n     " + figure.data_file("terrain", terrain_grid(*problem.world.terrain, e, 61)) +
