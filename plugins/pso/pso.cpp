@@ -48,8 +48,9 @@ class Pso final : public Solver {
   std::string extra_info() const override {
     std::ostringstream out;
     out << "N = " << population_ << ", "
-        << (iterations_ ? std::to_string(*iterations_) : std::string("default")) << " iterations, w = " << w_
-        << ", c1 = " << c1_ << ", c2 = " << c2_ << ", vmax = " << vmax_fraction_ << " x width";
+        << (iterations_ ? std::to_string(*iterations_) : std::string("default"))
+        << " iterations, w = " << w_ << ", c1 = " << c1_ << ", c2 = " << c2_
+        << ", vmax = " << vmax_fraction_ << " x width";
     return out.str();
   }
 
