@@ -13,6 +13,7 @@ add_library(columba_framework SHARED
   src/options.cpp
   src/pipeline.cpp
   src/plugin.cpp
+  src/plugin_file.cpp
   src/problem.cpp
   src/random.cpp
   src/record.cpp

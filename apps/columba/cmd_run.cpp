@@ -1,5 +1,6 @@
 // `columba run`: one problem, one solver or pipeline, one seed.
 
+#include <charconv>
 #include <fstream>
 #include <iostream>
 #include <optional>
@@ -22,7 +23,7 @@ struct RunArguments {
   std::string solver;
   std::string pipeline_file;
   std::vector<std::string> solver_options;
-  std::uint64_t seed = 1;
+  std::string seed = "1";
   std::optional<std::int64_t> budget_evaluations;
   std::optional<std::int64_t> budget_iterations;
   std::optional<double> budget_seconds;
@@ -31,6 +32,16 @@ struct RunArguments {
   std::string json_file;
   std::string trace_file;
   std::string path_file;
+
+  // CLI11 reads unsigned integers with strtoull, which wraps "-1" and saturates overflow; a
+  // record must never name a seed the user did not give.
+  std::uint64_t seed_value() const {
+    std::uint64_t value = 0;
+    const auto [end, error] = std::from_chars(seed.data(), seed.data() + seed.size(), value);
+    if (seed.empty() || error != std::errc() || end != seed.data() + seed.size())
+      throw usage_error("--seed: '" + seed + "' is not an integer in [0, 18446744073709551615]");
+    return value;
+  }
 
   Budget budget() const { return {budget_evaluations, budget_iterations, budget_seconds, target}; }
 
@@ -62,7 +73,7 @@ void print_summary(const Problem& problem, const RunDescription& run, const Pipe
     for (const auto& [key, value] : report.items())
       if (key != "cost" && (value.is_primitive()))
         summary.add_row({key, value.is_number_float() ? format_number(value.get<double>(), 10) : value.dump()});
-  summary.print(std::cout);
+  summary.print(std::cout, /*with_header=*/false);
   if (out.stages.size() < 2) return;
   std::cout << '\n';
   TextTable stages({"stage", "solver", "cost in", "cost out", "evaluations", "time (s)", "stop reason"});
@@ -79,10 +90,10 @@ void run(const RunArguments& args) {
   const Registry registry = open_registry();
   const auto problem = args.problem.make(registry);
   RunDescription description{args.problem.name, args.problem.option_json(), args.pipeline(),
-                             args.seed, args.budget(), 0};
+                             args.seed_value(), args.budget(), 0};
   ThreadPool pool(args.threads);
   description.threads = pool.size();
-  RunSettings settings{args.seed, description.budget, &pool, {}};
+  RunSettings settings{description.seed, description.budget, &pool, {}};
   const PipelineResult out = run_pipeline(registry, *problem, description.pipeline, settings);
   const nlohmann::json record = make_run_record(registry, *problem, description, out);
   print_summary(*problem, description, out, record["report"]);

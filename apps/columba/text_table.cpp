@@ -18,7 +18,7 @@ std::string csv_field(const std::string& text) {
 
 }  // namespace
 
-void TextTable::print(std::ostream& out) const {
+void TextTable::print(std::ostream& out, bool with_header) const {
   std::vector<std::size_t> width(header_.size(), 0);
   auto widen = [&](const std::vector<std::string>& row) {
     for (std::size_t i = 0; i < row.size() && i < width.size(); ++i)
@@ -34,10 +34,12 @@ void TextTable::print(std::ostream& out) const {
     }
     out << text << '\n';
   };
-  line(header_);
-  std::vector<std::string> rule;
-  for (const auto w : width) rule.emplace_back(w, '-');
-  line(rule);
+  if (with_header) {
+    line(header_);
+    std::vector<std::string> rule;
+    for (const auto w : width) rule.emplace_back(w, '-');
+    line(rule);
+  }
   for (const auto& row : rows_) line(row);
 }
 

@@ -14,7 +14,7 @@ class TextTable {
   void add_row(std::vector<std::string> row) { rows_.push_back(std::move(row)); }
   bool empty() const { return rows_.empty(); }
 
-  void print(std::ostream& out) const;           // aligned columns
+  void print(std::ostream& out, bool with_header = true) const;  // aligned columns
   void print_markdown(std::ostream& out) const;  // | a | b |
   void print_csv(std::ostream& out) const;
 

@@ -60,8 +60,10 @@ double Evaluator::checked(double cost, ConstVectorRef x) const {
   return cost;
 }
 
+// The first in-bounds point is kept even at +inf: on a problem where +inf is legitimate, a run
+// that never leaves the infinite plateau still has a point to report (cost +inf, infeasible).
 void Evaluator::consider(double cost, ConstVectorRef x) {
-  if (cost < best_cost_ && problem_.bounds().contains(x)) {
+  if ((cost < best_cost_ || best_x_.size() == 0) && problem_.bounds().contains(x)) {
     best_cost_ = cost;
     best_x_ = x;
   }

@@ -10,6 +10,7 @@
 #include <boost/dll/shared_library.hpp>
 
 #include "columba/error.hpp"
+#include "plugin_file.hpp"
 
 namespace columba {
 
@@ -56,6 +57,10 @@ struct Registry::Impl {
   }
 
   void load(const fs::path& file) {
+    if (const auto problem = detail::truncation_problem(file)) {
+      failures.push_back({file, *problem});
+      return;
+    }
     Library library;
     try {
       library = std::make_shared<boost::dll::shared_library>(file.string());

@@ -68,9 +68,6 @@ TEST(CliErrors, ASeedOutsideSixtyFourUnsignedBitsExits2) {
   for (const char* seed : {"-1", "18446744073709551616"}) {
     const auto r = columba(kSphere.substr(0, kSphere.find("--seed")) + "--solver pso --seed " +
                            seed + " --solver-opt iterations=1");
-    if (r.exit_code == 0)
-      GTEST_SKIP() << "BUG: apps/columba/cmd_run.cpp accepts --seed " << seed
-                   << " (CLI11 reads it with strtoull, which wraps or saturates):\n" << r.out;
     expect_usage_error(r, {"--seed"});
   }
 }

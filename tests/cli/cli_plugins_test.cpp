@@ -93,13 +93,12 @@ TEST(CliPlugins, APluginCutShortIsReportedNotACrash) {
   // Intact program headers whose segments lie past the end of the file: glibc's dlopen maps them
   // and dies of SIGBUS touching them, so the registry must check the file before dlopen.
   const auto r = columba("plugins", {"truncated"});
-  if (test::crashed(r))
-    GTEST_SKIP() << "BUG: framework/src/registry.cpp Registry::Impl::load passes a truncated ELF "
-                    "to dlopen, which kills the process (exit " << r.exit_code << ")";
+  ASSERT_FALSE(test::crashed(r)) << "exit " << r.exit_code;
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(row_of(r.out, "pso"), "");
   EXPECT_THAT(r.err, HasSubstr("skipped plugin " +
                                (test::test_plugin_dir("truncated") / "truncated.so").string()));
+  EXPECT_THAT(r.err, HasSubstr("is truncated"));
 }
 
 TEST(CliPlugins, AnAbiMismatchNamesTheFileAndBothVersions) {

@@ -147,7 +147,17 @@ TEST(Evaluator, InfiniteCostIsAnErrorUnlessTheProblemDeclaresIt) {
   Evaluator lenient(declared, {}, nullptr);
   EXPECT_EQ(evaluate_one(lenient, Vector::Constant(1, 0.125)), kInf);
   EXPECT_EQ(lenient.evaluations(), 1);
-  EXPECT_EQ(lenient.best_x().size(), 0);  // +inf is never a best point
+  // A run that only ever sees +inf still has a point to report; any finite cost replaces it.
+  ASSERT_EQ(lenient.best_x().size(), 1);
+  EXPECT_EQ(lenient.best_x()(0), 0.125);
+  EXPECT_EQ(lenient.best_cost(), kInf);
+  FunctionProblem plateau("plateau", 1, [](ConstVectorRef x) { return x(0) > 0 ? kInf : 1.0; },
+                          -1.0, 1.0, true);
+  Evaluator mixed(plateau, {}, nullptr);
+  evaluate_one(mixed, Vector::Constant(1, 0.5));
+  evaluate_one(mixed, Vector::Constant(1, -0.5));
+  EXPECT_EQ(mixed.best_cost(), 1.0);
+  EXPECT_EQ(mixed.best_x()(0), -0.5);
 }
 
 TEST(Evaluator, MinusInfinityAndNanStayErrorsEvenWhenInfinityIsDeclared) {

@@ -139,7 +139,7 @@ TEST(Registry, ReportsEveryBrokenFileAndStillLoadsTheSoundOneBesideThem) {
   EXPECT_THAT(text->reason, HasSubstr("ELF"));  // the loader's own message
   const LoadFailure* truncated = failure_for(registry, "truncated.so");
   ASSERT_NE(truncated, nullptr);
-  EXPECT_THAT(truncated->reason, HasSubstr("cannot be loaded"));
+  EXPECT_THAT(truncated->reason, HasSubstr("is truncated"));  // caught before dlopen
   const LoadFailure* foreign = failure_for(registry, "not_a_plugin.so");
   ASSERT_NE(foreign, nullptr);
   EXPECT_THAT(foreign->reason, HasSubstr("is not a Columba plugin"));

@@ -35,7 +35,8 @@ class Evaluator {
   // Cost and gradient; counts as one evaluation. Requires problem().has_gradient().
   double evaluate_with_gradient(ConstVectorRef x, VectorRef gradient);
   // Least-squares residuals (and Jacobian, row-major, when not null); counts as one evaluation.
-  // Residual calls do not update the best point: their sum of squares may be a surrogate.
+  // Residual calls do not update the best point: their sum of squares may be a surrogate. They
+  // do not check the budget either (residuals cannot be +inf): check exhausted() before calling.
   void residuals(ConstVectorRef x, VectorRef residuals, double* jacobian);
 
   std::int64_t evaluations() const { return evaluations_; }
@@ -51,7 +52,8 @@ class Evaluator {
   bool target_reached() const;
 
   // The best point evaluated so far inside the bounds (points outside, which some unconstrained
-  // methods visit, never become the best). best_x() is empty before the first such evaluation.
+  // methods visit, never become the best). best_x() is empty before the first such evaluation;
+  // on a problem that may return +inf, it may hold a point whose cost is +inf.
   double best_cost() const { return best_cost_; }
   const Vector& best_x() const { return best_x_; }
 
