@@ -4,36 +4,14 @@
 
 #include <string>
 
-#include "refiner_problems.hpp"
+#include "refiner_on_uav.hpp"
 #include "test_support.hpp"
 
 namespace columba::test {
 namespace {
 
-struct UavCase {
-  std::string solver;
-  nlohmann::json options;
-  double max_ratio;  // cost out / cost in must stay below this
-};
-
-void PrintTo(const UavCase& c, std::ostream* out) { *out << c.solver << " " << c.options.dump(); }
-
-class CeresOnUav : public ::testing::TestWithParam<UavCase> {};
-
-TEST_P(CeresOnUav, LowersTheCostOfAStraightPathInsideTheBoundsAndTheBudget) {
-  const UavCase& c = GetParam();
-  const auto uav = bundled_registry().make_problem("uav_path", {{"map", "map1"}});
-  const Vector start = straight_uav_start(*uav);
-  const double cost_in = uav->evaluate(start);
-  const Result result = refine(c.solver, c.options, *uav, start, evaluation_budget(5000));
-  EXPECT_LT(result.best_cost, c.max_ratio * cost_in) << cost_in << " -> " << result.best_cost;
-  EXPECT_TRUE(uav->bounds().contains(result.best_x));
-  EXPECT_DOUBLE_EQ(result.best_cost, uav->evaluate(result.best_x));
-  EXPECT_LE(result.evaluations, 5000);
-}
-
 INSTANTIATE_TEST_SUITE_P(
-    CeresPlugin, CeresOnUav,
+    CeresPlugin, RefinerOnUav,
     ::testing::Values(UavCase{"ceres:lm", {{"max_iterations", 20}}, 0.5},
                       UavCase{"ceres:dogleg", {{"max_iterations", 20}}, 0.5},
                       UavCase{"ceres:lbfgs", nlohmann::json::object(), 0.5},
