@@ -104,15 +104,6 @@ std::vector<Entry> labelled_list(const nlohmann::json& json, const std::string& 
   return entries;
 }
 
-std::uint64_t fnv1a(const std::string& text) {
-  std::uint64_t hash = 0xcbf29ce484222325ULL;
-  for (const unsigned char c : text) {
-    hash ^= c;
-    hash *= 0x100000001b3ULL;
-  }
-  return hash;
-}
-
 }  // namespace
 
 std::vector<RunKey> Campaign::all_runs() const {
@@ -132,7 +123,7 @@ std::string Campaign::hash() const {
   nlohmann::json content = source;
   content.erase("runs");
   char text[17];
-  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(fnv1a(content.dump())));
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash_text(content.dump())));
   return text;
 }
 

@@ -27,9 +27,7 @@ std::uint64_t mix64(std::uint64_t value) {
   return value ^ (value >> 31);
 }
 
-namespace {
-// FNV-1a: a fixed, platform-independent string hash (std::hash is neither).
-std::uint64_t fnv1a(std::string_view text) {
+std::uint64_t hash_text(std::string_view text) {
   std::uint64_t hash = 0xcbf29ce484222325ULL;
   for (const unsigned char c : text) {
     hash ^= c;
@@ -37,12 +35,11 @@ std::uint64_t fnv1a(std::string_view text) {
   }
   return hash;
 }
-}  // namespace
 
 std::uint64_t derive_seed(std::uint64_t master, std::initializer_list<std::string_view> labels,
                           std::uint64_t index) {
   std::uint64_t seed = mix64(master);
-  for (const auto label : labels) seed = mix64(seed ^ fnv1a(label));
+  for (const auto label : labels) seed = mix64(seed ^ hash_text(label));
   return mix64(seed ^ mix64(index));
 }
 

@@ -40,6 +40,10 @@ class Random {
 // A well-mixed 64-bit hash step (splitmix64's finaliser).
 std::uint64_t mix64(std::uint64_t value);
 
+// FNV-1a of a text: a fixed, platform-independent hash (std::hash is neither), for seeds and for
+// fingerprints that must be the same on every machine.
+std::uint64_t hash_text(std::string_view text);
+
 // A seed derived from a master seed and labels: campaigns derive one seed per run from the master
 // seed, the problem label, the pipeline label and the run index, so that adding a pipeline never
 // changes another's seeds. Pipelines derive one per stage.
