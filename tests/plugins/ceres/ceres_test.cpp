@@ -54,13 +54,10 @@ TEST(CeresPlugin, ListsTheFiveMethodsWithTheirOptions) {
 }
 
 TEST(CeresPlugin, RejectsALinearSolverItDoesNotOffer) {
-  try {
-    (void)bundled_registry().make_solver("ceres:lm", {{"linear_solver", "dense_schur"}});
-    FAIL() << "expected a usage error";
-  } catch (const Error& e) {
-    EXPECT_TRUE(e.is_usage());
-    EXPECT_NE(std::string(e.what()).find("dense_qr"), std::string::npos) << e.what();
-  }
+  const std::string message = error_message(
+      [] { (void)bundled_registry().make_solver("ceres:lm", {{"linear_solver", "dense_schur"}}); },
+      Error::Kind::usage);
+  EXPECT_NE(message.find("dense_qr"), std::string::npos) << message;
 }
 
 class EveryMethod : public ::testing::TestWithParam<std::string> {};
@@ -185,15 +182,7 @@ class ObjectiveFaults : public ::testing::TestWithParam<FaultCase> {};
 TEST_P(ObjectiveFaults, AreReportedAsAnErrorNamingTheProblem) {
   const FaultCase& c = GetParam();
   const FaultyProblem problem(3, c.fault, c.healthy);
-  try {
-    (void)refine(c.solver, nlohmann::json::object(), problem, Vector::Constant(3, 2.0));
-    FAIL() << "expected an error";
-  } catch (const Error& e) {
-    const std::string message = e.what();
-    EXPECT_FALSE(e.is_usage()) << message;
-    EXPECT_NE(message.find("faulty_problem"), std::string::npos) << message;
-    EXPECT_NE(message.find(c.expected), std::string::npos) << message;
-  }
+  expect_objective_fault(c.solver, nlohmann::json::object(), problem, c.expected);
 }
 
 // healthy = 0 fails on the very first call, 2 in the middle of the iterations.

@@ -50,13 +50,10 @@ TEST(NloptPlugin, ListsEveryLocalAlgorithmWithASummaryAndItsFamilyOptions) {
 }
 
 TEST(NloptPlugin, RefusesAnOptionItsFamilyWouldIgnore) {
-  try {
-    (void)bundled_registry().make_solver("nlopt:LN_BOBYQA", {{"gradient", "central"}});
-    FAIL() << "expected a usage error";
-  } catch (const Error& e) {
-    EXPECT_TRUE(e.is_usage());
-    EXPECT_NE(std::string(e.what()).find("gradient"), std::string::npos) << e.what();
-  }
+  const std::string message = error_message(
+      [] { (void)bundled_registry().make_solver("nlopt:LN_BOBYQA", {{"gradient", "central"}}); },
+      Error::Kind::usage);
+  EXPECT_NE(message.find("gradient"), std::string::npos) << message;
 }
 
 class EveryAlgorithm : public ::testing::TestWithParam<std::string> {};
@@ -177,15 +174,7 @@ TEST_P(ObjectiveFaults, AreReportedAsAnErrorNamingTheProblem) {
   const FaultCase& c = GetParam();
   // One healthy call: the sphere is so easy that LD_LBFGS converges within a handful.
   const FaultyProblem problem(3, c.fault, 1);
-  try {
-    (void)refine(c.solver, c.options, problem, Vector::Constant(3, 2.0));
-    FAIL() << "expected an error";
-  } catch (const Error& e) {
-    const std::string message = e.what();
-    EXPECT_FALSE(e.is_usage()) << message;
-    EXPECT_NE(message.find("faulty_problem"), std::string::npos) << message;
-    EXPECT_NE(message.find(c.expected), std::string::npos) << message;
-  }
+  expect_objective_fault(c.solver, c.options, problem, c.expected);
 }
 
 INSTANTIATE_TEST_SUITE_P(

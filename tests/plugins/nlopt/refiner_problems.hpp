@@ -5,6 +5,8 @@
 // returns NaN after a number of healthy evaluations. Rosenbrock itself comes from the benchmarks
 // plugin through the registry, like any user would get it.
 
+#include <gtest/gtest.h>
+
 #include <atomic>
 #include <cmath>
 #include <limits>
@@ -13,6 +15,7 @@
 #include <vector>
 
 #include "columba/budget.hpp"
+#include "columba/error.hpp"
 #include "columba/problem.hpp"
 #include "columba/run.hpp"
 #include "test_support.hpp"
@@ -120,6 +123,31 @@ inline Budget evaluation_budget(std::int64_t evaluations) {
   Budget budget;
   budget.evaluations = evaluations;
   return budget;
+}
+
+// Runs `action`, which must throw a columba::Error of the given kind (usage or failure); returns
+// its message so the caller can check what it names.
+template <class Action>
+std::string error_message(Action&& action, Error::Kind kind) {
+  try {
+    action();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), kind) << e.what();
+    return e.what();
+  }
+  ADD_FAILURE() << "expected a columba::Error";
+  return {};
+}
+
+// The check both suites make of a fault in the objective: a failure naming the problem and what
+// went wrong.
+inline void expect_objective_fault(const std::string& solver, const nlohmann::json& options,
+                                   const Problem& problem, const std::string& expected) {
+  const std::string message = error_message(
+      [&] { (void)refine(solver, options, problem, Vector::Constant(problem.dimension(), 2.0)); },
+      Error::Kind::failure);
+  EXPECT_NE(message.find(problem.name()), std::string::npos) << message;
+  EXPECT_NE(message.find(expected), std::string::npos) << message;
 }
 
 }  // namespace columba::test
