@@ -14,15 +14,21 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(COLUMBA_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 option(COLUMBA_BUILD_TESTS "Build the GoogleTest suites and the benchmarks" ON)
 option(COLUMBA_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+# Optional dependencies: each is looked for only when its option is on, and what needs it is
+# skipped with a message when it is not found, so a machine without Ceres still builds the rest.
+option(COLUMBA_WITH_CERES "Build the Ceres refiners (plugins/ceres)" ON)
+option(COLUMBA_WITH_NLOPT "Build the NLopt refiners (plugins/nlopt)" ON)
+option(COLUMBA_WITH_GDAL "Build the raster terrain library (problems/raster) and the problems that use it (uav_path, spso_uav)" ON)
+option(COLUMBA_WITH_MPI "Spread campaigns over MPI ranks (framework/campaign)" ON)
 
-add_compile_options(-Wall -Wextra -Wpedantic)
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+# Our warnings, linked PRIVATE to every target of this tree (see the end of this file), so that
+# neither a third party building against the SDK nor Eigen's headers inherit them.
+add_library(columba_warnings INTERFACE)
+target_compile_options(columba_warnings INTERFACE -Wall -Wextra -Wpedantic
   # GCC 12 reports false -Wrestrict positives inside std::string concatenation (GCC bug 105651).
-  add_compile_options(-Wno-restrict)
-endif()
-if(COLUMBA_WERROR)
-  add_compile_options(-Werror)
-endif()
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>
+  $<$<BOOL:${COLUMBA_WERROR}>:-Werror>)
+
 if(COLUMBA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
@@ -43,17 +49,54 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
 find_package(Threads REQUIRED)
 
+# COLUMBA_HAVE_<DEP>: the option is on and the package was found.
+function(columba_optional_dependency dep package)
+  set(have OFF)
+  if(COLUMBA_WITH_${dep})
+    find_package(${package} ${ARGN} QUIET)
+    if(${package}_FOUND OR ${package}_CXX_FOUND)
+      set(have ON)
+    else()
+      message(STATUS "Columba: ${package} not found; what needs it is skipped "
+                     "(COLUMBA_WITH_${dep}=OFF silences this)")
+    endif()
+  endif()
+  set(COLUMBA_HAVE_${dep} ${have} PARENT_SCOPE)
+endfunction()
+columba_optional_dependency(CERES Ceres)
+columba_optional_dependency(NLOPT NLopt)
+columba_optional_dependency(GDAL GDAL)
+# Only MPI's C interface is used (the project enables no C compiler, hence the CXX component
+# without the deprecated C++ bindings).
+set(MPI_CXX_SKIP_MPICXX ON CACHE BOOL "Skip the MPI C++ bindings")
+columba_optional_dependency(MPI MPI COMPONENTS CXX)
+
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(ColumbaPlugin)
 
 add_subdirectory(framework)
+
+add_subdirectory(framework/campaign)
+
+# The folders that need an optional dependency, and which one.
+set(columba_needs_plugins/ceres CERES)
+set(columba_needs_plugins/nlopt NLOPT)
+set(columba_needs_problems/raster GDAL)
+set(columba_needs_problems/spso_uav GDAL)
+set(columba_needs_problems/uav_path GDAL)
 
 # Every plugin folder with a CMakeLists.txt builds itself; adding one needs no edit here.
 file(GLOB columba_plugin_dirs LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/plugins/*
      ${PROJECT_SOURCE_DIR}/problems/*)
 list(SORT columba_plugin_dirs)
 foreach(dir IN LISTS columba_plugin_dirs)
-  if(EXISTS ${dir}/CMakeLists.txt)
+  file(RELATIVE_PATH folder ${PROJECT_SOURCE_DIR} ${dir})
+  set(need ${columba_needs_${folder}})
+  if(NOT EXISTS ${dir}/CMakeLists.txt)
+    continue()
+  elseif(need AND NOT COLUMBA_HAVE_${need})
+    message(STATUS "Columba: ${folder} skipped (COLUMBA_WITH_${need} is off or its package was not found)")
+  else()
     add_subdirectory(${dir})
   endif()
 endforeach()
@@ -65,4 +108,21 @@ if(COLUMBA_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-include(ColumbaPackage OPTIONAL)
+include(ColumbaPackage)
+
+# columba_warnings on every target built here (libraries, plugins, programs, tests), including the
+# folders added by the glob above, without each CMakeLists.txt having to ask for it.
+function(columba_link_warnings dir)
+  get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
+  foreach(target IN LISTS targets)
+    get_target_property(type ${target} TYPE)
+    if(type MATCHES "^(STATIC_LIBRARY|SHARED_LIBRARY|MODULE_LIBRARY|OBJECT_LIBRARY|EXECUTABLE)$")
+      target_link_libraries(${target} PRIVATE columba_warnings)
+    endif()
+  endforeach()
+  get_property(subdirs DIRECTORY ${dir} PROPERTY SUBDIRECTORIES)
+  foreach(subdir IN LISTS subdirs)
+    columba_link_warnings(${subdir})
+  endforeach()
+endfunction()
+columba_link_warnings(${PROJECT_SOURCE_DIR})

@@ -29,10 +29,26 @@ function(columba_add_test name)
                        PROPERTIES ENVIRONMENT "COLUMBA_PLUGIN_PATH=")
 endfunction()
 
+# The optional dependencies a test folder needs: those of the folder it mirrors (tests/plugins/ceres
+# needs what plugins/ceres needs, columba_needs_* in the top-level CMakeLists.txt), and these.
+set(columba_tests_need_plugins/ceres GDAL)  # its UAV case needs uav_path
+set(columba_tests_need_plugins/nlopt GDAL)
+
 # Every folder below with a CMakeLists.txt adds its own tests (tests/plugins/pio, tests/cli, ...).
 file(GLOB_RECURSE test_lists ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
 list(SORT test_lists)
 foreach(list_file IN LISTS test_lists)
   get_filename_component(dir ${list_file} DIRECTORY)
-  add_subdirectory(${dir})
+  file(RELATIVE_PATH folder ${CMAKE_CURRENT_SOURCE_DIR} ${dir})
+  set(skip "")
+  foreach(need IN LISTS columba_needs_${folder} columba_tests_need_${folder})
+    if(NOT COLUMBA_HAVE_${need})
+      set(skip ${need})
+    endif()
+  endforeach()
+  if(skip)
+    message(STATUS "Columba: tests/${folder} skipped (COLUMBA_WITH_${skip} is off or its package was not found)")
+  else()
+    add_subdirectory(${dir})
+  endif()
 endforeach()

@@ -9,17 +9,33 @@
 #include <limits>
 #include <set>
 
-#include "campaign_cluster.hpp"
-#include "campaign_diff.hpp"
-#include "campaign_progress.hpp"
-#include "campaign_results.hpp"
-#include "campaign_runner.hpp"
-#include "campaign_spec.hpp"
+#include "columba/campaign/cluster.hpp"
+#include "columba/campaign/diff.hpp"
+#include "columba/campaign/progress.hpp"
+#include "columba/campaign/results.hpp"
+#include "columba/campaign/runner.hpp"
+#include "columba/campaign/spec.hpp"
 #include "cli_support.hpp"
 #include "columba/error.hpp"
 #include "commands.hpp"
 
 namespace columba::cli {
+
+using campaign::Campaign;
+using campaign::CampaignProgress;
+using campaign::CampaignRunner;
+using campaign::Cluster;
+using campaign::ProgressObserver;
+using campaign::ResultsScan;
+using campaign::ResultsWriter;
+using campaign::RunKey;
+using campaign::campaign_from_json;
+using campaign::check_against_registry;
+using campaign::check_resumable;
+using campaign::drop_torn_line;
+using campaign::format_duration;
+using campaign::run_identity;
+using campaign::scan_results;
 
 namespace {
 

@@ -4,15 +4,17 @@
 #include <iostream>
 #include <map>
 
-#include "campaign_plot_data.hpp"
-#include "campaign_plot_figures.hpp"
-#include "campaign_plot_gnuplot.hpp"
-#include "campaign_results.hpp"
+#include "plot/data.hpp"
+#include "plot/figures.hpp"
+#include "plot/gnuplot.hpp"
+#include "columba/campaign/results.hpp"
 #include "cli_support.hpp"
 #include "columba/error.hpp"
 #include "commands.hpp"
 
 namespace columba::cli {
+
+using campaign::read_results;
 
 namespace {
 
@@ -35,7 +37,10 @@ std::map<std::string, World> read_worlds(const std::vector<std::string>& argumen
     if (equals == std::string::npos || equals == 0 || equals + 1 == argument.size())
       throw usage_error("--world " + argument + ": expected LABEL=FILE.json (a problem label of the results)");
     const std::string file = argument.substr(equals + 1);
-    worlds[argument.substr(0, equals)] = world_from_json(read_json(file), file);
+    const nlohmann::json json = read_json(file);
+    // A whole report (saved from `columba evaluate`) or its "world" object.
+    const bool report = json.is_object() && json.contains("world");
+    worlds[argument.substr(0, equals)] = world_from_json(report ? json["world"] : json, file);
   }
   return worlds;
 }
@@ -87,7 +92,8 @@ void add_plot_command(CLI::App& app) {
   cmd->add_option("--out", args->out, "Folder for the figures, scripts and data (default: DIR/figures)");
   cmd->add_option("--world", args->worlds,
                   "LABEL=FILE.json: terrain and threats to draw under problem LABEL's paths when "
-                  "its reports carry no \"world\" (a uav_path scenario file will do; repeatable)");
+                  "its reports carry no \"world\": a report saved from `columba evaluate`, or its "
+                  "\"world\" object (docs/plugins.md, report keys; repeatable)");
   cmd->callback([args] { plot(*args); });
 }
 

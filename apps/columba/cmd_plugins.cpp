@@ -5,9 +5,12 @@
 #include "cli_support.hpp"
 #include "columba/error.hpp"
 #include "commands.hpp"
-#include "text_table.hpp"
+#include "columba/campaign/text_table.hpp"
 
 namespace columba::cli {
+
+using campaign::TextTable;
+using campaign::format_number;
 
 namespace {
 

@@ -12,9 +12,12 @@
 #include "columba/thread_pool.hpp"
 #include "commands.hpp"
 #include "path_output.hpp"
-#include "text_table.hpp"
+#include "columba/campaign/text_table.hpp"
 
 namespace columba::cli {
+
+using campaign::TextTable;
+using campaign::format_number;
 
 namespace {
 

@@ -3,12 +3,20 @@
 #include <algorithm>
 #include <iostream>
 
-#include "campaign_results.hpp"
-#include "campaign_table.hpp"
+#include "columba/campaign/results.hpp"
+#include "columba/campaign/table.hpp"
 #include "columba/error.hpp"
 #include "commands.hpp"
 
 namespace columba::cli {
+
+using campaign::CampaignTable;
+using campaign::TableRow;
+using campaign::TextTable;
+using campaign::build_table;
+using campaign::long_layout;
+using campaign::paper_layout;
+using campaign::read_results;
 
 namespace {
 

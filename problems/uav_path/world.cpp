@@ -1,40 +1,54 @@
 #include "world.hpp"
 
 #include <algorithm>
-#include <variant>
+#include <cmath>
 
 namespace columba::uav {
 
 namespace {
 
-// A raster would make every report megabytes long; a 41 x 41 grid over the corridor (the box
-// around every point the bounds allow) is plenty for a figure.
-constexpr int kGridPoints = 41;
+// Every report carries the world, so the grid is a figure's worth, not the model's: 61 x 61
+// heights (about 1.8 km apart on the bundled maps) rounded to 0.1 m keep a report near 30 kB.
+constexpr int kGridPoints = 61;
+constexpr double kHeightResolution = 1e-4;  // km
 
-nlohmann::json corridor_grid(const Model& m) {
+struct Box {
+  double x0, x1, y0, y1;
+};
+
+// The corridor (the box around every point the bounds allow) and the threat circles, with a
+// margin, so that a figure framed on the paths and the threats lies inside the grid.
+Box figure_box(const Model& m) {
   const double w = m.scenario.half_width;
-  const double xs[] = {m.start.x + w * m.nx, m.start.x - w * m.nx, m.goal.x + w * m.nx, m.goal.x - w * m.nx};
-  const double ys[] = {m.start.y + w * m.ny, m.start.y - w * m.ny, m.goal.y + w * m.ny, m.goal.y - w * m.ny};
-  const auto [x_low, x_high] = std::minmax_element(std::begin(xs), std::end(xs));
-  const auto [y_low, y_high] = std::minmax_element(std::begin(ys), std::end(ys));
-  nlohmann::json x = nlohmann::json::array(), y = nlohmann::json::array(), z = nlohmann::json::array();
-  for (int i = 0; i < kGridPoints; ++i) {
-    x.push_back(*x_low + (*x_high - *x_low) * i / (kGridPoints - 1));
-    y.push_back(*y_low + (*y_high - *y_low) * i / (kGridPoints - 1));
+  Box box{INFINITY, -INFINITY, INFINITY, -INFINITY};
+  auto cover = [&](double x, double y, double r) {
+    box.x0 = std::min(box.x0, x - r), box.x1 = std::max(box.x1, x + r);
+    box.y0 = std::min(box.y0, y - r), box.y1 = std::max(box.y1, y + r);
+  };
+  for (const double side : {w, -w}) {
+    cover(m.start.x + side * m.nx, m.start.y + side * m.ny, 0);
+    cover(m.goal.x + side * m.nx, m.goal.y + side * m.ny, 0);
   }
-  for (int j = 0; j < kGridPoints; ++j) {
-    nlohmann::json row = nlohmann::json::array();
-    for (int i = 0; i < kGridPoints; ++i)
-      row.push_back(m.terrain->height(x[i].get<double>(), y[j].get<double>()));
-    z.push_back(std::move(row));
-  }
-  return {{"grid", {{"x", x}, {"y", y}, {"z", z}}}};
+  for (int k = 0; k < m.threat_count(); ++k) cover(m.threat_x[k], m.threat_y[k], m.threat_radius[k]);
+  const double margin = 0.05 * std::max(box.x1 - box.x0, box.y1 - box.y0);
+  return {box.x0 - margin, box.x1 + margin, box.y0 - margin, box.y1 + margin};
 }
 
-nlohmann::json terrain_of(const Model& m) {
-  if (const auto* analytic = std::get_if<AnalyticTerrainSpec>(&m.scenario.terrain))
-    return {{"alpha", analytic->alpha}, {"beta", analytic->beta}, {"amplitude", analytic->amplitude}};
-  return corridor_grid(m);
+nlohmann::json terrain_grid(const Model& m) {
+  const Box box = figure_box(m);
+  std::vector<double> xs(kGridPoints), ys(kGridPoints);
+  for (int i = 0; i < kGridPoints; ++i) {
+    xs[i] = box.x0 + (box.x1 - box.x0) * i / (kGridPoints - 1);
+    ys[i] = box.y0 + (box.y1 - box.y0) * i / (kGridPoints - 1);
+  }
+  nlohmann::json z = nlohmann::json::array();
+  for (const double y : ys) {
+    nlohmann::json row = nlohmann::json::array();
+    for (const double x : xs)
+      row.push_back(std::round(m.terrain->height(x, y) / kHeightResolution) * kHeightResolution);
+    z.push_back(std::move(row));
+  }
+  return {{"x", xs}, {"y", ys}, {"z", std::move(z)}};
 }
 
 }  // namespace
@@ -43,7 +57,7 @@ nlohmann::json describe_world(const Model& m) {
   nlohmann::json threats = nlohmann::json::array();
   for (const auto& t : m.scenario.threats)
     threats.push_back({{"x", t.x}, {"y", t.y}, {"radius", t.radius}, {"level", t.level}});
-  return {{"terrain", terrain_of(m)},
+  return {{"terrain_grid", terrain_grid(m)},
           {"threats", std::move(threats)},
           {"start", {m.start.x, m.start.y, m.start.z}},
           {"goal", {m.goal.x, m.goal.y, m.goal.z}}};

@@ -1,8 +1,9 @@
 #pragma once
-// The scenario's world as the campaign figures draw it (apps/columba/campaign_plot_world.hpp):
-// {"terrain": {"alpha", "beta", "amplitude"} for the analytic terrain, or {"grid": {"x", "y", "z"}}
-// sampled over the flight corridor for a raster; "threats": [{"x", "y", "radius", "level"}];
-// "start", "goal"}. Computed once per problem and added to every report.
+// The scenario's world as figures draw it, in the report's "world" key (docs/plugins.md, "Report
+// keys"): {"terrain_grid": {"x": [...], "y": [...], "z": [[z(x0, y0), z(x1, y0), ...], ...]},
+// the terrain sampled from the model's own terrain (analytic or raster) over the corridor and the
+// threats; "threats": [{"x", "y", "radius", "level"}]; "start", "goal": [x, y, z]}. Computed once
+// per problem and added to every report, so a figure needs no terrain formula of its own.
 
 #include <nlohmann/json.hpp>
 

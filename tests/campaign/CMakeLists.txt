@@ -1,12 +1,12 @@
-# The campaign commands: statistics, campaign files, results files, tables, figures, and the
+# The campaign library and commands: statistics, campaign files, results files, tables, figures, and the
 # `columba bench` CLI end to end (resume after SIGKILL, torn lines, refused changes, MPI).
 columba_add_test(campaign_test
-  SOURCES statistics_test.cpp campaign_spec_test.cpp campaign_results_test.cpp campaign_table_test.cpp
+  SOURCES statistics_test.cpp spec_test.cpp results_test.cpp table_test.cpp
           campaign_cli_test.cpp
-  LIBRARIES columba_cli
+  LIBRARIES Columba::campaign
   DEPENDS columba columba_plugin_pso columba_plugin_benchmarks)
 
-if(COLUMBA_WITH_MPI)
+if(COLUMBA_HAVE_MPI)
   columba_add_test(campaign_mpi_test SOURCES campaign_mpi_test.cpp
                    DEPENDS columba columba_plugin_pso columba_plugin_benchmarks)
   target_compile_definitions(campaign_mpi_test PRIVATE COLUMBA_MPIEXEC="${MPIEXEC_EXECUTABLE}")

@@ -199,7 +199,8 @@ std::string path_records() {
     const nlohmann::json report = {
         {"start", {18, 20, 2}}, {"goal", {90, 105, 2}},
         {"waypoints", {{40, 30, 6 + run}, {60, 70, 7}, {80, 95, 5}}}, {"path_length", 120.0},
-        {"world", {{"terrain", {{"alpha", 0.21}, {"beta", 0.27}, {"amplitude", 2}}},
+        {"world", {{"terrain_grid", {{"x", {0, 60, 120}}, {"y", {0, 60, 120}},
+                                     {"z", {{0, 1, 2}, {1, 2, 3}, {2, 3, 4}}}}},
                    {"threats", {{{"x", 56}, {"y", 60}, {"radius", 10}}}}}}};
     for (const char* pipeline : {"AOQPIO", "PSO"})
       text += nlohmann::json{{"problem_label", "map1"}, {"pipeline_label", pipeline}, {"run", run},
@@ -217,6 +218,9 @@ TEST(PlotCli, PathFiguresOverTheReportedWorld) {
   ASSERT_EQ(plot.exit_code, 0) << plot.err;
   for (const char* figure : {"convergence_map1", "topview_map1", "view3d_map1", "altitude_map1"})
     expect_figure(dir / "figures" / figure);
+  // The terrain is the reported grid, interpolated: z = (x + y) / 60 on this one.
+  EXPECT_NE(read_file(dir / "figures" / "gnuplot" / "topview_map1_terrain.dat").find(" 3\n"),
+            std::string::npos);
   // The landmark phase is marked where it starts.
   EXPECT_NE(read_file(dir / "figures" / "gnuplot" / "convergence_map1.gp").find("set arrow from 16,"),
             std::string::npos);

@@ -1,7 +1,7 @@
 // The statistics of `columba table` against values worked out by hand (formulas in
 // apps/columba/statistics.hpp) and against published examples.
 
-#include "statistics.hpp"
+#include "columba/campaign/statistics.hpp"
 
 #include <cmath>
 #include <limits>
@@ -10,7 +10,7 @@
 
 #include "columba/error.hpp"
 
-namespace columba::cli {
+namespace columba::campaign {
 namespace {
 
 TEST(Summary, MeanSampleStdMedianBestWorst) {
@@ -92,4 +92,4 @@ TEST(Holm, MatchesRsPAdjust) {
 }
 
 }  // namespace
-}  // namespace columba::cli
+}  // namespace columba::campaign

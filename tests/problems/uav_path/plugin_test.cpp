@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <thread>
 
 #include "columba/error.hpp"
@@ -82,7 +83,23 @@ TEST(Plugin, ReportsTheWorldTheFiguresDraw) {
   const auto problem = bundled_registry().make_problem("uav_path", {{"map", "map2"}});
   const Vector x = test::straight_line(test::bundled_model("map2"), 2);
   const nlohmann::json world = problem->report(x)["world"];
-  EXPECT_EQ(world["terrain"], nlohmann::json({{"alpha", 0.21}, {"beta", 0.27}, {"amplitude", 2.0}}));
+  // The terrain as heights on a grid that covers the threats, sampled from map2's own terrain
+  // (docs/spec.md §2.1 with α = 0.21, β = 0.27, A = 2) to 0.1 m.
+  const auto& grid = world["terrain_grid"];
+  ASSERT_EQ(grid["x"].size(), 61u);
+  ASSERT_EQ(grid["y"].size(), 61u);
+  ASSERT_EQ(grid["z"].size(), 61u);
+  EXPECT_LT(grid["x"].front().get<double>(), 18.0);
+  EXPECT_GT(grid["y"].back().get<double>(), 105.0);
+  for (const std::size_t i : {0u, 17u, 60u})
+    for (const std::size_t j : {0u, 33u, 60u}) {
+      const double gx = grid["x"][i].get<double>(), gy = grid["y"][j].get<double>();
+      const double r = std::hypot(gx, gy);
+      const double z = 2.0 * std::abs(std::sin(gx / 5 + 1) + std::sin(gy / 5) + std::cos(0.21 * r) +
+                                      std::sin(0.27 * r));
+      EXPECT_NEAR(grid["z"][j][i].get<double>(), z, 0.6e-4) << "at (" << gx << ", " << gy << ")";
+    }
+  EXPECT_FALSE(world.contains("terrain"));
   ASSERT_EQ(world["threats"].size(), 5u);
   EXPECT_EQ(world["threats"][2], nlohmann::json({{"x", 62.0}, {"y", 66.0}, {"radius", 10.0}, {"level", 60000.0}}));
   EXPECT_EQ(world["start"], nlohmann::json({18.0, 20.0, 2.0}));

@@ -1,0 +1,30 @@
+#pragma once
+// The figures of `columba plot`, one function each; every one writes NAME.gp, its data files,
+// NAME.png and NAME.svg into `folder` and returns NAME.
+//
+//   convergence_LABEL  mean best cost against iteration per pipeline, interquartile band, a dashed
+//                      line where a phase starts (paper Figs. 6-8)
+//   topview_LABEL      each pipeline's best path over the terrain (colour map) with the threat
+//                      cylinders as circles (Figs. 3a-5a, from above)
+//   view3d_LABEL       the same in 3-D
+//   altitude_LABEL     the altitude of each best path against along-track distance, the terrain
+//                      under it filled (Figs. 3b-5b)
+// The path figures need paths: problems whose reports have none get only the convergence figure.
+
+#include <filesystem>
+#include <string>
+
+#include "plot/data.hpp"
+
+namespace columba::cli {
+
+std::string plot_convergence(const PlotData& data, const ProblemPlots& problem,
+                             const std::filesystem::path& folder);
+std::string plot_top_view(const PlotData& data, const ProblemPlots& problem,
+                          const std::filesystem::path& folder);
+std::string plot_3d_view(const PlotData& data, const ProblemPlots& problem,
+                         const std::filesystem::path& folder);
+std::string plot_altitude(const PlotData& data, const ProblemPlots& problem,
+                          const std::filesystem::path& folder);
+
+}  // namespace columba::cli

@@ -1,0 +1,43 @@
+#pragma once
+// Runs of one campaign in one process: each problem is made once and shared by its runs (problems
+// are pure), one thread pool serves every run, and every record is labelled with the campaign,
+// the problem and pipeline labels and the run index.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "columba/campaign/spec.hpp"
+#include "columba/observer.hpp"
+#include "columba/problem.hpp"
+#include "columba/registry.hpp"
+#include "columba/thread_pool.hpp"
+
+namespace columba::campaign {
+
+class CampaignRunner {
+ public:
+  CampaignRunner(const Campaign& campaign, const Registry& registry, int threads);
+
+  // The record of one run: make_run_record's keys plus problem_label, pipeline_label, run and
+  // campaign {name, hash}. The observer (may be null) sees every iteration.
+  nlohmann::json run(const RunKey& key, Observer* observer) const;
+
+  int threads() const { return pool_.size(); }
+
+ private:
+  const Campaign& campaign_;
+  const Registry& registry_;
+  std::vector<std::shared_ptr<Problem>> problems_;
+  mutable ThreadPool pool_;
+};
+
+// The identity of a run, "problem label / pipeline label / run", from a record or a key. A record
+// without the labels is a usage error naming `where`.
+std::string run_identity(const nlohmann::json& record, const std::string& where);
+std::string run_identity(const Campaign& campaign, const RunKey& key);
+
+}  // namespace columba::campaign

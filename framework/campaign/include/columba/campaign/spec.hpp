@@ -1,0 +1,74 @@
+#pragma once
+// A campaign: problems x pipelines x runs, with one master seed. The file format:
+//
+//   {"name": "paper", "runs": 40, "seed": 2019,
+//    "problems":  [{"label": "map1", "problem": "uav_path", "options": {"map": "map1"}}],
+//    "pipelines": [{"label": "AOQPIO", "solver": "aoqpio", "options": {"Nc1": 150}},
+//                  {"label": "AOQPIO+BOBYQA", "solver": "aoqpio -> nlopt:LN_BOBYQA",
+//                   "options": [{"Nc1": 150}, {}]},
+//                  {"label": "PSO+LM", "stages": [{"solver": "pso"},
+//                                                 {"solver": "ceres:lm", "budget": {"evaluations": 5000}}]}],
+//    "budget": {"evaluations": null, "seconds": null, "iterations": null, "target": null}}
+//
+// A pipeline is either "solver" (a pipeline text) with "options" (an object for a one-stage
+// pipeline, an array of one object per stage for a longer one), or "stages" in the pipeline-file
+// form of pipeline.hpp (each stage with its own options and budget). Either may carry a "budget"
+// for the pipeline's total. The campaign's "budget" applies to every run. Labels must be unique
+// and non-empty; unknown keys are usage errors.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "columba/budget.hpp"
+#include "columba/pipeline.hpp"
+#include "columba/registry.hpp"
+
+namespace columba::campaign {
+
+struct CampaignProblem {
+  std::string label;
+  std::string problem;
+  nlohmann::json options = nlohmann::json::object();
+};
+
+struct CampaignPipeline {
+  std::string label;
+  PipelineSpec spec;
+};
+
+// One run of the campaign: which problem, which pipeline, which repetition.
+struct RunKey {
+  std::size_t problem = 0;
+  std::size_t pipeline = 0;
+  std::int64_t run = 0;
+};
+
+struct Campaign {
+  std::string name;
+  std::int64_t runs = 1;
+  std::uint64_t seed = 1;
+  std::vector<CampaignProblem> problems;
+  std::vector<CampaignPipeline> pipelines;
+  Budget budget;
+  nlohmann::json source;  // the file's content as parsed: what is stored and compared on resume
+
+  // Every run in the fixed global order: problem, then pipeline, then run index.
+  std::vector<RunKey> all_runs() const;
+  // derive_seed(seed, {problem label, pipeline label}, run): adding a problem or a pipeline
+  // never changes the seeds of the others.
+  std::uint64_t seed_of(const RunKey& key) const;
+  // A 16-hex-digit hash of the content without "runs", so that records written before the run
+  // count was raised keep the campaign's hash.
+  std::string hash() const;
+};
+
+// Parses and validates the format above; `where` names the file in messages.
+Campaign campaign_from_json(const nlohmann::json& json, const std::string& where);
+// Checks, before any run starts, that every problem and solver exists and that every option
+// resolves, so that a typo fails in the first second rather than after an hour.
+void check_against_registry(const Campaign& campaign, const Registry& registry);
+
+}  // namespace columba::campaign

@@ -1,0 +1,192 @@
+#include "columba/campaign/table.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <map>
+
+#include "columba/error.hpp"
+
+namespace columba::campaign {
+
+namespace {
+
+using Json = nlohmann::json;
+using Records = std::vector<const Json*>;
+
+std::string label(const Json& record, const char* key) {
+  const auto it = record.find(key);
+  if (it == record.end() || !it->is_string())
+    throw usage_error(std::string("a result record has no \"") + key +
+                      "\" (the file was not written by `columba bench`)");
+  return it->get<std::string>();
+}
+
+double number(const Json& record, const char* key) {
+  const auto it = record.find(key);
+  if (it == record.end()) throw usage_error(std::string("a result record has no \"") + key + "\"");
+  // best_cost is null when a run found no finite cost.
+  return it->is_number() ? it->get<double>() : std::numeric_limits<double>::infinity();
+}
+
+const Json* report_value(const Json& record, const char* key) {
+  const auto report = record.find("report");
+  if (report == record.end() || !report->is_object()) return nullptr;
+  const auto it = report->find(key);
+  return it == report->end() ? nullptr : &*it;
+}
+
+std::vector<double> values(const Records& runs, const char* key) {
+  std::vector<double> out;
+  for (const Json* r : runs) out.push_back(number(*r, key));
+  return out;
+}
+
+std::optional<Summary> path_lengths(const Records& runs) {
+  std::vector<double> out;
+  for (const Json* r : runs) {
+    const Json* v = report_value(*r, "path_length");
+    if (v == nullptr || !v->is_number()) return std::nullopt;
+    out.push_back(v->get<double>());
+  }
+  return summarise(out);
+}
+
+std::optional<double> feasible_share(const Records& runs) {
+  double feasible = 0;
+  for (const Json* r : runs) {
+    const Json* v = report_value(*r, "feasible");
+    if (v == nullptr || !v->is_boolean()) return std::nullopt;
+    feasible += v->get<bool>() ? 1 : 0;
+  }
+  return feasible / static_cast<double>(runs.size());
+}
+
+std::optional<double> ratio_to_best(const Records& runs) {
+  double sum = 0;
+  for (const Json* r : runs) {
+    const auto best = r->find("best_known_cost");
+    if (best == r->end() || !best->is_number() || best->get<double>() == 0) return std::nullopt;
+    sum += number(*r, "best_cost") / best->get<double>();
+  }
+  return sum / static_cast<double>(runs.size());
+}
+
+TableRow make_row(const std::string& problem, const std::string& pipeline, const Records& runs) {
+  TableRow row;
+  row.problem = problem;
+  row.pipeline = pipeline;
+  row.cost = summarise(values(runs, "best_cost"));
+  row.seconds = summarise(values(runs, "seconds"));
+  row.evaluations = summarise(values(runs, "evaluations"));
+  row.path_length = path_lengths(runs);
+  row.ratio_to_best = ratio_to_best(runs);
+  row.feasible_share = feasible_share(runs);
+  return row;
+}
+
+void add_first_seen(std::vector<std::string>& list, const std::string& name) {
+  if (std::find(list.begin(), list.end(), name) == list.end()) list.push_back(name);
+}
+
+std::string choose_reference(const std::vector<std::string>& pipelines, const std::string& wanted) {
+  if (wanted.empty()) return pipelines.front();
+  if (std::find(pipelines.begin(), pipelines.end(), wanted) != pipelines.end()) return wanted;
+  std::string known;
+  for (const auto& p : pipelines) known += (known.empty() ? "" : ", ") + p;
+  throw usage_error("--reference " + wanted + ": no such pipeline label in the results; known: " + known);
+}
+
+void add_tests(CampaignTable& table, const std::map<std::pair<std::string, std::string>, Records>& groups) {
+  std::vector<double> p;
+  std::vector<TableRow*> tested;
+  for (auto& row : table.rows) {
+    const auto reference = groups.find({row.problem, table.reference});
+    if (row.pipeline == table.reference || reference == groups.end()) continue;
+    row.test = wilcoxon_rank_sum(values(groups.at({row.problem, row.pipeline}), "best_cost"),
+                                 values(reference->second, "best_cost"));
+    p.push_back(row.test->p);
+    tested.push_back(&row);
+  }
+  const auto adjusted = holm(p);
+  for (std::size_t i = 0; i < tested.size(); ++i) tested[i]->p_holm = adjusted[i];
+}
+
+std::string cell(const std::optional<double>& value, int digits = 6) {
+  return value ? format_number(*value, digits) : "-";
+}
+
+std::string percent(const std::optional<double>& share) {
+  return share ? format_number(100 * *share, 3) + "%" : "-";
+}
+
+const TableRow* find_row(const CampaignTable& table, const std::string& problem, const std::string& pipeline) {
+  for (const auto& row : table.rows)
+    if (row.problem == problem && row.pipeline == pipeline) return &row;
+  return nullptr;
+}
+
+}  // namespace
+
+CampaignTable build_table(const std::vector<Json>& records, const std::string& reference) {
+  CampaignTable table;
+  std::map<std::pair<std::string, std::string>, Records> groups;
+  for (const auto& record : records) {
+    const auto problem = label(record, "problem_label"), pipeline = label(record, "pipeline_label");
+    add_first_seen(table.problems, problem);
+    add_first_seen(table.pipelines, pipeline);
+    groups[{problem, pipeline}].push_back(&record);
+  }
+  if (table.pipelines.empty()) throw usage_error("no results to tabulate");
+  table.reference = choose_reference(table.pipelines, reference);
+  for (const auto& problem : table.problems)
+    for (const auto& pipeline : table.pipelines)
+      if (const auto it = groups.find({problem, pipeline}); it != groups.end())
+        table.rows.push_back(make_row(problem, pipeline, it->second));
+  add_tests(table, groups);
+  return table;
+}
+
+TextTable long_layout(const CampaignTable& table) {
+  TextTable out({"problem", "pipeline", "runs", "mean path length", "mean cost", "mean time (ms)",
+                 "std cost", "median cost", "best cost", "worst cost", "mean J/J_best", "feasible",
+                 "mean evaluations", "p vs " + table.reference, "p (Holm)"});
+  for (const auto& row : table.rows) {
+    const auto mean_path = row.path_length ? std::optional<double>(row.path_length->mean) : std::nullopt;
+    out.add_row({row.problem, row.pipeline, std::to_string(row.cost.count), cell(mean_path),
+                 format_number(row.cost.mean), format_number(1e3 * row.seconds.mean, 4),
+                 format_number(row.cost.std, 4), format_number(row.cost.median),
+                 format_number(row.cost.best), format_number(row.cost.worst),
+                 cell(row.ratio_to_best, 5), percent(row.feasible_share),
+                 format_number(row.evaluations.mean, 7),
+                 row.test ? format_number(row.test->p, 3) : "-", cell(row.p_holm, 3)});
+  }
+  return out;
+}
+
+TextTable paper_layout(const CampaignTable& table) {
+  struct Quantity {
+    const char* name;
+    std::string (*cell)(const TableRow&);
+  };
+  static const Quantity quantities[] = {
+      {"path length", [](const TableRow& r) { return r.path_length ? format_number(r.path_length->mean, 7) : std::string("-"); }},
+      {"cost", [](const TableRow& r) { return format_number(r.cost.mean, 6); }},
+      {"time (ms)", [](const TableRow& r) { return format_number(1e3 * r.seconds.mean, 4); }},
+  };
+  std::vector<std::string> header{"pipeline"};
+  for (const auto& quantity : quantities)
+    for (const auto& problem : table.problems) header.push_back(std::string(quantity.name) + " " + problem);
+  TextTable out(header);
+  for (const auto& pipeline : table.pipelines) {
+    std::vector<std::string> cells{pipeline};
+    for (const auto& quantity : quantities)
+      for (const auto& problem : table.problems) {
+        const TableRow* row = find_row(table, problem, pipeline);
+        cells.push_back(row != nullptr ? quantity.cell(*row) : "-");
+      }
+    out.add_row(cells);
+  }
+  return out;
+}
+
+}  // namespace columba::campaign
