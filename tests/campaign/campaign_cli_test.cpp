@@ -218,9 +218,18 @@ TEST(PlotCli, PathFiguresOverTheReportedWorld) {
   ASSERT_EQ(plot.exit_code, 0) << plot.err;
   for (const char* figure : {"convergence_map1", "topview_map1", "view3d_map1", "altitude_map1"})
     expect_figure(dir / "figures" / figure);
-  // The terrain is the reported grid, interpolated: z = (x + y) / 60 on this one.
-  EXPECT_NE(read_file(dir / "figures" / "gnuplot" / "topview_map1_terrain.dat").find(" 3\n"),
-            std::string::npos);
+  // The terrain is the reported grid, interpolated: z = (x + y) / 60 on this one, held at its
+  // edges outside [0, 120].
+  std::istringstream terrain(read_file(dir / "figures" / "gnuplot" / "topview_map1_terrain.dat"));
+  std::size_t heights = 0;
+  for (std::string line; std::getline(terrain, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    double x = 0, y = 0, z = 0;
+    std::istringstream(line) >> x >> y >> z;
+    EXPECT_NEAR(z, (std::clamp(x, 0.0, 120.0) + std::clamp(y, 0.0, 120.0)) / 60, 1e-9) << line;
+    ++heights;
+  }
+  EXPECT_EQ(heights, 161u * 161u);
   // The landmark phase is marked where it starts.
   EXPECT_NE(read_file(dir / "figures" / "gnuplot" / "convergence_map1.gp").find("set arrow from 16,"),
             std::string::npos);
