@@ -8,9 +8,14 @@ namespace columba::uav {
 namespace {
 
 // Every report carries the world, so the grid is a figure's worth, not the model's: 61 x 61
-// heights (about 1.8 km apart on the bundled maps) rounded to 0.1 m keep a report near 30 kB.
+// heights (about 1.7 km apart on the bundled maps), every number rounded to 0.1 m, keep the
+// world near 25 kB.
 constexpr int kGridPoints = 61;
-constexpr double kHeightResolution = 1e-4;  // km
+constexpr double kPerKm = 1e4;  // 0.1 m
+
+// k / 10⁴ (not k · 10⁻⁴) is the double nearest the decimal, so the JSON holds "6.773", not
+// "6.773000000000001".
+double rounded(double km) { return std::round(km * kPerKm) / kPerKm; }
 
 struct Box {
   double x0, x1, y0, y1;
@@ -38,14 +43,14 @@ nlohmann::json terrain_grid(const Model& m) {
   const Box box = figure_box(m);
   std::vector<double> xs(kGridPoints), ys(kGridPoints);
   for (int i = 0; i < kGridPoints; ++i) {
-    xs[i] = box.x0 + (box.x1 - box.x0) * i / (kGridPoints - 1);
-    ys[i] = box.y0 + (box.y1 - box.y0) * i / (kGridPoints - 1);
+    xs[i] = rounded(box.x0 + (box.x1 - box.x0) * i / (kGridPoints - 1));
+    ys[i] = rounded(box.y0 + (box.y1 - box.y0) * i / (kGridPoints - 1));
   }
   nlohmann::json z = nlohmann::json::array();
   for (const double y : ys) {
     nlohmann::json row = nlohmann::json::array();
     for (const double x : xs)
-      row.push_back(std::round(m.terrain->height(x, y) / kHeightResolution) * kHeightResolution);
+      row.push_back(rounded(m.terrain->height(x, y)));
     z.push_back(std::move(row));
   }
   return {{"x", xs}, {"y", ys}, {"z", std::move(z)}};

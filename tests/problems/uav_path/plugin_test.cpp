@@ -84,7 +84,7 @@ TEST(Plugin, ReportsTheWorldTheFiguresDraw) {
   const Vector x = test::straight_line(test::bundled_model("map2"), 2);
   const nlohmann::json world = problem->report(x)["world"];
   // The terrain as heights on a grid that covers the threats, sampled from map2's own terrain
-  // (docs/spec.md §2.1 with α = 0.21, β = 0.27, A = 2) to 0.1 m.
+  // (docs/spec.md §2.1 with α = 0.21, β = 0.27, A = 2), heights and grid points to 0.1 m.
   const auto& grid = world["terrain_grid"];
   ASSERT_EQ(grid["x"].size(), 61u);
   ASSERT_EQ(grid["y"].size(), 61u);
@@ -97,7 +97,7 @@ TEST(Plugin, ReportsTheWorldTheFiguresDraw) {
       const double r = std::hypot(gx, gy);
       const double z = 2.0 * std::abs(std::sin(gx / 5 + 1) + std::sin(gy / 5) + std::cos(0.21 * r) +
                                       std::sin(0.27 * r));
-      EXPECT_NEAR(grid["z"][j][i].get<double>(), z, 0.6e-4) << "at (" << gx << ", " << gy << ")";
+      EXPECT_NEAR(grid["z"][j][i].get<double>(), z, 2e-4) << "at (" << gx << ", " << gy << ")";
     }
   EXPECT_FALSE(world.contains("terrain"));
   ASSERT_EQ(world["threats"].size(), 5u);
