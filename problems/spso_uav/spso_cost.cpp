@@ -115,28 +115,42 @@ double length_cost(const PathView& path) {
   return sum;
 }
 
-double threat_cost(const PathView& path) {
+namespace {
+
+// J2 and J3 as MyCost.m sums them. With infeasible_is_infinite, the benchmark's terms (+inf
+// through a threat's collision radius or below ground); without, the finite formula continued
+// there, in the same operations, so that the two agree bit for bit wherever the first is finite.
+template <bool infeasible_is_infinite>
+double threat_sum(const PathView& path) {
   double sum = 0.0;
   for (const Threat& threat : path.scenario().threats) {
     for (std::size_t j = 0; j + 1 < path.points(); ++j) {
       const double d = point_segment_distance(threat.x, threat.y, path.x(j), path.y(j),
                                               path.x(j + 1), path.y(j + 1));
       if (d > threat.radius + kDroneSize + kDangerDistance) continue;
-      sum += d < threat.radius + kDroneSize ? kInf
-                                            : (threat.radius + kDroneSize + kDangerDistance) - d;
+      sum += infeasible_is_infinite && d < threat.radius + kDroneSize
+                 ? kInf
+                 : (threat.radius + kDroneSize + kDangerDistance) - d;
     }
   }
   return sum;
 }
 
-double altitude_cost(const PathView& path) {
+template <bool infeasible_is_infinite>
+double altitude_sum(const PathView& path) {
   const double middle = (path.scenario().z_max + path.scenario().z_min) / 2.0;
   double sum = 0.0;
   for (std::size_t k = 1; k <= path.nodes(); ++k) {
-    sum += path.z(k) < 0.0 ? kInf : std::abs(path.z(k) - middle);
+    sum += infeasible_is_infinite && path.z(k) < 0.0 ? kInf : std::abs(path.z(k) - middle);
   }
   return sum;
 }
+
+}  // namespace
+
+double threat_cost(const PathView& path) { return threat_sum<true>(path); }
+
+double altitude_cost(const PathView& path) { return altitude_sum<true>(path); }
 
 double smoothness_cost(const PathView& path) {
   double sum = 0.0;
@@ -158,6 +172,11 @@ double smoothness_cost(const PathView& path) {
 
 CostTerms cost_terms(const PathView& path) {
   return {length_cost(path), threat_cost(path), altitude_cost(path), smoothness_cost(path)};
+}
+
+CostTerms objective_terms(const PathView& path) {
+  return {length_cost(path), threat_sum<false>(path), altitude_sum<false>(path),
+          smoothness_cost(path)};
 }
 
 }  // namespace columba::spso

@@ -27,4 +27,9 @@ double smoothness_cost(const PathView& path);
 // All four terms; requires every point of the path to be indexable.
 CostTerms cost_terms(const PathView& path);
 
+// The same terms with MyCost.m's two +inf cases continued by their finite formulas: J2 charges
+// (R + 11) − d also inside R + 1, and J3 charges |z − 150| also below ground. The objective f of
+// the constrained form; equal to cost_terms() bit for bit wherever that is finite.
+CostTerms objective_terms(const PathView& path);
+
 }  // namespace columba::spso

@@ -48,6 +48,7 @@ class PathView {
   bool indexable(std::size_t k) const { return terrain_.indexable(x(k), y(k)); }
 
   const Scenario& scenario() const { return scenario_; }
+  const Terrain& terrain() const { return terrain_; }
 
  private:
   double pick(std::size_t k, double start, std::size_t block, double goal) const {

@@ -5,6 +5,7 @@
 
 #include "columba/error.hpp"
 #include "columba/plugin.hpp"
+#include "spso_constraints.hpp"
 
 namespace columba::spso {
 namespace {
@@ -76,6 +77,37 @@ nlohmann::json SpsoUavProblem::report(ConstVectorRef x) const {
   return with_nodes(x, [this](ConstVectorRef nodes) { return path_report(nodes); });
 }
 
+Eigen::Index SpsoUavProblem::constraint_count() const {
+  return static_cast<Eigen::Index>(
+      spso::constraint_count(scenario_, static_cast<std::size_t>(dimension() / 3)));
+}
+
+ConstrainedValue SpsoUavProblem::evaluate_constrained(ConstVectorRef x,
+                                                      VectorRef constraints) const {
+  return with_nodes(x, [&](ConstVectorRef nodes) { return constrained(nodes, constraints); });
+}
+
+// One pass for f and g, then the benchmark's cost without a second one: it is +inf exactly where
+// some g_i > 0, and f bit for bit elsewhere (objective_terms()); the tests hold it to evaluate().
+ConstrainedValue SpsoUavProblem::constrained(ConstVectorRef nodes, VectorRef constraints) const {
+  path_constraints(PathView(scenario_, *terrain_, nodes), constraints);
+  const double f = objective(nodes);
+  const bool feasible = (constraints.array() <= 0.0).all();
+  return {f, feasible ? f : std::numeric_limits<double>::infinity()};
+}
+
+double SpsoUavProblem::objective(ConstVectorRef nodes) const {
+  const PathView path(scenario_, *terrain_, nodes);
+  if (first_outside(path) == path.points()) return objective_terms(path).total();
+  const auto n = static_cast<Eigen::Index>(path.nodes());
+  const IndexRange columns = index_range(terrain_->columns());
+  const IndexRange rows = index_range(terrain_->rows());
+  NodeBuffer on_grid = nodes;
+  on_grid.head(n) = on_grid.head(n).cwiseMax(columns.lower).cwiseMin(columns.upper);
+  on_grid.segment(n, n) = on_grid.segment(n, n).cwiseMax(rows.lower).cwiseMin(rows.upper);
+  return objective_terms(PathView(scenario_, *terrain_, on_grid)).total();
+}
+
 double SpsoUavProblem::cost(ConstVectorRef nodes) const {
   const PathView path(scenario_, *terrain_, nodes);
   if (first_outside(path) != path.points()) return std::numeric_limits<double>::infinity();
@@ -84,10 +116,15 @@ double SpsoUavProblem::cost(ConstVectorRef nodes) const {
 
 nlohmann::json SpsoUavProblem::path_report(ConstVectorRef nodes) const {
   const PathView path(scenario_, *terrain_, nodes);
+  Vector g(constraint_count());
+  const double f = constrained(nodes, g).objective;
+  const double violation = g.cwiseMax(0.0).sum();
   const std::size_t outside = first_outside(path);
   if (outside != path.points()) {
     return {{"cost", nullptr},
             {"feasible", false},
+            {"objective", f},
+            {"violation", violation},
             {"outside_terrain",
              "node " + std::to_string(outside) + " at (" + std::to_string(path.x(outside)) +
                  ", " + std::to_string(path.y(outside)) + ") is outside the terrain grid"}};
@@ -103,6 +140,8 @@ nlohmann::json SpsoUavProblem::path_report(ConstVectorRef nodes) const {
           {"altitude_cost", finite_or_null(terms.altitude)},
           {"smoothness_cost", terms.smoothness},
           {"feasible", std::isfinite(terms.total())},
+          {"objective", f},
+          {"violation", violation},
           {"path_length", terms.length},
           {"path", vertices}};
 }

@@ -27,8 +27,18 @@ class SpsoUavProblem final : public Problem {
   double evaluate(ConstVectorRef x) const override;
   // A path through a threat or a node below ground costs +inf, as in the benchmark.
   bool may_return_infinity() const override { return true; }
-  // cost, the four terms, feasible, path_length and the path with absolute altitudes.
+  // cost, the four terms, feasible, path_length and the path with absolute altitudes, and the
+  // constrained form's objective and violation.
   nlohmann::json report(ConstVectorRef x) const override;
+
+  // The constrained form (README.md, "Constrained form"): f is the cost with its +inf cases
+  // continued by their finite formulas, and g measures how far each segment is inside a threat
+  // and each node below ground or off the grid. Tolerance 0: g <= 0 exactly when evaluate() is
+  // finite. No derivatives: f jumps at the terrain's cells and J4's 45-degree thresholds.
+  bool has_constraints() const override { return true; }
+  Eigen::Index constraint_count() const override;
+  double constraint_tolerance() const override { return 0.0; }
+  ConstrainedValue evaluate_constrained(ConstVectorRef x, VectorRef constraints) const override;
 
  private:
   using NodeBuffer = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, 3 * kMaxNodes, 1>;
@@ -44,6 +54,11 @@ class SpsoUavProblem final : public Problem {
     return f(ConstVectorRef(nodes));
   }
   double cost(ConstVectorRef nodes) const;
+  // f and the cost of the constrained form, g into constraints.
+  ConstrainedValue constrained(ConstVectorRef nodes, VectorRef constraints) const;
+  // objective_terms() of the path, each node off the grid first moved onto its edge (the
+  // benchmark has no height there).
+  double objective(ConstVectorRef nodes) const;
   nlohmann::json path_report(ConstVectorRef nodes) const;
 
   Scenario scenario_;
