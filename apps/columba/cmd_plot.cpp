@@ -9,6 +9,7 @@
 #include "plot/gnuplot.hpp"
 #include "columba/campaign/results.hpp"
 #include "cli_support.hpp"
+#include "columba/campaign/report_keys.hpp"
 #include "columba/error.hpp"
 #include "commands.hpp"
 
@@ -39,8 +40,9 @@ std::map<std::string, World> read_worlds(const std::vector<std::string>& argumen
     const std::string file = argument.substr(equals + 1);
     const nlohmann::json json = read_json(file);
     // A whole report (saved from `columba evaluate`) or its "world" object.
-    const bool report = json.is_object() && json.contains("world");
-    worlds[argument.substr(0, equals)] = world_from_json(report ? json["world"] : json, file);
+    const bool report = json.is_object() && json.contains(campaign::report_keys::world);
+    worlds[argument.substr(0, equals)] =
+        world_from_json(report ? json[campaign::report_keys::world] : json, file);
   }
   return worlds;
 }

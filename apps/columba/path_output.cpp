@@ -4,20 +4,35 @@
 #include <sstream>
 
 #include "cli_support.hpp"
+#include "columba/campaign/report_keys.hpp"
 #include "columba/error.hpp"
 
 namespace columba::cli {
 
+namespace keys = campaign::report_keys;
+
 nlohmann::json path_from_report(const nlohmann::json& report, const std::string& problem) {
-  if (report.is_object() && report.contains("path")) return report["path"];
-  if (report.is_object() && report.contains("waypoints") && report.contains("start") &&
-      report.contains("goal")) {
-    nlohmann::json path = nlohmann::json::array({report["start"]});
-    for (const auto& p : report["waypoints"]) path.push_back(p);
-    path.push_back(report["goal"]);
-    return path;
+  nlohmann::json path;
+  if (report.is_object() && report.contains(keys::path)) {
+    path = report[keys::path];
+  } else if (report.is_object() && report.contains(keys::waypoints) && report.contains(keys::start) &&
+             report.contains(keys::goal) && report[keys::waypoints].is_array()) {
+    path = nlohmann::json::array({report[keys::start]});
+    for (const auto& p : report[keys::waypoints]) path.push_back(p);
+    path.push_back(report[keys::goal]);
+  } else {
+    throw usage_error("problem '" + problem + "' reports no path (\"path\", or \"start\", "
+                      "\"waypoints\" and \"goal\"), so there is no path to write or draw");
   }
-  throw usage_error("problem '" + problem + "' reports no path, so --path-out has nothing to write");
+  if (!path.is_array())
+    throw usage_error("problem '" + problem + "' reports a \"path\" that is not an array of points");
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const auto& p = path[i];
+    if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() || !p[2].is_number())
+      throw usage_error("problem '" + problem + "' reports path vertex " + std::to_string(i) + " as " +
+                        p.dump() + "; a path's vertices must be [x, y, z] (docs/plugins.md, report keys)");
+  }
+  return path;
 }
 
 void write_path_csv(const nlohmann::json& report, const std::string& problem,
@@ -26,7 +41,7 @@ void write_path_csv(const nlohmann::json& report, const std::string& problem,
   csv.precision(17);
   csv << "x,y,z\n";
   for (const auto& p : path_from_report(report, problem))
-    csv << p.at(0).get<double>() << ',' << p.at(1).get<double>() << ',' << p.at(2).get<double>() << '\n';
+    csv << p[0].get<double>() << ',' << p[1].get<double>() << ',' << p[2].get<double>() << '\n';
   write_text(file, csv.str());
 }
 

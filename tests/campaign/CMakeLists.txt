@@ -2,8 +2,8 @@
 # `columba bench` CLI end to end (resume after SIGKILL, torn lines, refused changes, MPI).
 columba_add_test(campaign_test
   SOURCES statistics_test.cpp spec_test.cpp results_test.cpp table_test.cpp
-          campaign_cli_test.cpp
-  LIBRARIES Columba::campaign
+          path_output_test.cpp campaign_cli_test.cpp
+  LIBRARIES Columba::campaign columba_cli
   DEPENDS columba columba_plugin_pso columba_plugin_benchmarks)
 
 if(COLUMBA_HAVE_MPI)

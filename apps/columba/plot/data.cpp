@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "columba/campaign/report_keys.hpp"
 #include "columba/error.hpp"
 #include "path_output.hpp"
 
@@ -103,10 +104,11 @@ double cost_of(const Json& record) {
 }
 
 bool reports_path(const Json& record) {
+  namespace keys = campaign::report_keys;
   const auto& report = record["report"];
-  return report.is_object() && (report.contains("path") || (report.contains("waypoints") &&
-                                                             report.contains("start") &&
-                                                             report.contains("goal")));
+  return report.is_object() &&
+         (report.contains(keys::path) ||
+          (report.contains(keys::waypoints) && report.contains(keys::start) && report.contains(keys::goal)));
 }
 
 std::optional<BestPath> best_path(std::size_t pipeline, const std::vector<const Json*>& runs) {
@@ -124,8 +126,8 @@ World world_of(const std::string& label, const std::vector<const Json*>& records
   if (const auto it = worlds.find(label); it != worlds.end()) return it->second;
   for (const Json* r : records) {
     const auto& report = (*r)["report"];
-    if (report.is_object() && report.contains("world"))
-      return world_from_json(report["world"], "the report of " + label + "'s records");
+    if (report.is_object() && report.contains(campaign::report_keys::world))
+      return world_from_json(report[campaign::report_keys::world], "the report of " + label + "'s records");
   }
   return {};
 }

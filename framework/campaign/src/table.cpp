@@ -4,6 +4,7 @@
 #include <limits>
 #include <map>
 
+#include "columba/campaign/report_keys.hpp"
 #include "columba/error.hpp"
 
 namespace columba::campaign {
@@ -44,7 +45,7 @@ std::vector<double> values(const Records& runs, const char* key) {
 std::optional<Summary> path_lengths(const Records& runs) {
   std::vector<double> out;
   for (const Json* r : runs) {
-    const Json* v = report_value(*r, "path_length");
+    const Json* v = report_value(*r, report_keys::path_length);
     if (v == nullptr || !v->is_number()) return std::nullopt;
     out.push_back(v->get<double>());
   }
@@ -54,7 +55,7 @@ std::optional<Summary> path_lengths(const Records& runs) {
 std::optional<double> feasible_share(const Records& runs) {
   double feasible = 0;
   for (const Json* r : runs) {
-    const Json* v = report_value(*r, "feasible");
+    const Json* v = report_value(*r, report_keys::feasible);
     if (v == nullptr || !v->is_boolean()) return std::nullopt;
     feasible += v->get<bool>() ? 1 : 0;
   }

@@ -1,5 +1,7 @@
 #pragma once
 // The statistics of a campaign's results, one row per problem x pipeline, for `columba table`.
+// Besides the run's own numbers (cost, time, evaluations), a row reads two report keys of
+// report_keys.hpp when every run has them: path_length and feasible.
 
 #include <optional>
 #include <string>

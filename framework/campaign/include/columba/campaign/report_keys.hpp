@@ -1,0 +1,22 @@
+#pragma once
+// The keys of a problem's report(x) that the campaign tables, the figures and `--path-out` read,
+// by name; a problem of any kind may report them, and each is optional (docs/plugins.md, "Report
+// keys", is the contract for plugin authors). Nothing else of a report is interpreted: the rest is
+// stored in the results as the problem wrote it.
+
+namespace columba::campaign::report_keys {
+
+// A path: its vertices in order, each [x, y, z] (numbers), either all at once in "path" or as
+// "start", "waypoints" (the interior vertices) and "goal".
+inline constexpr const char* path = "path";
+inline constexpr const char* start = "start";
+inline constexpr const char* waypoints = "waypoints";
+inline constexpr const char* goal = "goal";
+// A number: the length of the path, tabulated as "mean path length" (the paper's Table 2).
+inline constexpr const char* path_length = "path_length";
+// A boolean: whether the point meets every constraint, tabulated as the share of feasible runs.
+inline constexpr const char* feasible = "feasible";
+// An object: what a figure draws under the path ("terrain_grid", "threats", "start", "goal").
+inline constexpr const char* world = "world";
+
+}  // namespace columba::campaign::report_keys
