@@ -1,5 +1,5 @@
 #pragma once
-// The pure formulas of the pigeon-inspired solvers (SPEC §1.2-1.4), free of any swarm state so the
+// The pure formulas of the pigeon-inspired solvers (docs/spec.md §1.2-1.4), free of any swarm state so the
 // tests can check each one against values worked out by hand. Every function is deterministic;
 // the ones that need randomness take the draw as a callable, so a test can script it.
 
@@ -47,7 +47,7 @@ std::int64_t ceil_product(double x);
 
 // Eq. (13): N_p(t) = ceil(N_p(t−1)/2), never below 1.
 std::int64_t halving_population(std::int64_t previous);
-// SPEC §1.4 reading of Eq. (20): N_p(t) = max(N_dec, ceil(w·N_p(t−1))).
+// docs/spec.md §1.4 reading of Eq. (20): N_p(t) = max(N_dec, ceil(w·N_p(t−1))).
 std::int64_t geometric_population(std::int64_t previous, double w, std::int64_t n_dec);
 // Eq. (20) literally: the constant ceil(w·N_pmax − N_dec).
 std::int64_t paper_population(std::int64_t n_max, double w, std::int64_t n_dec);
@@ -62,13 +62,13 @@ double compression_global(std::int64_t t, std::int64_t nc2, double s);
 // --- Landmark centre (Eq. 14) ---
 
 enum class CenterForm {
-  weighted_mean,  // Xc = Σ X_i·F_i / Σ F_i (SPEC default)
+  weighted_mean,  // Xc = Σ X_i·F_i / Σ F_i (docs/spec.md default)
   paper,          // Xc = Σ X_i·F_i / (N_p·Σ F_i), Eq. (14) as printed
 };
 
 // The weights F_i = 1/(g_i + eps), eps = DBL_EPSILON, with g_i = f_i when every cost is ≥ 0 and
 // g_i = f_i − 2·f_min otherwise (f_min < 0 the lowest cost), so the best weighs 1/|f_min| and no
-// weight is negative or infinite (SPEC §1.2). A cost of +inf weighs 0.
+// weight is negative or infinite (docs/spec.md §1.2). A cost of +inf weighs 0.
 Vector landmark_weights(const Vector& costs);
 
 // The centre of the columns of `positions` weighted by landmark_weights(costs). When every cost is

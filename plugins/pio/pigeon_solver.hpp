@@ -1,5 +1,5 @@
 #pragma once
-// The loop every pigeon-inspired solver runs (SPEC §1.2-1.5):
+// The loop every pigeon-inspired solver runs (docs/spec.md §1.2-1.5):
 //
 //   initial swarm (evaluated; counts against the budget)
 //   t = 1..Nc1:      map-and-compass move (the variant's own)  -> clip -> evaluate -> trace

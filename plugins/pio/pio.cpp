@@ -1,4 +1,4 @@
-// PIO (Duan & Qiao 2014), SPEC §1.2: velocity map and compass with a constant R, then the
+// PIO (Duan & Qiao 2014), docs/spec.md §1.2: velocity map and compass with a constant R, then the
 // halving landmark.
 
 #include <cmath>
@@ -25,7 +25,7 @@ class Pio final : public PigeonSolver {
     return settings;
   }
 
-  // SPEC §1.2 leaves V(0) open; the swarm starts at rest, so the first move is pure attraction.
+  // docs/spec.md §1.2 leaves V(0) open; the swarm starts at rest, so the first move is pure attraction.
   void prepare(Swarm& swarm) const override {
     swarm.velocity = Population::Zero(swarm.x.rows(), swarm.x.cols());
   }
@@ -47,7 +47,7 @@ class Pio final : public PigeonSolver {
 Component pio_component() {
   return solver_component<Pio>(
       "pio", kVersion,
-      std::string("Pigeon-inspired optimisation (Duan & Qiao 2014; SPEC 1.2): velocity map and "
+      std::string("Pigeon-inspired optimisation (Duan & Qiao 2014; docs/spec.md §1.2): velocity map and "
                   "compass, then the halving landmark.") + kStartNote);
 }
 

@@ -1,4 +1,4 @@
-// QPIO, SPEC §1.3: quantum-behaved map and compass with a constant R, then the halving landmark.
+// QPIO, docs/spec.md §1.3: quantum-behaved map and compass with a constant R, then the halving landmark.
 
 #include "components.hpp"
 #include "quantum.hpp"
@@ -30,7 +30,7 @@ class Qpio final : public QuantumPio {
 Component qpio_component() {
   return solver_component<Qpio>(
       "qpio", kVersion,
-      std::string("Quantum-behaved PIO (SPEC 1.3): quantum map and compass around the personal "
+      std::string("Quantum-behaved PIO (docs/spec.md §1.3): quantum map and compass around the personal "
                   "and global bests, then the halving landmark.") + kStartNote);
 }
 

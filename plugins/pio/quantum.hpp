@@ -1,5 +1,5 @@
 #pragma once
-// The quantum-behaved map and compass shared by QPIO and AOQPIO (SPEC §1.3, Eq. 9-12).
+// The quantum-behaved map and compass shared by QPIO and AOQPIO (docs/spec.md §1.3, Eq. 9-12).
 
 #include "pigeon_solver.hpp"
 

@@ -1,5 +1,5 @@
 #pragma once
-// The settings of the pigeon-inspired solvers and the options that set them (SPEC §1.2-1.4).
+// The settings of the pigeon-inspired solvers and the options that set them (docs/spec.md §1.2-1.4).
 //
 // One Settings struct serves PIO, QPIO and AOQPIO. Each solver declares only the options that mean
 // something for it; the others keep the values below, which are the PIO/QPIO behaviour (uniform

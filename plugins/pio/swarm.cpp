@@ -37,7 +37,7 @@ void reset_bests(Swarm& swarm) {
   swarm.global_x = swarm.x.col(best);
 }
 
-// SPEC §1.5 / the pipeline contract: a given start replaces the worst member of the population.
+// docs/spec.md §1.5 / the pipeline contract: a given start replaces the worst member of the population.
 void put_starts(Swarm& swarm, const std::vector<Vector>& start, Context& context) {
   const auto count = std::min<Eigen::Index>(static_cast<Eigen::Index>(start.size()), swarm.size());
   if (count == 0) return;
@@ -92,7 +92,7 @@ Swarm initial_swarm(const Settings& settings, const std::vector<Vector>& start, 
                 : uniform_population(bounds, n, context.random());
   swarm.cost.resize(swarm.x.cols());
   context.evaluator().evaluate(swarm.x, swarm.cost);
-  if (swarm.size() > n) keep_best(swarm, n);  // SPEC §1.4.1: the N best of the chaotic pool
+  if (swarm.size() > n) keep_best(swarm, n);  // docs/spec.md §1.4.1: the N best of the chaotic pool
   put_starts(swarm, start, context);
   reset_bests(swarm);
   return swarm;

@@ -1,4 +1,4 @@
-// PSO: global-best particle swarm with Clerc's constriction (SPEC §1.1).
+// PSO: global-best particle swarm with Clerc's constriction (docs/spec.md §1.1).
 //
 //   V = w V + c1 r1 (Xp - X) + c2 r2 (Xg - X),  |V| <= vmax,  X = clip(X + V)
 //
@@ -94,7 +94,7 @@ class Pso final : public Solver {
                       std::to_string(problem.dimension()));
   }
 
-  // The initial swarm is uniform in the bounds. SPEC §1.1 leaves the initial velocity open: we
+  // The initial swarm is uniform in the bounds. docs/spec.md §1.1 leaves the initial velocity open: we
   // draw it uniformly in [-vmax, vmax], the common choice, right after each position coordinate.
   Swarm initial_swarm(const Bounds& bounds, const Vector& vmax, Random& random) const {
     Swarm s;
@@ -166,4 +166,4 @@ class Pso final : public Solver {
 }  // namespace columba
 
 COLUMBA_PLUGIN(columba::solver_component<columba::Pso>(
-    "pso", "1.0.0", "Global-best particle swarm with Clerc's constriction (SPEC 1.1)"))
+    "pso", "1.0.0", "Global-best particle swarm with Clerc's constriction (docs/spec.md §1.1)"))

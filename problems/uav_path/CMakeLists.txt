@@ -1,4 +1,4 @@
-# The UAV path planning problem (SPEC §2). The core is a static library so that the tests and the
+# The UAV path planning problem (docs/spec.md §2). The core is a static library so that the tests and the
 # benchmark can reach its parts (scenario parsing, transform, cost) directly; the plugin is the
 # core plus the descriptor.
 

@@ -1,5 +1,5 @@
 #pragma once
-// The cost J of SPEC §2.3 and its terms: the forward pass shared by evaluate(), the gradient,
+// The cost J of docs/spec.md §2.3 and its terms: the forward pass shared by evaluate(), the gradient,
 // the least-squares form and the report.
 //
 //   J = c1·J_l + c2·J_t + c3·J_a + μ·violation

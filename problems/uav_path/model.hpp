@@ -3,7 +3,7 @@
 // along-track frame, the threats as arrays (structure of arrays, so the loops over them
 // vectorise) and the terrain object.
 //
-// Check points (SPEC §2.3), in this order everywhere in this plugin:
+// Check points (docs/spec.md §2.3), in this order everywhere in this plugin:
 //   indices 0 .. W+1             the path vertices P_0 = start, P_1..P_W, P_{W+1} = goal;
 //   index W+2 + 5·(i−1) + k      the sample at fraction kSampleFractions[k] of segment i = 1..W+1
 // — 6W + 7 points. The violation sums over all of them; the threat cost over the samples only.
@@ -20,7 +20,7 @@ namespace columba::uav {
 
 inline constexpr std::array<double, 5> kSampleFractions{0.1, 0.3, 0.5, 0.7, 0.9};
 inline constexpr int kSamplesPerSegment = static_cast<int>(kSampleFractions.size());
-// Horizontal distances to a threat axis are floored here (SPEC §2.3); squared, for d² floors.
+// Horizontal distances to a threat axis are floored here (docs/spec.md §2.3); squared, for d² floors.
 inline constexpr double kMinThreatDistance = 1e-6;
 inline constexpr double kMinThreatDistanceSquared = kMinThreatDistance * kMinThreatDistance;
 
@@ -40,7 +40,7 @@ struct Model {
   int sample_count() const { return kSamplesPerSegment * segment_count(); }
   int check_count() const { return vertex_count() + sample_count(); }
   int threat_count() const { return static_cast<int>(threat_x.size()); }
-  // Index of the sample k of segment i (1-based segment, as in SPEC).
+  // Index of the sample k of segment i (1-based segment, as in docs/spec.md).
   int sample_index(int segment, int k) const {
     return vertex_count() + kSamplesPerSegment * (segment - 1) + k;
   }

@@ -1,5 +1,5 @@
 #pragma once
-// The decision vector and the path it encodes (SPEC §2.2).
+// The decision vector and the path it encodes (docs/spec.md §2.2).
 //
 // x = (u_1..u_W, v_1..v_W, h_1..h_W): waypoint i sits at start + u_i·ê + v_i·n̂ in xy and at
 // altitude z = h_i. Waypoints are visited in increasing u; equal u keep their index order (a

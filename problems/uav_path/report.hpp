@@ -1,6 +1,6 @@
 #pragma once
 // report(x) of the UAV problem: the path in world coordinates, J and its terms, and the metrics
-// of SPEC §2.3. Keys:
+// of docs/spec.md §2.4. Keys:
 //   start, goal             [x, y, z] of P_0 and P_{W+1}
 //   waypoints               the W interior vertices P_1..P_W in visiting order, each [x, y, z]
 //   cost                    J = c1·length_cost + c2·threat_cost + c3·altitude_cost + μ·violation

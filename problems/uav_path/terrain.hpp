@@ -28,7 +28,7 @@ class Terrain {
   }
 };
 
-// SPEC §2.1: z_g = A·|sin(x/5 + 1) + sin(y/5) + cos(α·r) + sin(β·r)|, r = √(x² + y²).
+// docs/spec.md §2.1: z_g = A·|sin(x/5 + 1) + sin(y/5) + cos(α·r) + sin(β·r)|, r = √(x² + y²).
 // The gradient is undefined where the sum inside |·| is 0 (a crease of the terrain; we use 0,
 // the midpoint of the one-sided slopes' signs) and at the origin, where ∂r/∂x is taken as 0.
 class AnalyticTerrain final : public Terrain {

@@ -1,5 +1,5 @@
 #pragma once
-// The `uav_path` problem: SPEC §2's UAV path planning over a terrain with cylinder threats, on a
+// The `uav_path` problem: docs/spec.md §2's UAV path planning over a terrain with cylinder threats, on a
 // bundled map or a user's scenario file, with the exact gradient, the least-squares form and a
 // report of the path.
 

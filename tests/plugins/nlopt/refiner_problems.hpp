@@ -155,7 +155,7 @@ inline void expect_objective_fault(const std::string& solver, const nlohmann::js
 namespace columba::test {
 
 // A fixed start on a bundled UAV map: the W waypoints evenly spaced along the start-goal line at
-// mid altitude (decision layout u_1..u_W, v_1..v_W, h_1..h_W, SPEC §2.2).
+// mid altitude (decision layout u_1..u_W, v_1..v_W, h_1..h_W, docs/spec.md §2.2).
 inline Vector straight_uav_start(const Problem& uav) {
   const Bounds& b = uav.bounds();
   const Eigen::Index w = uav.dimension() / 3;

@@ -1,4 +1,4 @@
-// The formulas of SPEC §1.2-1.4 one by one, against values worked out by hand.
+// The formulas of docs/spec.md §1.2-1.4 one by one, against values worked out by hand.
 
 #include <gtest/gtest.h>
 

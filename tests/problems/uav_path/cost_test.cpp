@@ -1,4 +1,4 @@
-// The cost of SPEC §2.3 on hand-worked scenarios, the bundled maps' straight lines, and the
+// The cost of docs/spec.md §2.3 on hand-worked scenarios, the bundled maps' straight lines, and the
 // report's terms.
 
 #include <gtest/gtest.h>

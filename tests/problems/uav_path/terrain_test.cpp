@@ -1,4 +1,4 @@
-// The analytic terrain against SPEC §2.1 written with std::sin, its gradient against central
+// The analytic terrain against docs/spec.md §2.1 written with std::sin, its gradient against central
 // differences, and the branch-free sin/cos it uses against glibc.
 
 #include <gtest/gtest.h>
