@@ -10,6 +10,7 @@ add_library(columba_framework SHARED
   src/context.cpp
   src/error.cpp
   src/evaluator.cpp
+  src/gradient_check.cpp
   src/options.cpp
   src/pipeline.cpp
   src/plugin.cpp
