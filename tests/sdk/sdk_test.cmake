@@ -208,6 +208,13 @@ function(step_pkg_config)
                       -fvisibility-inlines-hidden -Wall -Wextra -Werror
                       ${SOURCE_DIR}/examples/third_party_solver/one_plus_one_es.cpp ${flags}
                       -o ${out})
+  # The recipe gives the plugin a RUNPATH: ldd resolves libcolumba without LD_LIBRARY_PATH.
+  unset(ENV{LD_LIBRARY_PATH})
+  run_checked(COMMAND ldd ${out} OUTPUT linked)
+  if(linked MATCHES "not found")
+    fail("ldd ${out} finds not every library:\n${linked}")
+  endif()
+  expect_contains("${linked}" "libcolumba.so.0 => ${PREFIX}/lib")
   set(ENV{COLUMBA_PLUGIN_PATH} ${WORK}/pkg-config)
   run_checked(COMMAND ${COLUMBA} plugins show one_plus_one_es OUTPUT shown)
   expect_contains("${shown}" "file: ${out}")

@@ -2,13 +2,16 @@
 // The registry: finds plugin libraries, checks them, lists their components and makes problems and
 // solvers by name.
 //
-// It scans, in order: the plugin folder beside the running program (<exe>/../lib/columba/plugins,
-// true of the build tree and of an installed tree alike; the install prefix's folder when the
-// program has none beside it) and every folder of COLUMBA_PLUGIN_PATH (colon-separated). Every
-// `.so` there is opened; a file that fails to load or has no descriptor is recorded in failures()
-// (file and the loader's reason) and skipped, so one broken plugin never hides the others. A
-// library built against another ABI version is refused the same way, naming both versions. Two
-// components with the same name are an error naming both files.
+// default_search_path(), in order: the plugin folder beside libcolumba itself
+// (<libdir>/columba/plugins, where libdir is the folder the loaded libcolumba.so lives in: the
+// build tree's lib/ and an installed tree's alike, wherever the tree was moved), or, when there is
+// no such folder, the plugin folder of the install prefix configured at build time; then every
+// folder of COLUMBA_PLUGIN_PATH (colon-separated, empty entries ignored). A file reached twice
+// (same canonical path) is loaded once. Every `.so` there is opened; a file that fails to load,
+// has no descriptor, was built against another ABI version (both versions named) or throws while
+// describing itself (its descriptor or a component's options()) is recorded in failures() (file
+// and reason) and skipped, so one broken plugin never hides the others. Two components of the same
+// kind and name are an error naming both files.
 //
 // Objects made here hold their library loaded: they may outlive the registry.
 
