@@ -20,6 +20,7 @@ option(COLUMBA_WITH_CERES "Build the Ceres refiners (plugins/ceres)" ON)
 option(COLUMBA_WITH_NLOPT "Build the NLopt refiners (plugins/nlopt)" ON)
 option(COLUMBA_WITH_GDAL "Build the raster terrain library (problems/raster) and the problems that use it (uav_path, spso_uav)" ON)
 option(COLUMBA_WITH_MPI "Spread campaigns over MPI ranks (framework/campaign)" ON)
+option(COLUMBA_WITH_OMPL "Build the OMPL planners (plugins/ompl)" ON)
 
 # Our warnings, linked PRIVATE to every target of this tree (see the end of this file), so that
 # neither a third party building against the SDK nor Eigen's headers inherit them.
@@ -66,6 +67,7 @@ endfunction()
 columba_optional_dependency(CERES Ceres)
 columba_optional_dependency(NLOPT NLopt)
 columba_optional_dependency(GDAL GDAL)
+columba_optional_dependency(OMPL ompl)
 # Only MPI's C interface is used (the project enables no C compiler, hence the CXX component
 # without the deprecated C++ bindings).
 set(MPI_CXX_SKIP_MPICXX ON CACHE BOOL "Skip the MPI C++ bindings")
@@ -81,6 +83,7 @@ add_subdirectory(framework/campaign)
 # The folders that need an optional dependency, and which one.
 set(columba_needs_plugins/ceres CERES)
 set(columba_needs_plugins/nlopt NLOPT)
+set(columba_needs_plugins/ompl OMPL)
 set(columba_needs_problems/raster GDAL)
 set(columba_needs_problems/spso_uav GDAL)
 set(columba_needs_problems/uav_path GDAL)
