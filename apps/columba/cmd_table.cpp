@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <iostream>
 
+#include "columba/campaign/ompl_log.hpp"
 #include "columba/campaign/results.hpp"
 #include "columba/campaign/table.hpp"
 #include "columba/error.hpp"
@@ -25,6 +26,7 @@ struct TableArguments {
   std::string reference;
   std::string format = "text";
   std::string layout = "long";
+  std::string problem;  // --format ompl: the one problem label to write
 };
 
 void print(const TextTable& table, const std::string& format) {
@@ -38,6 +40,10 @@ void print(const TextTable& table, const std::string& format) {
 }
 
 void tabulate(const TableArguments& args) {
+  if (args.format == "ompl") {
+    campaign::write_ompl_log(read_results(args.results), args.problem, std::cout);
+    return;
+  }
   const CampaignTable table = build_table(read_results(args.results), args.reference);
   print(args.layout == "paper" ? paper_layout(table) : long_layout(table), args.format);
   if (args.layout == "long" && args.format != "csv")
@@ -58,9 +64,13 @@ void add_table_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--reference", args->reference,
                   "Pipeline label the others are tested against (default: the first in the file)");
-  cmd->add_option("--format", args->format, "Output format")
-      ->check(CLI::IsMember({"text", "md", "csv"}))
+  cmd->add_option("--format", args->format,
+                  "Output format; ompl: OMPL's benchmark log of one problem, for "
+                  "ompl_benchmark_statistics and Planner Arena")
+      ->check(CLI::IsMember({"text", "md", "csv", "ompl"}))
       ->capture_default_str();
+  cmd->add_option("--problem", args->problem,
+                  "With --format ompl: the problem label to write (default: the only one)");
   cmd->add_option("--layout", args->layout,
                   "long: a row per problem x pipeline with every statistic; paper: Table 2 of the "
                   "paper (mean path length, cost and time per problem)")

@@ -3,6 +3,7 @@
 add_library(columba_campaign SHARED
   src/cluster.cpp
   src/diff.cpp
+  src/ompl_log.cpp
   src/progress.cpp
   src/results.cpp
   src/runner.cpp

@@ -9,3 +9,7 @@ columba_add_test(ompl_test
   DEPENDS columba_plugin_ompl columba_plugin_uav_path columba_plugin_benchmarks)
 target_include_directories(ompl_test PRIVATE ${PROJECT_SOURCE_DIR}/plugins/ompl)
 target_include_directories(ompl_test SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+# `columba table --format ompl` read back by OMPL's own ompl_benchmark_statistics (ompl-demos).
+columba_add_test(ompl_log_test
+  SOURCES ompl_log_test.cpp
+  DEPENDS columba columba_plugin_ompl columba_plugin_uav_path)
