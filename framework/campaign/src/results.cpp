@@ -7,7 +7,6 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include "columba/error.hpp"
 
@@ -20,14 +19,6 @@ bool parse_record(const std::string& line, nlohmann::json& record) {
   return !record.is_discarded() && record.is_object();
 }
 
-std::string read_text(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw usage_error("cannot read file '" + path.string() + "'");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 std::string system_error(const std::string& what, const std::filesystem::path& file) {
   return what + " '" + file.string() + "': " + std::strerror(errno);
 }
@@ -37,19 +28,18 @@ std::string system_error(const std::string& what, const std::filesystem::path& f
 ResultsScan scan_results(const std::filesystem::path& file) {
   ResultsScan scan;
   if (!std::filesystem::exists(file)) return scan;
-  const std::string text = read_text(file);
-  std::size_t begin = 0;
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw usage_error("cannot read file '" + file.string() + "'");
   std::size_t line_number = 0;
-  while (begin < text.size()) {
+  for (std::string line; std::getline(in, line);) {
     ++line_number;
-    const std::size_t end = text.find('\n', begin);
-    const bool last = end == std::string::npos || end + 1 == text.size();
-    nlohmann::json record;
-    if (end == std::string::npos) {
+    if (in.eof()) {  // the file ended before a newline
       scan.torn = "line " + std::to_string(line_number) + " has no newline (an interrupted write)";
       return scan;
     }
-    if (!parse_record(text.substr(begin, end - begin), record)) {
+    const bool last = in.peek() == std::ifstream::traits_type::eof();
+    nlohmann::json record;
+    if (!parse_record(line, record)) {
       if (last) {
         scan.torn = "line " + std::to_string(line_number) + " is not a JSON object";
         return scan;
@@ -58,8 +48,7 @@ ResultsScan scan_results(const std::filesystem::path& file) {
                   ": not a JSON record (the file is corrupt before its last line)");
     }
     scan.records.push_back(std::move(record));
-    begin = end + 1;
-    scan.good_bytes = begin;
+    scan.good_bytes += line.size() + 1;
   }
   return scan;
 }
