@@ -11,7 +11,9 @@ add_library(columba_framework SHARED
   src/error.cpp
   src/evaluator.cpp
   src/gradient_check.cpp
+  src/feasibility.cpp
   src/options.cpp
+  src/path.cpp
   src/pipeline.cpp
   src/plugin.cpp
   src/plugin_file.cpp

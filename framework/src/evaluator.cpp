@@ -62,11 +62,107 @@ double Evaluator::checked(double cost, ConstVectorRef x) const {
 
 // The first in-bounds point is kept even at +inf: on a problem where +inf is legitimate, a run
 // that never leaves the infinite plateau still has a point to report (cost +inf, infeasible).
-void Evaluator::consider(double cost, ConstVectorRef x) {
-  if ((cost < best_cost_ || best_x_.size() == 0) && problem_.bounds().contains(x)) {
+void Evaluator::consider(double cost, ConstVectorRef x, bool feasible) {
+  const bool better = best_x_.size() == 0 || (feasible && !best_feasible_) ||
+                      (feasible == best_feasible_ && cost < best_cost_);
+  if (better && problem_.bounds().contains(x)) {
     best_cost_ = cost;
     best_x_ = x;
+    best_feasible_ = feasible;
   }
+}
+
+void Evaluator::check_constrained(ConstVectorRef constraints, ConstVectorRef x) const {
+  if (constraints.hasNaN())
+    throw Error("problem '" + problem_.name() + "' returned a NaN constraint at x = " +
+                point_text(x));
+}
+
+double Evaluator::violation(ConstVectorRef constraints) const {
+  const double tolerance = problem_.constraint_tolerance();
+  return (constraints.array() - tolerance).cwiseMax(0.0).sum();
+}
+
+ConstrainedValue Evaluator::evaluate_constrained(ConstVectorRef x, VectorRef constraints) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  if (remaining() == 0) {
+    constraints.setConstant(inf);
+    return {inf, inf};
+  }
+  ++evaluations_;
+  ConstrainedValue value =
+      guarded(problem_, x, [&] { return problem_.evaluate_constrained(x, constraints); });
+  value.cost = checked(value.cost, x);
+  value.objective = checked(value.objective, x);
+  check_constrained(constraints, x);
+  consider(value.cost, x, violation(constraints) == 0.0);
+  return value;
+}
+
+ConstrainedValue Evaluator::evaluate_constrained_with_derivatives(ConstVectorRef x,
+                                                                  VectorRef constraints,
+                                                                  VectorRef objective_gradient,
+                                                                  double* jacobian) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  const auto n = problem_.dimension(), m = problem_.constraint_count();
+  if (remaining() == 0) {
+    constraints.setConstant(inf);
+    objective_gradient.setZero();
+    if (jacobian != nullptr) std::fill_n(jacobian, n * m, 0.0);
+    return {inf, inf};
+  }
+  ++evaluations_;
+  ConstrainedValue value = guarded(problem_, x, [&] {
+    return problem_.evaluate_constrained_with_derivatives(x, constraints, objective_gradient,
+                                                          jacobian);
+  });
+  value.cost = checked(value.cost, x);
+  value.objective = checked(value.objective, x);
+  check_constrained(constraints, x);
+  const bool finite_jacobian =
+      jacobian == nullptr || Eigen::Map<const Vector>(jacobian, n * m).allFinite();
+  if (!objective_gradient.allFinite() || !finite_jacobian)
+    throw Error("problem '" + problem_.name() +
+                "' returned a non-finite derivative of its constrained form at x = " +
+                point_text(x));
+  consider(value.cost, x, violation(constraints) == 0.0);
+  return value;
+}
+
+void Evaluator::evaluate_constrained_batch(const Population& population, VectorRef objectives,
+                                           VectorRef violations) {
+  const auto n = population.cols();
+  const auto k = static_cast<Eigen::Index>(std::min<std::int64_t>(n, remaining()));
+  const auto m = problem_.constraint_count();
+  if (constraint_scratch_.rows() != m || constraint_scratch_.cols() < n)
+    constraint_scratch_.resize(m, n);
+  Vector costs = Vector::Constant(n, std::numeric_limits<double>::infinity());
+  objectives.setConstant(std::numeric_limits<double>::infinity());
+  violations.setConstant(std::numeric_limits<double>::infinity());
+  auto evaluate_column = [&](std::size_t jj) {
+    const auto j = static_cast<Eigen::Index>(jj);
+    const auto column = population.col(j);
+    auto g = constraint_scratch_.col(j);
+    const ConstrainedValue value =
+        guarded(problem_, column, [&] { return problem_.evaluate_constrained(column, g); });
+    costs[j] = checked(value.cost, column);
+    objectives[j] = checked(value.objective, column);
+    check_constrained(g, column);
+    violations[j] = violation(g);
+  };
+  if (pool_ != nullptr) {
+    pool_->parallel_for(static_cast<std::size_t>(k), evaluate_column);
+  } else {
+    for (Eigen::Index j = 0; j < k; ++j) evaluate_column(static_cast<std::size_t>(j));
+  }
+  evaluations_ += k;
+  for (Eigen::Index j = 0; j < k; ++j) consider(costs[j], population.col(j), violations[j] == 0.0);
+}
+
+bool Evaluator::charge(std::int64_t evaluations) {
+  const std::int64_t granted = std::min(evaluations, remaining());
+  evaluations_ += granted;
+  return granted == evaluations;
 }
 
 double Evaluator::evaluate(ConstVectorRef x) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <numeric>
 
 #include "columba/error.hpp"
 #include "columba/random.hpp"
@@ -17,8 +18,31 @@ std::string trim(const std::string& text) {
   return text.substr(first, text.find_last_not_of(" \t\n") - first + 1);
 }
 
+constexpr int kMaxStarts = 1000;
+
+// A start count from JSON (an integer) or the command line (its text).
+int parse_starts(const nlohmann::json& value, const std::string& where) {
+  long long starts = 0;
+  bool ok = value.is_number_integer();
+  if (ok) starts = value.get<long long>();
+  if (value.is_string()) {
+    const std::string text = value.get<std::string>();
+    std::size_t used = 0;
+    try {
+      starts = std::stoll(text, &used);
+      ok = used == text.size();
+    } catch (const std::exception&) {
+      ok = false;
+    }
+  }
+  if (!ok || starts < 1 || starts > kMaxStarts)
+    throw usage_error(where + ": \"starts\" must be an integer in [1, " +
+                      std::to_string(kMaxStarts) + "], got " + value.dump());
+  return static_cast<int>(starts);
+}
+
 StageSpec stage_from_json(const nlohmann::json& json, const std::string& where) {
-  if (json.is_string()) return {json.get<std::string>(), nlohmann::json::object(), {}};
+  if (json.is_string()) return {json.get<std::string>(), nlohmann::json::object(), {}, 1};
   if (!json.is_object() || !json.contains("solver") || !json["solver"].is_string())
     throw usage_error(where + ": a stage must be a solver name or an object with a \"solver\" key");
   StageSpec stage;
@@ -31,9 +55,11 @@ StageSpec stage_from_json(const nlohmann::json& json, const std::string& where) 
       stage.options = value;
     } else if (key == "budget") {
       stage.budget = budget_from_json(value, where + " (stage '" + stage.solver + "')");
+    } else if (key == "starts") {
+      stage.starts = parse_starts(value, where + " (stage '" + stage.solver + "')");
     } else {
       throw usage_error(where + ": unknown stage key \"" + key +
-                        "\"; valid keys: solver, options, budget");
+                        "\"; valid keys: solver, options, budget, starts");
     }
   }
   return stage;
@@ -54,7 +80,7 @@ PipelineSpec parse_pipeline(const std::string& text) {
     const auto arrow = text.find("->", begin);
     const std::string name = trim(text.substr(begin, arrow == std::string::npos ? std::string::npos : arrow - begin));
     if (name.empty()) throw usage_error("pipeline '" + text + "' has an empty stage");
-    spec.stages.push_back({name, nlohmann::json::object(), {}});
+    spec.stages.push_back({name, nlohmann::json::object(), {}, 1});
     if (arrow == std::string::npos) break;
     begin = arrow + 2;
   }
@@ -83,14 +109,30 @@ PipelineSpec pipeline_from_json(const nlohmann::json& json, const std::string& w
 nlohmann::json to_json(const PipelineSpec& spec) {
   nlohmann::json stages = nlohmann::json::array();
   for (const auto& s : spec.stages)
-    stages.push_back({{"solver", s.solver}, {"options", s.options}, {"budget", to_json(s.budget)}});
+    stages.push_back({{"solver", s.solver},
+                      {"options", s.options},
+                      {"budget", to_json(s.budget)},
+                      {"starts", s.starts}});
   return {{"stages", stages}, {"budget", to_json(spec.budget)}};
 }
+
+namespace {
+
+// "starts" is the pipeline's own stage setting, not a solver option.
+void set_stage_option(StageSpec& stage, const std::string& option, const nlohmann::json& value) {
+  if (option == "starts") {
+    stage.starts = parse_starts(value, "--solver-opt " + stage.solver + ".starts");
+  } else {
+    stage.options[option] = value;
+  }
+}
+
+}  // namespace
 
 void apply_stage_options(PipelineSpec& spec, const nlohmann::json& key_values) {
   for (const auto& [key, value] : key_values.items()) {
     if (spec.stages.size() == 1) {
-      spec.stages.front().options[key] = value;
+      set_stage_option(spec.stages.front(), key, value);
       continue;
     }
     const auto dot = key.rfind('.');
@@ -103,7 +145,7 @@ void apply_stage_options(PipelineSpec& spec, const nlohmann::json& key_values) {
     bool applied = false;
     for (std::size_t i = 0; i < spec.stages.size(); ++i) {
       if (stage_name == std::to_string(i + 1) || stage_name == spec.stages[i].solver) {
-        spec.stages[i].options[option] = value;
+        set_stage_option(spec.stages[i], option, value);
         applied = true;
       }
     }
@@ -135,6 +177,60 @@ void append_trace(std::vector<TraceRow>& all, const Result& stage, const std::st
   }
 }
 
+// Runs a stage once from its first start point, or (starts > 1) once from each of its first
+// `starts` start points with an equal share of what is left of its budget, keeping the best; the
+// other answers become the candidates, best first.
+Result run_stage(const Problem& problem, Solver& solver, const std::vector<Vector>& start,
+                 const std::vector<double>& start_costs, int starts, const RunSettings& settings,
+                 std::vector<StartResult>& records) {
+  const std::size_t count =
+      start.empty() ? 1 : std::min(start.size(), static_cast<std::size_t>(starts));
+  const auto clock_start = std::chrono::steady_clock::now();
+  std::vector<Result> results;
+  std::int64_t evaluations = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    const double used =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
+    Budget share = remaining_of(settings.budget, evaluations, used);
+    const auto parts = static_cast<double>(count - i);
+    if (share.evaluations) share.evaluations = *share.evaluations / static_cast<std::int64_t>(count - i);
+    if (share.seconds) share.seconds = *share.seconds / parts;
+    if ((share.evaluations && *share.evaluations <= 0) || (share.seconds && *share.seconds <= 0))
+      break;
+    RunSettings one = settings;
+    one.budget = share;
+    std::vector<Vector> from;
+    if (!start.empty()) from = count == 1 ? start : std::vector<Vector>{start[i]};
+    const double cost_in = start.empty() ? std::numeric_limits<double>::infinity() : start_costs[i];
+    results.push_back(run_solver(problem, solver, from, one));
+    evaluations += results.back().evaluations;
+    records.push_back({cost_in, results.back().best_cost, results.back().evaluations,
+                       results.back().stop_reason});
+  }
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < results.size(); ++i)
+    if (results[i].best_cost < results[best].best_cost) best = i;
+  Result out = results[best];
+  if (results.size() > 1) {
+    out.evaluations = evaluations;
+    out.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
+    out.candidates.clear();
+    std::vector<std::size_t> order(results.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return results[a].best_cost < results[b].best_cost;
+    });
+    out.candidate_costs.clear();
+    for (const std::size_t i : order) {
+      if (i == best) continue;
+      out.candidates.push_back(results[i].best_x);
+      out.candidate_costs.push_back(results[i].best_cost);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 PipelineResult run_pipeline(const Registry& registry, const Problem& problem,
@@ -159,9 +255,19 @@ PipelineResult run_pipeline(const Registry& registry, const Problem& problem,
     stage_settings.seed = k == 0 ? settings.seed : derive_seed(settings.seed, {"stage"}, k);
     stage_settings.budget = spec.stages[k].budget.tightened_by(left);
     std::vector<Vector> start;
-    if (k > 0) start.push_back(result.best_x);
-    const Result stage = run_solver(problem, *solvers[k], start, stage_settings);
-
+    std::vector<double> start_costs;
+    if (k > 0) {
+      start.push_back(result.best_x);
+      start_costs.push_back(result.best_cost);
+      if (spec.stages[k].starts > 1) {
+        start.insert(start.end(), result.candidates.begin(), result.candidates.end());
+        start_costs.insert(start_costs.end(), result.candidate_costs.begin(),
+                           result.candidate_costs.end());
+      }
+    }
+    std::vector<StartResult> starts;
+    const Result stage = run_stage(problem, *solvers[k], start, start_costs,
+                                   spec.stages[k].starts, stage_settings, starts);
     StageResult record;
     record.solver = spec.stages[k].solver;
     record.version = registry.find(ComponentKind::solver, record.solver).version;
@@ -173,6 +279,7 @@ PipelineResult run_pipeline(const Registry& registry, const Problem& problem,
     record.iterations = stage.iterations;
     record.seconds = stage.seconds;
     record.stop_reason = stage.stop_reason;
+    record.starts = std::move(starts);
     out.stages.push_back(record);
 
     append_trace(result.trace, stage, record.solver, spec.stages.size() > 1, result.evaluations,
@@ -180,6 +287,8 @@ PipelineResult run_pipeline(const Registry& registry, const Problem& problem,
     if (stage.best_cost < result.best_cost) {
       result.best_cost = stage.best_cost;
       result.best_x = stage.best_x;
+      result.candidates = stage.candidates;
+      result.candidate_costs = stage.candidate_costs;
     }
     result.evaluations += stage.evaluations;
     result.iterations += stage.iterations;
@@ -189,8 +298,25 @@ PipelineResult run_pipeline(const Registry& registry, const Problem& problem,
   return out;
 }
 
+namespace {
+
+nlohmann::json finite_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
+nlohmann::json starts_json(const std::vector<StartResult>& starts) {
+  nlohmann::json all = nlohmann::json::array();
+  for (const StartResult& s : starts)
+    all.push_back({{"cost_in", finite_or_null(s.cost_in)},
+                   {"cost_out", finite_or_null(s.cost_out)},
+                   {"evaluations", s.evaluations},
+                   {"stop_reason", to_string(s.stop_reason)}});
+  return all;
+}
+
+}  // namespace
+
 nlohmann::json to_json(const StageResult& stage) {
-  auto finite_or_null = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
   return {{"solver", stage.solver},
           {"version", stage.version},
           {"options", stage.options},
@@ -199,7 +325,8 @@ nlohmann::json to_json(const StageResult& stage) {
           {"evaluations", stage.evaluations},
           {"iterations", stage.iterations},
           {"seconds", stage.seconds},
-          {"stop_reason", to_string(stage.stop_reason)}};
+          {"stop_reason", to_string(stage.stop_reason)},
+          {"starts", starts_json(stage.starts)}};
 }
 
 }  // namespace columba

@@ -21,6 +21,15 @@ void Problem::residuals(ConstVectorRef, VectorRef, double*) const {
   throw Error("problem '" + name() + "' has no least-squares form");
 }
 
+ConstrainedValue Problem::evaluate_constrained(ConstVectorRef, VectorRef) const {
+  throw Error("problem '" + name() + "' has no constrained form");
+}
+
+ConstrainedValue Problem::evaluate_constrained_with_derivatives(ConstVectorRef, VectorRef,
+                                                                VectorRef, double*) const {
+  throw Error("problem '" + name() + "' has no derivatives of its constrained form");
+}
+
 Vector Problem::import_point(const nlohmann::json&) const {
   throw usage_error("problem '" + name() + "' cannot import a point from a description; give the " +
                     "decision vector instead");

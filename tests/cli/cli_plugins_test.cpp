@@ -2,6 +2,7 @@
 // cases given through COLUMBA_PLUGIN_PATH (broken files, an ABI mismatch, duplicate names).
 
 #include "cli_test_support.hpp"
+#include "columba/abi.hpp"
 
 namespace columba {
 namespace {
@@ -107,7 +108,7 @@ TEST(CliPlugins, AnAbiMismatchNamesTheFileAndBothVersions) {
   EXPECT_EQ(row_of(r.out, "from_the_future"), "");
   EXPECT_THAT(r.err, HasSubstr((test::test_plugin_dir("abi") / "columba_test_abi_mismatch.so").string()));
   EXPECT_THAT(r.err, HasSubstr("ABI version 999"));
-  EXPECT_THAT(r.err, HasSubstr("ABI version 1"));
+  EXPECT_THAT(r.err, HasSubstr("ABI version " + std::to_string(kAbiVersion)));
 }
 
 TEST(CliPlugins, DuplicateNamesAreAnErrorNamingBothFiles) {

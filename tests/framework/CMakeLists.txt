@@ -9,6 +9,7 @@ columba_add_test(framework_test
     random_test.cpp
     thread_pool_test.cpp
     evaluator_test.cpp
+    constrained_evaluator_test.cpp
     context_test.cpp
     pipeline_spec_test.cpp
     pipeline_run_test.cpp

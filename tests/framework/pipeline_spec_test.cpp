@@ -88,7 +88,7 @@ TEST(PipelineFromJson, RefusalsNameTheFileAndTheValidKeys) {
             "p.json: \"stages\" must be a non-empty array");
   EXPECT_THAT(refusal({{"stages", "pso"}}), HasSubstr("\"stages\" must be a non-empty array"));
   EXPECT_EQ(refusal({{"stages", {{{"solver", "pso"}, {"option", {}}}}}}),
-            "p.json: unknown stage key \"option\"; valid keys: solver, options, budget");
+            "p.json: unknown stage key \"option\"; valid keys: solver, options, budget, starts");
   EXPECT_THAT(refusal({{"stages", {{{"options", {}}}}}}),
               HasSubstr("p.json: a stage must be a solver name or an object with a \"solver\" key"));
   EXPECT_THAT(refusal({{"stages", {42}}}), HasSubstr("a stage must be a solver name"));

@@ -4,7 +4,7 @@
 // the layout or the virtual interface of a type that crosses the plugin boundary (Problem, Solver,
 // Context, Evaluator, Options, Component, PluginDescriptor).
 
-#define COLUMBA_ABI_VERSION 1
+#define COLUMBA_ABI_VERSION 2
 
 namespace columba {
 inline constexpr int kAbiVersion = COLUMBA_ABI_VERSION;

@@ -26,6 +26,16 @@
 
 namespace columba {
 
+// The `count` best columns of `points` by cost (ties keep column order) that are distinct: every
+// pair, and each of them with `exclude` when it is not empty, differs by at least `min_distance`
+// in the root mean square of the coordinate differences measured in bound widths (0.01: one per
+// cent of the box). Infinite costs are never chosen.
+// Returns the column indices.
+std::vector<Eigen::Index> distinct_points(const Population& points, const Vector& costs,
+                                          const Bounds& bounds, std::size_t count,
+                                          const Vector& exclude = Vector(),
+                                          double min_distance = 0.01);
+
 class Context {
  public:
   Context(Evaluator& evaluator, Random& random, const Budget& budget,
@@ -41,6 +51,11 @@ class Context {
   void end_iteration(std::int64_t population = 0, const std::string& phase = {});
   std::int64_t iterations() const { return iterations_; }
 
+  // Offers the points a solver ends with (a swarm's personal bests, say, with their costs) as
+  // the result's candidates: the best distinct ones other than the best point, at most
+  // `count` of them. Call before finish().
+  void keep_candidates(const Population& points, const Vector& costs, std::size_t count = 16);
+
   // Lets a solver that does not iterate in the usual sense (a local method) name its stop reason;
   // finish() still prefers a budget that ran out.
   Result finish(StopReason solver_reason);
@@ -55,6 +70,9 @@ class Context {
   Budget budget_;
   std::vector<Observer*> observers_;
   std::vector<TraceRow> trace_;
+  Population candidate_points_;
+  Vector candidate_costs_;
+  std::size_t candidate_count_ = 0;
   std::int64_t iterations_ = 0;
   bool observer_stop_ = false;
 };

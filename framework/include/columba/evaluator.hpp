@@ -3,10 +3,17 @@
 // evaluations, enforces the evaluation, time and target budgets, evaluates populations on the
 // thread pool, checks every cost for NaN/inf, and remembers the best in-bounds point it has seen.
 //
+// The best point: feasible before infeasible, then the lower cost (evaluate()'s, also for
+// constrained evaluations), ties keeping the earlier point. A constrained evaluation knows whether
+// its point is feasible (every g_i <= the problem's tolerance); a plain evaluation knows only the
+// cost and counts as feasible unless the cost is +inf, so on a penalised cost the ranking is
+// exactly the cost's.
+//
 // Results never depend on the thread count: each column is evaluated independently into its own
 // slot, and the best is updated afterwards in column order (ties keep the earlier column).
 
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 
@@ -23,6 +30,9 @@ class Evaluator {
   Evaluator(const Problem& problem, const Budget& budget, ThreadPool* pool);
 
   const Problem& problem() const { return problem_; }
+  // The run's thread pool (null: one thread), for solvers that parallelise work of their own
+  // that is not an evaluation (a planner's search); results must not depend on its size.
+  ThreadPool* pool() const { return pool_; }
 
   // One point. When no evaluation budget is left, returns +inf without evaluating.
   double evaluate(ConstVectorRef x);
@@ -38,6 +48,27 @@ class Evaluator {
   // Residual calls do not update the best point: their sum of squares may be a surrogate. They
   // do not check the budget either (residuals cannot be +inf): check exhausted() before calling.
   void residuals(ConstVectorRef x, VectorRef residuals, double* jacobian);
+
+  // --- The constrained form (requires problem().has_constraints()) ---
+  // f, g and the cost at one point, counted as one evaluation. When no evaluation budget is
+  // left, returns +inf for both and fills constraints with +inf without evaluating.
+  ConstrainedValue evaluate_constrained(ConstVectorRef x, VectorRef constraints);
+  // The same with ∇f and the row-major Jacobian of g (requires has_constraint_derivatives()).
+  ConstrainedValue evaluate_constrained_with_derivatives(ConstVectorRef x, VectorRef constraints,
+                                                         VectorRef objective_gradient,
+                                                         double* jacobian);
+  // Every column of a D x N population, in parallel like evaluate(population): the objectives
+  // f and the violations Σ_i max(0, g_i − tolerance) (0 exactly when the column is feasible).
+  // Columns beyond the budget get +inf for both.
+  void evaluate_constrained_batch(const Population& population, VectorRef objectives,
+                                  VectorRef violations);
+  // Σ_i max(0, g_i − tolerance) of a constraint vector: 0 when it is feasible.
+  double violation(ConstVectorRef constraints) const;
+
+  // Counts evaluations that a solver made through a capability the evaluator does not see (a
+  // planner scoring path segments through the problem's path form, one evaluation per W + 1
+  // segments). Returns false, counting only what was left, when the budget cannot cover them.
+  bool charge(std::int64_t evaluations);
 
   std::int64_t evaluations() const { return evaluations_; }
   // Evaluations left in the budget (a large number when unlimited).
@@ -56,10 +87,14 @@ class Evaluator {
   // on a problem that may return +inf, it may hold a point whose cost is +inf.
   double best_cost() const { return best_cost_; }
   const Vector& best_x() const { return best_x_; }
+  // Whether the best point is feasible (see the rule above).
+  bool best_feasible() const { return best_feasible_; }
 
  private:
   double checked(double cost, ConstVectorRef x) const;
-  void consider(double cost, ConstVectorRef x);
+  void check_constrained(ConstVectorRef constraints, ConstVectorRef x) const;
+  void consider(double cost, ConstVectorRef x, bool feasible);
+  void consider(double cost, ConstVectorRef x) { consider(cost, x, !std::isinf(cost)); }
 
   const Problem& problem_;
   Budget budget_;
@@ -68,6 +103,8 @@ class Evaluator {
   std::int64_t evaluations_ = 0;
   double best_cost_ = std::numeric_limits<double>::infinity();
   Vector best_x_;
+  bool best_feasible_ = false;
+  Eigen::MatrixXd constraint_scratch_;  // m x N, reused by evaluate_constrained_batch
 };
 
 }  // namespace columba

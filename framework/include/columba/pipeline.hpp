@@ -9,6 +9,18 @@
 //
 // (a bare array of stages is accepted too). The result is never worse than any stage's input: a
 // stage that makes things worse is recorded but its point is not kept.
+//
+// Each stage after the first starts from the previous stage's best point (a global solver puts it
+// in its population, a local one refines it). A stage with "starts": k (JSON) or
+// `--solver-opt N.starts=k` (command line) is given the previous stage's candidates
+// (Result::candidates) after it and refines each of the first k of those start points in turn,
+// within the stage's budget (each start gets an equal share of what is left), keeping the best;
+// the other answers become its candidates.
+//
+// Budgets: the pipeline's total (--budget-evals, --budget-seconds, or "budget" at the top of the
+// JSON form) caps the sum of the stages; a stage's own "budget" caps that stage within what is
+// left, so {"stages": [{"solver": "lattice", "budget": {"evaluations": 20000}}, "nlopt:LD_SLSQP"],
+// "budget": {"evaluations": 60000}} leaves the refiner at least 40 000.
 
 #include <cstdint>
 #include <string>
@@ -27,6 +39,7 @@ struct StageSpec {
   std::string solver;
   nlohmann::json options = nlohmann::json::object();
   Budget budget;  // the stage's own budget, tightened by what is left of the pipeline's
+  int starts = 1;  // start points refined one after another (multi-start)
 };
 
 struct PipelineSpec {
@@ -47,6 +60,14 @@ nlohmann::json to_json(const PipelineSpec& spec);
 // "1.Nc1=100", "ceres:lm.max_iterations=50".
 void apply_stage_options(PipelineSpec& spec, const nlohmann::json& key_values);
 
+// One start of a multi-start stage.
+struct StartResult {
+  double cost_in = 0.0;
+  double cost_out = 0.0;
+  std::int64_t evaluations = 0;
+  StopReason stop_reason = StopReason::finished;
+};
+
 struct StageResult {
   std::string solver;
   std::string version;
@@ -57,6 +78,7 @@ struct StageResult {
   std::int64_t iterations = 0;
   double seconds = 0.0;
   StopReason stop_reason = StopReason::finished;
+  std::vector<StartResult> starts;  // one per start refined (a single entry for a plain stage)
 };
 
 struct PipelineResult {

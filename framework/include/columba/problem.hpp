@@ -1,6 +1,7 @@
 #pragma once
 // The Problem contract: box bounds and a pure, thread-safe cost to minimise, plus optional
-// capabilities a solver may ask for (gradient, least-squares form, report, best known cost).
+// capabilities a solver may ask for (gradient, least-squares form, constrained form, path form,
+// report, best known cost).
 //
 // Capabilities are detected, not demanded: a problem without a gradient is still a full problem,
 // and a solver that needs one is refused before the run with a message naming what is missing.
@@ -15,6 +16,8 @@
 
 namespace columba {
 
+class PathForm;
+
 struct Bounds {
   Vector lower;
   Vector upper;
@@ -22,6 +25,13 @@ struct Bounds {
   Eigen::Index dimension() const { return lower.size(); }
   bool contains(ConstVectorRef x) const;
   Vector clamp(ConstVectorRef x) const;
+};
+
+// One evaluation of a constrained form: the objective f(x) and, from the same pass, the problem's
+// cost evaluate(x) (f plus whatever penalty the problem adds for a violation).
+struct ConstrainedValue {
+  double objective = 0.0;
+  double cost = 0.0;
 };
 
 class COLUMBA_EXPORT Problem {
@@ -57,6 +67,34 @@ class COLUMBA_EXPORT Problem {
   // residual_count() x dimension() row-major buffer it points to (Ceres' own layout, so the Ceres
   // plugin passes its buffer straight through). Thread-safe like evaluate(). The default throws.
   virtual void residuals(ConstVectorRef x, VectorRef residuals, double* jacobian) const;
+
+  // --- Constrained form (optional): minimise f(x) subject to g_i(x) <= 0, i = 1..m ---
+  // evaluate() stays the problem's cost (typically f plus a penalty on the violation), so every
+  // solver still runs on it; constrained solvers (NLopt's SLSQP, MMA, COBYLA; the swarms'
+  // feasibility rules) see f and g apart. x is feasible when every g_i(x) <= constraint_tolerance().
+  // Called only when has_constraints(); the defaults throw.
+  virtual bool has_constraints() const { return false; }
+  virtual Eigen::Index constraint_count() const { return 0; }
+  virtual double constraint_tolerance() const { return 0.0; }
+  // Writes g(x) into constraints (size constraint_count()) and returns f(x) and the cost.
+  // Thread-safe like evaluate().
+  virtual ConstrainedValue evaluate_constrained(ConstVectorRef x, VectorRef constraints) const;
+  // The same, with ∇f into objective_gradient (size dimension()) and ∂g/∂x into the
+  // constraint_count() x dimension() row-major buffer `jacobian` points to (NLopt's layout).
+  // Called only when has_constraint_derivatives().
+  virtual bool has_constraint_derivatives() const { return false; }
+  virtual ConstrainedValue evaluate_constrained_with_derivatives(ConstVectorRef x,
+                                                                 VectorRef constraints,
+                                                                 VectorRef objective_gradient,
+                                                                 double* jacobian) const;
+  // A point with the same cost as x in the form a local constrained solve should start from:
+  // uav_path sorts its waypoints along the track, so that the order constraints hold at the
+  // start. The default returns x.
+  virtual Vector canonical_point(ConstVectorRef x) const { return x; }
+
+  // --- Path form (optional), for planners: see columba/path.hpp ---
+  // Not null when the decision vector encodes a path; owned by the problem, alive as long as it.
+  virtual const PathForm* path_form() const { return nullptr; }
 
   // --- Reporting (optional) ---
   // Problem-specific metrics of a point; the default gives {"cost": evaluate(x)}.

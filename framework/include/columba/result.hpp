@@ -44,6 +44,11 @@ struct Result {
   double seconds = 0.0;
   StopReason stop_reason = StopReason::finished;
   std::vector<TraceRow> trace;
+  // Other good points the solver ended with, best first, each distinct from best_x and from one
+  // another (see distinct_points() in columba/context.hpp): a swarm's last population holds several
+  // basins, and a pipeline's multi-start stage polishes them too.
+  std::vector<Vector> candidates;
+  std::vector<double> candidate_costs;  // their costs, in the same order
 };
 
 nlohmann::json to_json(const TraceRow& row);

@@ -1,0 +1,59 @@
+#pragma once
+// The path form: an optional capability of a problem whose decision vector encodes a path from a
+// fixed start to a fixed goal through a fixed number of waypoints. Planners (the lattice, OMPL's
+// planners) search the workspace instead of the decision space; they hand their path back
+// through waypoints_to_decision(), and the problem scores the decision vector, so every table
+// compares like with like.
+//
+// Points are in the workspace's coordinates (uav_path: world x east, y north, z up, in km). In a
+// 3-D workspace the last coordinate is the altitude: planners that build a grid take its levels
+// as absolute values and lay their stations and lateral offsets in the horizontal plane.
+//
+// The decomposition (optional) is what lets a planner score partial paths exactly: for a path
+// P_0 = start, P_1..P_W, P_{W+1} = goal whose waypoints are in the problem's order (uav_path:
+// increasing along-track distance),
+//
+//   evaluate(waypoints_to_decision(P_1..P_W)) = Σ_{j=0}^{W+1} vertex_cost(P_j)
+//                                             + Σ_{i=1}^{W+1} segment_cost(P_{i−1}, P_i)
+//
+// A cost with a term that spans more than one segment (a turn angle) does not decompose; such a
+// problem says decomposes() = false and planners fall back to the path length.
+
+#include <vector>
+
+#include "columba/export.hpp"
+#include "columba/problem.hpp"
+#include "columba/types.hpp"
+
+namespace columba {
+
+class COLUMBA_EXPORT PathForm {
+ public:
+  virtual ~PathForm();
+
+  // W: the waypoints between start and goal that the decision vector holds.
+  virtual int waypoint_count() const = 0;
+  virtual Vector start() const = 0;
+  virtual Vector goal() const = 0;
+  // An axis-aligned box holding every point a waypoint may take (it may hold more: valid() says).
+  virtual const Bounds& workspace() const = 0;
+
+  // True when a waypoint may stand at p: inside the region the decision vector can encode and
+  // clear of every obstacle. When clearance is not null it receives the margin by which p clears
+  // the nearest obstacle (negative inside one), or +inf where the problem cannot say. Thread-safe.
+  virtual bool valid(ConstVectorRef p, double* clearance = nullptr) const = 0;
+
+  // The path a decision vector encodes, waypoints only (start and goal excluded), in the order
+  // the path visits them; and back. waypoints_to_decision(decision_to_waypoints(x)) has the same
+  // cost as x.
+  virtual std::vector<Vector> decision_to_waypoints(ConstVectorRef x) const = 0;
+  virtual Vector waypoints_to_decision(const std::vector<Vector>& waypoints) const = 0;
+
+  // --- Decomposition (optional): the cost as a sum of vertex and segment terms, see above ---
+  virtual bool decomposes() const { return false; }
+  // Called only when decomposes(); thread-safe; the defaults throw.
+  virtual double vertex_cost(ConstVectorRef p) const;
+  virtual double segment_cost(ConstVectorRef a, ConstVectorRef b) const;
+};
+
+}  // namespace columba
