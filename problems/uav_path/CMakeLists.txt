@@ -27,6 +27,8 @@ add_library(columba_uav_path_core STATIC
   cost.cpp
   gradient.cpp
   least_squares.cpp
+  constraints.cpp
+  path_form.cpp
   report.cpp
   world.cpp
   uav_problem.cpp

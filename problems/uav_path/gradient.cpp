@@ -28,10 +28,10 @@ void terrain_penalty_adjoints(int n, double mu, double clearance, const double* 
 }
 
 COLUMBA_UAV_VECTOR_CLONES
-void threat_penalty_adjoints(const Model& m, const double* __restrict x, const double* __restrict y,
-                             double* __restrict ax, double* __restrict ay) {
+void threat_penalty_adjoints(const Model& m, double mu, const double* __restrict x,
+                             const double* __restrict y, double* __restrict ax,
+                             double* __restrict ay) {
   const int checks = m.check_count();
-  const double mu = m.penalty;  // a local, so the stores below cannot alias it
   for (int k = 0; k < m.threat_count(); ++k) {
     const double cx = m.threat_x[k], cy = m.threat_y[k], r2 = m.threat_radius[k] * m.threat_radius[k];
     for (int j = 0; j < checks; ++j) {
@@ -45,11 +45,12 @@ void threat_penalty_adjoints(const Model& m, const double* __restrict x, const d
   }
 }
 
-void penalty_adjoints(const Model& m, Workspace& ws) {
-  terrain_penalty_adjoints(m.check_count(), m.penalty, m.clearance, ws.z.data(), ws.ground.data(),
+// mu = 0 gives the adjoints of the objective alone (the constrained form's f).
+void penalty_adjoints(const Model& m, double mu, Workspace& ws) {
+  terrain_penalty_adjoints(m.check_count(), mu, m.clearance, ws.z.data(), ws.ground.data(),
                            ws.ground_dx.data(), ws.ground_dy.data(), ws.adj_x.data(),
                            ws.adj_y.data(), ws.adj_z.data());
-  threat_penalty_adjoints(m, ws.x.data(), ws.y.data(), ws.adj_x.data(), ws.adj_y.data());
+  threat_penalty_adjoints(m, mu, ws.x.data(), ws.y.data(), ws.adj_x.data(), ws.adj_y.data());
 }
 
 // Adjoints of the samples from c2·(l_i/5)·Σ_k t_k/d⁴: ∂(1/d⁴)/∂p = −4·(p − c)/d⁶.
@@ -110,17 +111,21 @@ void segment_adjoints(const Model& m, Workspace& ws) {
 
 }  // namespace
 
-double cost_and_gradient(const Model& m, const double* decision, double* gradient) {
-  Workspace& ws = thread_workspace(m);
+CostTerms terms_and_gradient(const Model& m, const double* decision, double mu,
+                             double* gradient, Workspace& ws) {
   const CostTerms terms = forward(m, decision, ws, true);
-  penalty_adjoints(m, ws);
+  penalty_adjoints(m, mu, ws);
   threat_cost_adjoints(m, ws);
   segment_adjoints(m, ws);
   std::fill_n(gradient, m.dimension(), 0.0);
   for (int j = 1; j <= m.waypoints; ++j) {
     add_vertex_adjoint(m, ws, j, ws.adj_x[j], ws.adj_y[j], ws.adj_z[j], gradient);
   }
-  return terms.total;
+  return terms;
+}
+
+double cost_and_gradient(const Model& m, const double* decision, double* gradient) {
+  return terms_and_gradient(m, decision, m.penalty, gradient, thread_workspace(m)).total;
 }
 
 }  // namespace columba::uav

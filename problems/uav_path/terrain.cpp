@@ -37,7 +37,29 @@ void heights_and_gradient(AnalyticTerrainSpec s, std::size_t n, const double* __
   }
 }
 
+// Piece `sign`·A·S with its gradient (sign = ±1).
+COLUMBA_UAV_VECTOR_CLONES
+void signed_piece(AnalyticTerrainSpec s, double sign, std::size_t n, const double* __restrict x,
+                  const double* __restrict y, double* __restrict z, double* __restrict dzdx,
+                  double* __restrict dzdy) {
+  const double scale = sign * s.amplitude;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = std::sqrt(x[i] * x[i] + y[i] * y[i]);
+    const SinCos a = sin_cos(x[i] / 5 + 1), b = sin_cos(y[i] / 5);
+    const SinCos ar = sin_cos(s.alpha * r), br = sin_cos(s.beta * r);
+    const double radial = r > 0 ? (s.beta * br.cos - s.alpha * ar.sin) / r : 0.0;
+    z[i] = scale * (a.sin + b.sin + ar.cos + br.sin);
+    dzdx[i] = scale * (a.cos / 5 + radial * x[i]);
+    dzdy[i] = scale * (b.cos / 5 + radial * y[i]);
+  }
+}
+
 }  // namespace
+
+void AnalyticTerrain::piece_heights(int piece, std::size_t n, const double* x, const double* y,
+                                    double* z, double* dzdx, double* dzdy) const {
+  signed_piece(spec_, piece == 0 ? 1.0 : -1.0, n, x, y, z, dzdx, dzdy);
+}
 
 void AnalyticTerrain::heights(std::size_t n, const double* x, const double* y, double* z,
                               double* dzdx, double* dzdy) const {

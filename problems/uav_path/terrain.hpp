@@ -21,6 +21,15 @@ class Terrain {
   // lie where it is known.
   virtual bool defined_at(double /*x*/, double /*y*/) const { return true; }
 
+  // The terrain as the upper envelope of smooth pieces, z_g = max_p piece_p, for constrained
+  // solvers: a constraint per piece (piece_p + clearance − z <= 0) is smooth where z_g has a
+  // crease. The default is one piece, the terrain itself.
+  virtual int pieces() const { return 1; }
+  virtual void piece_heights(int /*piece*/, std::size_t n, const double* x, const double* y,
+                             double* z, double* dzdx, double* dzdy) const {
+    heights(n, x, y, z, dzdx, dzdy);
+  }
+
   double height(double x, double y) const {
     double z = 0;
     heights(1, &x, &y, &z, nullptr, nullptr);
@@ -31,11 +40,16 @@ class Terrain {
 // docs/spec.md §2.1: z_g = A·|sin(x/5 + 1) + sin(y/5) + cos(α·r) + sin(β·r)|, r = √(x² + y²).
 // The gradient is undefined where the sum inside |·| is 0 (a crease of the terrain; we use 0,
 // the midpoint of the one-sided slopes' signs) and at the origin, where ∂r/∂x is taken as 0.
+// Its two smooth pieces are A·S and −A·S (S the sum inside |·|): the crease is the terrain's
+// zero level, the valley floor where low paths fly.
 class AnalyticTerrain final : public Terrain {
  public:
   explicit AnalyticTerrain(const AnalyticTerrainSpec& spec) : spec_(spec) {}
   void heights(std::size_t n, const double* x, const double* y, double* z, double* dzdx,
                double* dzdy) const override;
+  int pieces() const override { return 2; }
+  void piece_heights(int piece, std::size_t n, const double* x, const double* y, double* z,
+                     double* dzdx, double* dzdy) const override;
 
  private:
   AnalyticTerrainSpec spec_;

@@ -5,6 +5,7 @@
 #include "bundled_maps.hpp"
 #include "columba/error.hpp"
 #include "path.hpp"
+#include "constraints.hpp"
 #include "cost.hpp"
 #include "gradient.hpp"
 #include "least_squares.hpp"
@@ -33,7 +34,9 @@ OptionSet UavPathProblem::options() {
   return OptionSet()
       .choice("map", maps.front(), maps, "bundled map (used unless scenario is given)")
       .text("scenario", "", "scenario JSON file (format: problems/uav_path/README.md); overrides map")
-      .optional_integer("waypoints", 1, 100000, "number of waypoints W (overrides the scenario's)");
+      .optional_integer("waypoints", 1, 100000, "number of waypoints W (overrides the scenario's)")
+      .boolean("order_constraints", true,
+               "the constrained form holds the waypoints' order along the track (u_i <= u_i+1)");
 }
 
 Model model_from_options(const Options& options) {
@@ -47,10 +50,15 @@ Model model_from_options(const Options& options) {
   return build_model(std::move(scenario), waypoints);
 }
 
-UavPathProblem::UavPathProblem(const Options& options) : UavPathProblem(model_from_options(options)) {}
+UavPathProblem::UavPathProblem(const Options& options)
+    : UavPathProblem(model_from_options(options), options.boolean("order_constraints")) {}
 
-UavPathProblem::UavPathProblem(Model model)
-    : model_(std::move(model)), bounds_(bounds_of(model_)), world_(describe_world(model_)) {}
+UavPathProblem::UavPathProblem(Model model, bool order_constraints)
+    : model_(std::move(model)),
+      order_constraints_(order_constraints),
+      bounds_(bounds_of(model_)),
+      path_form_(std::make_unique<UavPathForm>(model_)),
+      world_(describe_world(model_)) {}
 
 std::string UavPathProblem::extra_info() const {
   return name() + ", " + model_.scenario.name + ", W = " + std::to_string(model_.waypoints) +
@@ -61,6 +69,25 @@ double UavPathProblem::evaluate(ConstVectorRef x) const { return cost(model_, x.
 
 double UavPathProblem::evaluate_with_gradient(ConstVectorRef x, VectorRef gradient) const {
   return cost_and_gradient(model_, x.data(), gradient.data());
+}
+
+Eigen::Index UavPathProblem::constraint_count() const {
+  return uav::constraint_count(model_, order_constraints_);
+}
+
+ConstrainedValue UavPathProblem::evaluate_constrained(ConstVectorRef x, VectorRef g) const {
+  return uav::evaluate_constrained(model_, x.data(), order_constraints_, g.data(), nullptr,
+                                   nullptr);
+}
+
+ConstrainedValue UavPathProblem::evaluate_constrained_with_derivatives(
+    ConstVectorRef x, VectorRef g, VectorRef objective_gradient, double* jacobian) const {
+  return uav::evaluate_constrained(model_, x.data(), order_constraints_, g.data(),
+                                   objective_gradient.data(), jacobian);
+}
+
+Vector UavPathProblem::canonical_point(ConstVectorRef x) const {
+  return sorted_along_track(model_, x);
 }
 
 Eigen::Index UavPathProblem::residual_count() const { return uav::residual_count(model_); }

@@ -3,12 +3,14 @@
 // bundled map or a user's scenario file, with the exact gradient, the least-squares form and a
 // report of the path.
 
+#include <memory>
 #include <optional>
 #include <string>
 
 #include "columba/options.hpp"
 #include "columba/problem.hpp"
 #include "model.hpp"
+#include "path_form.hpp"
 
 namespace columba::uav {
 
@@ -17,7 +19,10 @@ class UavPathProblem final : public Problem {
   // map (a bundled map), scenario (a file; overrides map), waypoints (overrides the scenario's W).
   static OptionSet options();
   explicit UavPathProblem(const Options& options);
-  explicit UavPathProblem(Model model);
+  explicit UavPathProblem(Model model, bool order_constraints = true);
+  // The path form refers to the model: a problem stays where it was made.
+  UavPathProblem(const UavPathProblem&) = delete;
+  UavPathProblem& operator=(const UavPathProblem&) = delete;
 
   std::string name() const override { return "uav_path"; }
   std::string extra_info() const override;
@@ -31,6 +36,20 @@ class UavPathProblem final : public Problem {
   Eigen::Index residual_count() const override;
   void residuals(ConstVectorRef x, VectorRef residuals, double* jacobian) const override;
 
+  // The constrained form (constraints.hpp): f = J without the penalty, g the terrain, threat
+  // and (option order_constraints) waypoint-order rows, with exact derivatives.
+  bool has_constraints() const override { return true; }
+  Eigen::Index constraint_count() const override;
+  bool has_constraint_derivatives() const override { return true; }
+  ConstrainedValue evaluate_constrained(ConstVectorRef x, VectorRef constraints) const override;
+  ConstrainedValue evaluate_constrained_with_derivatives(ConstVectorRef x, VectorRef constraints,
+                                                         VectorRef objective_gradient,
+                                                         double* jacobian) const override;
+  // The waypoints sorted along the track: the same path, and the order rows hold.
+  Vector canonical_point(ConstVectorRef x) const override;
+
+  const PathForm* path_form() const override { return path_form_.get(); }
+
   nlohmann::json report(ConstVectorRef x) const override;
   // {"waypoints": [[x, y, z], ...]}: W points in world coordinates (start and goal excluded) to
   // the decision vector, by u = (p − start)·ê, v = (p − start)·n̂, h = z. A point off the track's
@@ -43,7 +62,9 @@ class UavPathProblem final : public Problem {
 
  private:
   Model model_;
+  bool order_constraints_;
   Bounds bounds_;
+  std::unique_ptr<UavPathForm> path_form_;  // refers to model_
   nlohmann::json world_;  // describe_world(model_), added to every report
 };
 

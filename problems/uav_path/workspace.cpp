@@ -18,6 +18,8 @@ void Workspace::fit(const Model& m) {
     grow(*v, m.check_count());
   }
   for (auto* v : {&seg_dx, &seg_dy, &seg_dz, &seg_len}) grow(*v, m.segment_count());
+  for (auto* v : {&piece_z, &piece_dx, &piece_dy})
+    grow(*v, m.terrain->pieces() * m.check_count());
   grow(threat_density, m.sample_count());
   grow(sample_len, m.sample_count());
 }

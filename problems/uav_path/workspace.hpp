@@ -19,6 +19,8 @@ struct Workspace {
   std::vector<double> threat_density;  // per sample: Σ_k t_k / d⁴ (index: check index − W − 2)
   std::vector<double> threat_hinge;    // per check point: Σ_k max(0, r_k − d)
   std::vector<double> adj_x, adj_y, adj_z;  // reverse-mode adjoints ∂J/∂(check point)
+  // The constrained form's terrain pieces at every check point, piece p at p·n_c + j.
+  std::vector<double> piece_z, piece_dx, piece_dy;
 
   void fit(const Model& model);
 };
