@@ -19,6 +19,21 @@ GradientChoice gradient_choice(const std::string& text) {
   return GradientChoice::automatic;
 }
 
+ConstraintChoice constraint_choice(const std::string& text) {
+  if (text == "explicit") return ConstraintChoice::explicit_constraints;
+  if (text == "penalty") return ConstraintChoice::penalty;
+  return ConstraintChoice::automatic;
+}
+
+const char* to_string(ConstraintChoice choice) {
+  switch (choice) {
+    case ConstraintChoice::explicit_constraints: return "explicit";
+    case ConstraintChoice::penalty: return "penalty";
+    case ConstraintChoice::automatic: break;
+  }
+  return "auto";
+}
+
 const char* to_string(GradientChoice choice) {
   switch (choice) {
     case GradientChoice::analytic: return "analytic";
@@ -37,15 +52,6 @@ void expect_success(nlopt_result code, nlopt_opt optimizer, const std::string& s
   const char* message = nlopt_get_errmsg(optimizer);
   throw Error(solver + ": NLopt refused the " + what + " (" + nlopt_result_to_string(code) +
               (message != nullptr ? std::string(": ") + message : std::string()) + ")");
-}
-
-Vector clamped_start(const Problem& problem, const std::vector<Vector>& start,
-                     const std::string& solver) {
-  if (start.empty() || start.front().size() != problem.dimension())
-    throw usage_error("solver '" + solver + "' needs a start point with " +
-                      std::to_string(problem.dimension()) + " entries for problem '" +
-                      problem.name() + "'");
-  return problem.bounds().clamp(start.front());
 }
 
 }  // namespace
@@ -69,6 +75,20 @@ OptionSet NloptSolver::options(const Algorithm& algorithm) {
                       "first step as a fraction of each variable's bound width "
                       "(unset: NLopt's default)");
   }
+  if (algorithm.constrained) {
+    set.choice("constraints", "auto", {"auto", "explicit", "penalty"},
+               "explicit: f and g <= 0 to NLopt; penalty: the penalised cost; auto: explicit "
+               "when the problem has a constrained form")
+        .real("constraint_margin", 1e-7, 0.0, std::nullopt,
+              "explicit constraints reach NLopt as g + margin <= 0, so its answers pass the "
+              "problem's exact feasibility test")
+        .optional_real("screen", Range{0.0, std::nullopt, false, false},
+                       "explicit constraints: only rows with g >= -screen at the start reach "
+                       "NLopt; violated rows join later (unset: every row)");
+  }
+  if (algorithm.global()) {
+    set.integer("population", 0, 0, 1e6, "ISRES population (0: NLopt's default 20 (D + 1))");
+  }
   return set;
 }
 
@@ -83,6 +103,12 @@ NloptSolver::NloptSolver(const Algorithm& algorithm, const Options& options)
   } else if (options.has("initial_step")) {
     settings_.initial_step = options.real("initial_step");
   }
+  if (algorithm_.constrained) {
+    settings_.constraints = constraint_choice(options.text("constraints"));
+    settings_.constraint_margin = options.real("constraint_margin");
+    if (options.has("screen")) settings_.screen = options.real("screen");
+  }
+  if (algorithm_.global()) settings_.population = options.integer("population");
 }
 
 std::string NloptSolver::extra_info() const {
@@ -92,14 +118,61 @@ std::string NloptSolver::extra_info() const {
   if (settings_.maxeval) out << ", maxeval = " << *settings_.maxeval;
   if (algorithm_.uses_gradient()) out << ", gradient = " << to_string(settings_.gradient);
   if (settings_.initial_step) out << ", initial_step = " << *settings_.initial_step;
+  if (algorithm_.constrained) out << ", constraints = " << to_string(settings_.constraints);
+  if (algorithm_.global()) out << ", population = " << settings_.population;
   return out.str();
 }
 
 Requirements NloptSolver::requirements() const {
   Requirements needs;
-  needs.start = true;
-  needs.gradient = algorithm_.uses_gradient() && settings_.gradient == GradientChoice::analytic;
+  needs.start = !algorithm_.global();
+  const bool explicit_asked = settings_.constraints == ConstraintChoice::explicit_constraints;
+  needs.constraints = explicit_asked;
+  needs.constraint_derivatives = explicit_asked && algorithm_.uses_gradient();
+  needs.gradient = algorithm_.uses_gradient() && settings_.gradient == GradientChoice::analytic &&
+                   !explicit_asked;
   return needs;
+}
+
+bool NloptSolver::explicit_constraints(const Problem& problem) const {
+  if (!algorithm_.constrained) return false;
+  switch (settings_.constraints) {
+    case ConstraintChoice::explicit_constraints: return true;
+    case ConstraintChoice::penalty: return false;
+    case ConstraintChoice::automatic: break;
+  }
+  return problem.has_constraints() &&
+         (!algorithm_.uses_gradient() || problem.has_constraint_derivatives());
+}
+
+Vector NloptSolver::initial_point(const Problem& problem, const std::vector<Vector>& start,
+                                  Context& context, bool canonical) const {
+  const Bounds& bounds = problem.bounds();
+  if (start.empty()) {
+    if (!algorithm_.global())
+      throw usage_error("solver '" + name() + "' needs a start point for problem '" +
+                        problem.name() + "'");
+    Vector x(problem.dimension());
+    for (Eigen::Index i = 0; i < x.size(); ++i)
+      x[i] = context.random().uniform(bounds.lower[i], bounds.upper[i]);
+    return x;
+  }
+  return bounds.clamp(canonical ? problem.canonical_point(start.front()) : start.front());
+}
+
+void NloptSolver::add_constraints(nlopt_opt optimizer, const Problem& problem,
+                                  Objective& objective, std::vector<int> rows) const {
+  const auto m = static_cast<unsigned>(rows.size());
+  objective.use_constraints(algorithm_.uses_gradient(), settings_.constraint_margin,
+                            std::move(rows));
+  expect_success(nlopt_remove_inequality_constraints(optimizer), optimizer, name(),
+                 "constraints");
+  // NLopt aims at g + margin <= 0 but judges its own best point by g <= tolerance, the
+  // problem's test: so it returns the best point that is feasible for the problem.
+  const std::vector<double> tolerance(m, problem.constraint_tolerance() + settings_.constraint_margin);
+  expect_success(nlopt_add_inequality_mconstraint(optimizer, m, &Objective::constraints,
+                                                  &objective, tolerance.data()),
+                 optimizer, name(), "constraints");
 }
 
 GradientSource NloptSolver::gradient_source(const Problem& problem) const {
@@ -153,6 +226,29 @@ void NloptSolver::configure(nlopt_opt optimizer, const Problem& problem,
     expect_success(nlopt_set_initial_step(optimizer, step.data()), optimizer, solver,
                    "initial_step");
   }
+  if (algorithm_.global()) {
+    if (!context.budget().evaluations && !context.budget().seconds && !settings_.maxeval)
+      throw usage_error("solver '" + solver + "' has no convergence test and needs a budget: " +
+                        "give --budget-evals, --budget-seconds or the option maxeval");
+    // ISRES draws from NLopt's own generator: seeding it from the run's engine makes a seed give
+    // the same run (NLopt keeps one generator per thread; a run is one thread's).
+    nlopt_srand(static_cast<unsigned long>(context.random().bits()));
+    if (settings_.population > 0)
+      expect_success(nlopt_set_population(optimizer, static_cast<unsigned>(settings_.population)),
+                     optimizer, solver, "population");
+  }
+  if (algorithm_.subsidiary) {
+    // AUGLAG's subproblems are bound-constrained; their local method stops on the same
+    // tolerances, and the outer budget limits both.
+    OptimizerHandle local(nlopt_create(*algorithm_.subsidiary, problem.dimension()), &nlopt_destroy);
+    if (!local) throw Error(solver + ": NLopt could not create the local optimiser");
+    expect_success(nlopt_set_xtol_rel(local.get(), settings_.xtol_rel), local.get(), solver,
+                   "local xtol_rel");
+    expect_success(nlopt_set_ftol_rel(local.get(), settings_.ftol_rel), local.get(), solver,
+                   "local ftol_rel");
+    expect_success(nlopt_set_local_optimizer(optimizer, local.get()), optimizer, solver,
+                   "local optimiser");
+  }
 }
 
 StopReason NloptSolver::stop_reason(nlopt_result code, nlopt_opt optimizer) const {
@@ -174,10 +270,51 @@ StopReason NloptSolver::stop_reason(nlopt_result code, nlopt_opt optimizer) cons
   return StopReason::failure;
 }
 
+namespace {
+
+// The rows with g_i >= −screen (all rows without a screen), plus those already in `rows`.
+std::vector<int> screened_rows(const Vector& g, std::optional<double> screen,
+                               const std::vector<int>& rows) {
+  std::vector<bool> keep(static_cast<std::size_t>(g.size()), false);
+  for (const int row : rows) keep[static_cast<std::size_t>(row)] = true;
+  std::vector<int> out;
+  for (Eigen::Index i = 0; i < g.size(); ++i)
+    if (keep[static_cast<std::size_t>(i)] || !screen || g[i] >= -*screen)
+      out.push_back(static_cast<int>(i));
+  return out;
+}
+
+}  // namespace
+
+// One nlopt_optimize, or with explicit constraints as many as screening needs: each solve ends
+// with a check of every row at its answer (one evaluation), and the rows it violates join.
+nlopt_result NloptSolver::optimize(nlopt_opt optimizer, const Problem& problem, Context& context,
+                                   Objective& objective, bool constrained, Vector& x) const {
+  double value = 0.0;
+  if (!constrained) return nlopt_optimize(optimizer, x.data(), &value);
+  Evaluator& evaluator = context.evaluator();
+  Vector g(problem.constraint_count());
+  evaluator.evaluate_constrained(x, g);
+  std::vector<int> rows = screened_rows(g, settings_.screen, {});
+  for (;;) {
+    add_constraints(optimizer, problem, objective, rows);
+    configure(optimizer, problem, context);
+    const nlopt_result code = nlopt_optimize(optimizer, x.data(), &value);
+    objective.rethrow_if_failed();
+    if (!settings_.screen || objective.interrupted() || evaluator.exhausted()) return code;
+    evaluator.evaluate_constrained(x, g);
+    // Rows near-active at the answer (every violated row among them) join those kept so far.
+    const std::size_t before = rows.size();
+    rows = screened_rows(g, settings_.screen, rows);
+    if (rows.size() == before) return code;
+  }
+}
+
 Result NloptSolver::solve(const Problem& problem, const std::vector<Vector>& start,
                           Context& context) {
-  const GradientSource source = gradient_source(problem);
-  Vector x = clamped_start(problem, start, name());
+  const bool constrained = explicit_constraints(problem);
+  const GradientSource source = constrained ? GradientSource::analytic : gradient_source(problem);
+  Vector x = initial_point(problem, start, context, constrained);
   OptimizerHandle optimizer(nlopt_create(algorithm_.id, static_cast<unsigned>(x.size())),
                             &nlopt_destroy);
   if (!optimizer) throw Error(name() + ": NLopt could not create the optimiser");
@@ -187,8 +324,8 @@ Result NloptSolver::solve(const Problem& problem, const std::vector<Vector>& sta
   objective.attach(optimizer.get());
   expect_success(nlopt_set_min_objective(optimizer.get(), &Objective::call, &objective),
                  optimizer.get(), name(), "objective");
-  double cost = 0.0;
-  const nlopt_result code = nlopt_optimize(optimizer.get(), x.data(), &cost);
+  const nlopt_result code =
+      optimize(optimizer.get(), problem, context, objective, constrained, x);
   objective.rethrow_if_failed();
   objective.finish();
   return context.finish(stop_reason(code, optimizer.get()));

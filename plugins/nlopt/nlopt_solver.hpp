@@ -17,6 +17,22 @@
 // auto | analytic | central | forward, where auto means analytic when the problem has a gradient
 // and central differences otherwise. Each family declares only the options it reads, so a
 // setting that would be ignored is an unknown-option error instead.
+//
+// Constrained methods add constraints = auto | explicit | penalty: explicit hands NLopt the
+// problem's objective f and constraints g <= 0 (tolerance: the problem's), penalty the penalised
+// cost as for any other method, and auto (the default) is explicit when the problem has a
+// constrained form. The start of a local method with explicit constraints is first put in the
+// problem's canonical form (uav_path sorts its waypoints, so the order constraints hold). ISRES
+// is global: without a start it draws one uniformly in the bounds from the run's engine; it
+// adds population (0: NLopt's 20·(D + 1)) and needs a budget, as it has no convergence test.
+//
+// Two more options shape the explicit constraints. constraint_margin tightens every row to
+// g_i + margin <= 0, because NLopt's iterates meet a constraint only to its own accuracy and the
+// problem's feasibility test is exact. screen (unset: off) hands NLopt only the rows with
+// g_i >= −screen at the start: on a problem with many far-from-active rows (uav_path has one per
+// check point, piece and threat) this makes every SLSQP iteration several times cheaper. The
+// answer is then checked against every row; rows it violates join and the solve resumes from it,
+// so screening never returns a point that the full set refuses unless the budget ran out first.
 
 #include <cstdint>
 #include <optional>
@@ -31,6 +47,7 @@
 namespace columba::nlopt {
 
 enum class GradientChoice { automatic, analytic, central, forward };
+enum class ConstraintChoice { automatic, explicit_constraints, penalty };
 
 struct Settings {
   double xtol_rel = 1e-8;
@@ -39,6 +56,10 @@ struct Settings {
   std::optional<std::int64_t> maxeval;      // NLopt calls; unset: only the run's budget
   std::optional<double> initial_step;       // LN_: fraction of the bound width
   GradientChoice gradient = GradientChoice::automatic;  // LD_
+  ConstraintChoice constraints = ConstraintChoice::automatic;  // constrained methods
+  std::int64_t population = 0;                               // ISRES
+  double constraint_margin = 1e-7;                           // explicit constraints
+  std::optional<double> screen;                              // explicit constraints
 };
 
 class NloptSolver final : public Solver {
@@ -54,6 +75,13 @@ class NloptSolver final : public Solver {
 
  private:
   GradientSource gradient_source(const Problem& problem) const;
+  bool explicit_constraints(const Problem& problem) const;
+  Vector initial_point(const Problem& problem, const std::vector<Vector>& start,
+                       Context& context, bool canonical) const;
+  void add_constraints(nlopt_opt optimizer, const Problem& problem, Objective& objective,
+                       std::vector<int> rows) const;
+  nlopt_result optimize(nlopt_opt optimizer, const Problem& problem, Context& context,
+                        Objective& objective, bool constrained, Vector& x) const;
   void configure(nlopt_opt optimizer, const Problem& problem, Context& context) const;
   StopReason stop_reason(nlopt_result code, nlopt_opt optimizer) const;
 

@@ -1,5 +1,6 @@
 #include "objective.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Core>
@@ -17,13 +18,63 @@ double Objective::call(unsigned n, const double* x, double* gradient, void* self
   }
 }
 
+void Objective::use_constraints(bool derivatives, double margin, std::vector<int> rows) {
+  constrained_ = true;
+  derivatives_ = derivatives;
+  margin_ = margin;
+  rows_ = std::move(rows);
+  cached_ = false;
+  const auto n = problem_.dimension(), m = problem_.constraint_count();
+  cached_g_.resize(m);
+  cached_gradient_.resize(n);
+  if (derivatives) cached_jacobian_.resize(m, n);
+}
+
+void Objective::evaluate_constrained(ConstVectorRef x) {
+  if (cached_ && x == cached_x_) return;
+  Evaluator& evaluator = context_.evaluator();
+  const ConstrainedValue value =
+      derivatives_ ? evaluator.evaluate_constrained_with_derivatives(
+                         x, cached_g_, cached_gradient_, cached_jacobian_.data())
+                   : evaluator.evaluate_constrained(x, cached_g_);
+  cached_x_ = x;
+  cached_f_ = value.objective;
+  cached_ = true;
+}
+
+void Objective::constraints(unsigned m, double* result, unsigned n, const double* x,
+                            double* gradient, void* self) {
+  auto& objective = *static_cast<Objective*>(self);
+  try {
+    objective.evaluate_constrained(Eigen::Map<const Vector>(x, n));
+    const auto& rows = objective.rows_;
+    for (unsigned i = 0; i < m; ++i) {
+      const Eigen::Index row = rows.empty() ? i : rows[i];
+      result[i] = objective.cached_g_[row] + objective.margin_;
+      if (gradient != nullptr)
+        std::copy_n(objective.cached_jacobian_.row(row).data(), n,
+                    gradient + static_cast<std::size_t>(i) * n);
+    }
+  } catch (...) {
+    objective.error_ = std::current_exception();
+    objective.stop();
+    std::fill_n(result, m, std::numeric_limits<double>::infinity());
+  }
+}
+
 double Objective::value(ConstVectorRef x, double* gradient) {
   if (!context_.next_iteration_allowed()) {
     stop();
     return std::numeric_limits<double>::infinity();
   }
-  const double cost = gradient == nullptr ? context_.evaluator().evaluate(x)
-                                          : gradient_value(x, gradient);
+  double cost = 0.0;
+  if (constrained_) {
+    evaluate_constrained(x);
+    cost = cached_f_;
+    if (gradient != nullptr) std::copy_n(cached_gradient_.data(), x.size(), gradient);
+  } else {
+    cost = gradient == nullptr ? context_.evaluator().evaluate(x) : gradient_value(x, gradient);
+  }
   record_progress(false);
   // The budget may have run out during this call (a finite-difference gradient is 1 + 2D
   // evaluations); stopping now keeps NLopt from stepping along a gradient made of +inf.

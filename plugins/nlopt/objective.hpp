@@ -11,9 +11,15 @@
 // call would swamp the result files: BOBYQA on the 90-variable UAV problem makes ~18000 calls,
 // half of them tiny improvements. A 1% resolution is finer than any convergence plot shows. The
 // run's iteration count is therefore the number of trace rows, not of NLopt iterations.
+//
+// With explicit constraints, NLopt sees the problem's objective f and, through a second callback,
+// its constraints g. NLopt asks for f and then g at the same point; the first call evaluates both
+// (one evaluation, with their derivatives when the method uses them) and the second is served
+// from that, so a point is counted once.
 
 #include <exception>
 #include <limits>
+#include <vector>
 
 #include <nlopt.h>
 
@@ -31,8 +37,17 @@ class Objective {
   Objective(const Problem& problem, Context& context, GradientSource source)
       : problem_(problem), context_(context), source_(source) {}
 
+  // From now on evaluate the constrained form: call() returns f, constraints() gives
+  // g_i + margin for the rows listed (all rows when empty).
+  void use_constraints(bool derivatives, double margin, std::vector<int> rows);
+  // g at the last point evaluated (all rows), for the screening check.
+  const Vector& last_constraints() const { return cached_g_; }
+
   // The signature of nlopt_func; `self` is the Objective.
   static double call(unsigned n, const double* x, double* gradient, void* self);
+  // The signature of nlopt_mfunc.
+  static void constraints(unsigned m, double* result, unsigned n, const double* x,
+                          double* gradient, void* self);
 
   // The optimiser that stop() interrupts; set before nlopt_optimize.
   void attach(nlopt_opt optimizer) { optimizer_ = optimizer; }
@@ -47,6 +62,8 @@ class Objective {
  private:
   double value(ConstVectorRef x, double* gradient);
   double gradient_value(ConstVectorRef x, double* gradient);
+  // Evaluates the constrained form at x unless the cache already holds it.
+  void evaluate_constrained(ConstVectorRef x);
   void record_progress(bool closing);
   void stop();
 
@@ -57,6 +74,14 @@ class Objective {
   std::exception_ptr error_;
   bool interrupted_ = false;
   double recorded_best_ = std::numeric_limits<double>::infinity();
+
+  // The constrained form's cache: the last point and what it gave.
+  bool constrained_ = false, derivatives_ = false, cached_ = false;
+  double margin_ = 0.0;
+  std::vector<int> rows_;
+  Vector cached_x_, cached_g_, cached_gradient_;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> cached_jacobian_;
+  double cached_f_ = 0.0;
 };
 
 }  // namespace columba::nlopt

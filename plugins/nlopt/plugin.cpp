@@ -27,7 +27,7 @@ Component component(const Algorithm& algorithm) {
 
 std::vector<Component> nlopt_components() {
   std::vector<Component> all;
-  for (const Algorithm& algorithm : local_algorithms()) all.push_back(component(algorithm));
+  for (const Algorithm& algorithm : algorithms()) all.push_back(component(algorithm));
   return all;
 }
 

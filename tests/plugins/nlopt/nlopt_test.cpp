@@ -16,9 +16,14 @@ const std::vector<std::string> kAlgorithms = {
     "LN_BOBYQA", "LN_NEWUOA_BOUND", "LN_COBYLA",       "LN_NELDERMEAD",
     "LN_SBPLX",  "LN_PRAXIS",       "LD_LBFGS",        "LD_VAR1",
     "LD_VAR2",   "LD_TNEWTON",      "LD_TNEWTON_RESTART", "LD_TNEWTON_PRECOND",
-    "LD_TNEWTON_PRECOND_RESTART",   "LD_MMA",          "LD_CCSAQ", "LD_SLSQP"};
+    "LD_TNEWTON_PRECOND_RESTART",   "LD_MMA",          "LD_CCSAQ", "LD_SLSQP",
+    "AUGLAG+LD_LBFGS", "AUGLAG+LD_TNEWTON_PRECOND_RESTART", "AUGLAG+LN_BOBYQA", "AUGLAG+LN_SBPLX"};
+// Global methods are listed too, but start cold and are tested on their own.
+const std::vector<std::string> kGlobalAlgorithms = {"GN_ISRES"};
 
-bool is_gradient_based(const std::string& algorithm) { return algorithm.starts_with("LD_"); }
+bool is_gradient_based(const std::string& algorithm) {
+  return algorithm.find("LD_") != std::string::npos;
+}
 
 std::shared_ptr<Problem> rosenbrock(int dim) {
   return bundled_registry().make_problem("rosenbrock", {{"dim", dim}});
@@ -36,6 +41,7 @@ TEST(NloptPlugin, ListsEveryLocalAlgorithmWithASummaryAndItsFamilyOptions) {
   for (const ComponentInfo& info : registry.components())
     if (info.name.starts_with("nlopt:")) listed.push_back(info.name.substr(6));
   std::vector<std::string> expected = kAlgorithms;
+  expected.insert(expected.end(), kGlobalAlgorithms.begin(), kGlobalAlgorithms.end());
   std::sort(expected.begin(), expected.end());
   std::sort(listed.begin(), listed.end());
   EXPECT_EQ(listed, expected);
