@@ -28,9 +28,11 @@ Result PigeonSolver::solve(const Problem& problem, const std::vector<Vector>& st
     else
       landmark_move(swarm, settings_, t, context.random());
     clip(swarm.x, problem.bounds());
+    swarm.rule.set_iteration(t, settings_.nc2);
     evaluate(swarm, context);
     context.end_iteration(swarm.size(), map_compass ? "map-compass" : "landmark");
   }
+  context.keep_candidates(swarm.best_x, swarm.best_cost);
   return context.finish(StopReason::finished);
 }
 

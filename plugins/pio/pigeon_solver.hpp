@@ -26,6 +26,11 @@ class PigeonSolver : public Solver {
  public:
   std::string name() const override { return name_; }
   std::string extra_info() const override { return describe(settings_, variant_); }
+  Requirements requirements() const override {
+    Requirements needs;
+    settings_.constraints.add_requirements(needs);
+    return needs;
+  }
   Result solve(const Problem& problem, const std::vector<Vector>& start, Context& context) final;
 
   const Settings& settings() const { return settings_; }

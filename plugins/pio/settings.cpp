@@ -22,7 +22,7 @@ Enum pick(const std::string& text, std::initializer_list<std::pair<const char*, 
 }  // namespace
 
 OptionSet& declare_common(OptionSet& set) {
-  return set.integer("population", 150, 2, 1e6, "swarm size N (Table 1: 150)")
+  set.integer("population", 150, 2, 1e6, "swarm size N (Table 1: 150)")
       .integer("Nc1", 150, 1, 1e7, "last map-and-compass iteration Nc1 (Table 1: 150)")
       .integer("Nc2", 200, 2, 1e7,
                "last iteration Nc2 > Nc1; the landmark phase runs Nc1+1..Nc2 (Table 1: 200)")
@@ -30,6 +30,7 @@ OptionSet& declare_common(OptionSet& set) {
       .choice("landmark_center", "weighted_mean", {"weighted_mean", "paper"},
               "landmark centre: weighted_mean = sum X F / sum F; paper = Eq. (14) with its extra "
               "1/N_p, which drags the centre to the origin");
+  return declare_constraint_handling(set);
 }
 
 OptionSet& declare_quantum(OptionSet& set) {
@@ -70,6 +71,7 @@ void read_common(const Options& options, Settings& settings) {
   settings.center = pick<CenterForm>(options.text("landmark_center"),
                                      {{"weighted_mean", CenterForm::weighted_mean},
                                       {"paper", CenterForm::paper}});
+  settings.constraints = FeasibilityRule(options);
 }
 
 void read_quantum(const Options& options, Settings& settings) {
@@ -146,6 +148,8 @@ std::string describe(const Settings& settings, Variant variant) {
   }
   out << ", landmark_center = "
       << (settings.center == CenterForm::paper ? "paper" : "weighted_mean");
+  if (settings.constraints.handling() != ConstraintHandling::penalty)
+    out << ", " << settings.constraints.describe();
   return out.str();
 }
 

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <string>
 
+#include "columba/feasibility.hpp"
 #include "columba/options.hpp"
 #include "formulas.hpp"
 
@@ -27,6 +28,7 @@ struct Settings {
   std::int64_t nc2 = 200;         // last iteration; the landmark phase runs Nc1+1..Nc2
   double r = 0.2;                 // constant map-and-compass factor R
   CenterForm center = CenterForm::weighted_mean;
+  FeasibilityRule constraints;    // penalty: the problem's cost, as in the paper
 
   // Quantum map and compass (QPIO, AOQPIO).
   double q = 0.5;

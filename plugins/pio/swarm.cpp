@@ -28,12 +28,14 @@ Vector entries(const Vector& vector, const std::vector<Eigen::Index>& order, Eig
   return kept;
 }
 
-// The initial positions are their own personal bests; Xg is the first of the lowest.
+// The initial positions are their own personal bests; Xg is the first of the best.
 void reset_bests(Swarm& swarm) {
   swarm.best_x = swarm.x;
   swarm.best_cost = swarm.cost;
-  Eigen::Index best = 0;
-  swarm.global_cost = swarm.cost.minCoeff(&best);
+  swarm.best_violation = swarm.violation;
+  const Eigen::Index best = ranking(swarm).front();
+  swarm.global_cost = swarm.cost[best];
+  swarm.global_violation = swarm.violation[best];
   swarm.global_x = swarm.x.col(best);
 }
 
@@ -44,13 +46,14 @@ void put_starts(Swarm& swarm, const std::vector<Vector>& start, Context& context
   Population points(swarm.x.rows(), count);
   for (Eigen::Index j = 0; j < count; ++j) points.col(j) = start[static_cast<std::size_t>(j)];
   clip(points, context.evaluator().problem().bounds());
-  Vector costs(count);
-  context.evaluator().evaluate(points, costs);
-  const std::vector<Eigen::Index> order = ranking(swarm.cost);
+  Vector costs(count), violations(count);
+  swarm.rule.evaluate(context.evaluator(), points, costs, violations);
+  const std::vector<Eigen::Index> order = ranking(swarm);
   for (Eigen::Index j = 0; j < count; ++j) {
     const Eigen::Index worst = order[static_cast<std::size_t>(swarm.size() - 1 - j)];
     swarm.x.col(worst) = points.col(j);
     swarm.cost[worst] = costs[j];
+    swarm.violation[worst] = violations[j];
   }
 }
 
@@ -86,12 +89,15 @@ Swarm initial_swarm(const Settings& settings, const std::vector<Vector>& start, 
   const Bounds& bounds = context.evaluator().problem().bounds();
   const Eigen::Index n = settings.population;
   Swarm swarm;
+  swarm.rule = settings.constraints;
   swarm.x = settings.init == Init::chaotic
                 ? chaotic_population(bounds, settings.chaotic_pool * n, settings.mu,
                                      context.random())
                 : uniform_population(bounds, n, context.random());
   swarm.cost.resize(swarm.x.cols());
-  context.evaluator().evaluate(swarm.x, swarm.cost);
+  swarm.violation.resize(swarm.x.cols());
+  swarm.rule.evaluate(context.evaluator(), swarm.x, swarm.cost, swarm.violation);
+  swarm.rule.start(swarm.violation);
   if (swarm.size() > n) keep_best(swarm, n);  // docs/spec.md §1.4.1: the N best of the chaotic pool
   put_starts(swarm, start, context);
   reset_bests(swarm);
@@ -104,33 +110,42 @@ void clip(Population& x, const Bounds& bounds) {
 
 void evaluate(Swarm& swarm, Context& context) {
   swarm.cost.resize(swarm.size());
-  context.evaluator().evaluate(swarm.x, swarm.cost);
+  swarm.violation.resize(swarm.size());
+  swarm.rule.evaluate(context.evaluator(), swarm.x, swarm.cost, swarm.violation);
+  const FeasibilityRule& rule = swarm.rule;
   for (Eigen::Index i = 0; i < swarm.size(); ++i) {
-    if (swarm.cost[i] < swarm.best_cost[i]) {
-      swarm.best_cost[i] = swarm.cost[i];
+    const double f = swarm.cost[i], v = swarm.violation[i];
+    if (rule.better(f, v, swarm.best_cost[i], swarm.best_violation[i])) {
+      swarm.best_cost[i] = f;
+      swarm.best_violation[i] = v;
       swarm.best_x.col(i) = swarm.x.col(i);
     }
-    if (swarm.cost[i] < swarm.global_cost) {
-      swarm.global_cost = swarm.cost[i];
+    if (rule.better(f, v, swarm.global_cost, swarm.global_violation)) {
+      swarm.global_cost = f;
+      swarm.global_violation = v;
       swarm.global_x = swarm.x.col(i);
     }
   }
 }
 
-std::vector<Eigen::Index> ranking(const Vector& cost) {
-  std::vector<Eigen::Index> order(static_cast<std::size_t>(cost.size()));
+std::vector<Eigen::Index> ranking(const Swarm& swarm) {
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(swarm.cost.size()));
   std::iota(order.begin(), order.end(), Eigen::Index{0});
-  std::stable_sort(order.begin(), order.end(),
-                   [&cost](Eigen::Index i, Eigen::Index j) { return cost[i] < cost[j]; });
+  std::stable_sort(order.begin(), order.end(), [&swarm](Eigen::Index i, Eigen::Index j) {
+    return swarm.rule.better(swarm.cost[i], swarm.violation[i], swarm.cost[j], swarm.violation[j]);
+  });
   return order;
 }
 
 void keep_best(Swarm& swarm, Eigen::Index count) {
-  const std::vector<Eigen::Index> order = ranking(swarm.cost);
+  const std::vector<Eigen::Index> order = ranking(swarm);
   swarm.x = columns(swarm.x, order, count);
   swarm.cost = entries(swarm.cost, order, count);
+  swarm.violation = entries(swarm.violation, order, count);
   if (swarm.best_x.cols() > 0) swarm.best_x = columns(swarm.best_x, order, count);
   if (swarm.best_cost.size() > 0) swarm.best_cost = entries(swarm.best_cost, order, count);
+  if (swarm.best_violation.size() > 0)
+    swarm.best_violation = entries(swarm.best_violation, order, count);
   if (swarm.velocity.cols() > 0) swarm.velocity = columns(swarm.velocity, order, count);
 }
 

@@ -19,14 +19,20 @@
 
 namespace columba::pio {
 
+// Costs are the objective and violations 0 under the paper's penalty handling; with the option
+// constraint_handling, the constrained form's f and violation, compared by `rule`.
 struct Swarm {
   Population x;          // current positions X_i
   Vector cost;           // f(X_i)
+  Vector violation;      // of X_i
   Population best_x;     // personal bests Xp_i
   Vector best_cost;      // f(Xp_i)
+  Vector best_violation;
   Vector global_x;       // Xg, the best point of the run so far
   double global_cost = std::numeric_limits<double>::infinity();
+  double global_violation = 0.0;
   Population velocity;   // V_i, PIO only (Eq. 7); the quantum variants keep none
+  FeasibilityRule rule;  // the settings' rule, with its ε level
 
   Eigen::Index size() const { return x.cols(); }
 };
@@ -53,8 +59,9 @@ void clip(Population& x, const Bounds& bounds);
 // lower cost replaces; ties keep the incumbent).
 void evaluate(Swarm& swarm, Context& context);
 
-// Column indices sorted by cost, ascending; ties keep index order.
-std::vector<Eigen::Index> ranking(const Vector& cost);
+// Column indices sorted best first by the swarm's rule on its current points; ties keep index
+// order.
+std::vector<Eigen::Index> ranking(const Swarm& swarm);
 
 // Keeps the `count` best pigeons by current cost (ties by index), in that order. Xg is kept.
 void keep_best(Swarm& swarm, Eigen::Index count);

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "columba/error.hpp"
+#include "columba/feasibility.hpp"
 #include "columba/plugin.hpp"
 
 namespace columba {
@@ -23,8 +24,8 @@ namespace {
 class Pso final : public Solver {
  public:
   static OptionSet options() {
-    return OptionSet()
-        .integer("population", 150, 2, 1e6, "swarm size N")
+    OptionSet set;
+    set.integer("population", 150, 2, 1e6, "swarm size N")
         .optional_integer("iterations", 1, std::nullopt,
                           "moves after the initial swarm (N x (iterations + 1) evaluations); "
                           "unset: 200, or until the run's evaluation or time budget if it has one")
@@ -33,6 +34,7 @@ class Pso final : public Solver {
         .real("c2", 1.49618, 0.0, 4.0, "social weight: pull towards the swarm's best")
         .real("vmax_fraction", 0.5, Range{0.0, 1.0, true, false},
               "velocity limit per coordinate, as a fraction of the bounds' width");
+    return declare_constraint_handling(set);
   }
 
   explicit Pso(const Options& options)
@@ -42,7 +44,8 @@ class Pso final : public Solver {
         w_(options.real("w")),
         c1_(options.real("c1")),
         c2_(options.real("c2")),
-        vmax_fraction_(options.real("vmax_fraction")) {}
+        vmax_fraction_(options.real("vmax_fraction")),
+        rule_(options) {}
 
   std::string name() const override { return "pso"; }
   std::string extra_info() const override {
@@ -51,7 +54,13 @@ class Pso final : public Solver {
         << (iterations_ ? std::to_string(*iterations_) : std::string("default"))
         << " iterations, w = " << w_ << ", c1 = " << c1_ << ", c2 = " << c2_
         << ", vmax = " << vmax_fraction_ << " x width";
+    if (rule_.handling() != ConstraintHandling::penalty) out << ", " << rule_.describe();
     return out.str();
+  }
+  Requirements requirements() const override {
+    Requirements needs;
+    rule_.add_requirements(needs);
+    return needs;
   }
 
   Result solve(const Problem& problem, const std::vector<Vector>& start,
@@ -59,24 +68,29 @@ class Pso final : public Solver {
     for (const Vector& point : start) check_dimension(point, problem);
     const Bounds& bounds = problem.bounds();
     const Vector vmax = vmax_fraction_ * (bounds.upper - bounds.lower);
+    FeasibilityRule rule = rule_;
     Swarm swarm = initial_swarm(bounds, vmax, context.random());
-    context.evaluator().evaluate(swarm.x, swarm.cost);
-    admit_start(swarm, start, bounds, context.evaluator());
-    remember_bests(swarm);
+    rule.evaluate(context.evaluator(), swarm.x, swarm.cost, swarm.violation);
+    admit_start(swarm, start, bounds, context.evaluator(), rule);
+    rule.start(swarm.violation);
+    remember_bests(swarm, rule);
     const std::int64_t iterations = iterations_.value_or(default_iterations(context.budget()));
     for (std::int64_t t = 1; t <= iterations && context.next_iteration_allowed(); ++t) {
       move(swarm, bounds, vmax, context.random());
-      context.evaluator().evaluate(swarm.x, swarm.cost);
-      remember_bests(swarm);
+      rule.evaluate(context.evaluator(), swarm.x, swarm.cost, swarm.violation);
+      rule.set_iteration(t, planned_iterations(context.budget()));
+      remember_bests(swarm, rule);
       context.end_iteration(population_);
     }
+    context.keep_candidates(swarm.best_x, swarm.best_cost);
     return context.finish(StopReason::finished);
   }
 
  private:
   struct Swarm {
     Population x, v, best_x;  // D x N: positions, velocities, personal bests
-    Vector cost, best_cost;
+    Vector cost, best_cost;   // the objective (penalty: the problem's cost)
+    Vector violation, best_violation;  // 0 under penalty
     Eigen::Index leader = 0;  // column of the global best in best_x
   };
 
@@ -84,6 +98,14 @@ class Pso final : public Solver {
   // iterations, it flies until the run's budget, or the paper's 200 iterations without one.
   static std::int64_t default_iterations(const Budget& budget) {
     if (budget.evaluations || budget.seconds) return std::numeric_limits<std::int64_t>::max();
+    return 200;
+  }
+
+  // For the ε schedule, which needs to know where the run ends: the iterations asked for, or
+  // those an evaluation budget pays for, or the paper's 200.
+  std::int64_t planned_iterations(const Budget& budget) const {
+    if (iterations_) return *iterations_;
+    if (budget.evaluations) return std::max<std::int64_t>(*budget.evaluations / population_, 1);
     return 200;
   }
 
@@ -107,26 +129,37 @@ class Pso final : public Solver {
       }
     }
     s.cost.resize(population_);
+    s.violation = Vector::Zero(population_);
     s.best_x = s.x;
     s.best_cost = Vector::Constant(population_, std::numeric_limits<double>::infinity());
+    s.best_violation = Vector::Constant(population_, std::numeric_limits<double>::infinity());
     return s;
   }
 
   // A pipeline's start points take the places of the worst initial particles, so the swarm keeps
   // the previous stage's answer and most of its own diversity.
   void admit_start(Swarm& s, const std::vector<Vector>& start, const Bounds& bounds,
-                   Evaluator& evaluator) const {
+                   Evaluator& evaluator, const FeasibilityRule& rule) const {
     const auto count = std::min<Eigen::Index>(static_cast<Eigen::Index>(start.size()), population_);
     if (count == 0) return;
     Population points(bounds.dimension(), count);
     for (Eigen::Index k = 0; k < count; ++k) points.col(k) = bounds.clamp(start[k]);
-    const Vector costs = evaluator.evaluate(points);
+    Vector costs(count), violations(count);
+    rule.evaluate(evaluator, points, costs, violations);
     for (Eigen::Index k = 0; k < count; ++k) {
-      Eigen::Index worst = 0;
-      s.cost.maxCoeff(&worst);
+      const Eigen::Index worst = worst_of(s, rule);
       s.x.col(worst) = points.col(k);
       s.cost(worst) = costs(k);
+      s.violation(worst) = violations(k);
     }
+  }
+
+  // The first of the worst (penalty: Eigen's maxCoeff, the first largest cost).
+  static Eigen::Index worst_of(const Swarm& s, const FeasibilityRule& rule) {
+    Eigen::Index worst = 0;
+    for (Eigen::Index j = 1; j < s.cost.size(); ++j)
+      if (rule.better(s.cost(worst), s.violation(worst), s.cost(j), s.violation(j))) worst = j;
+    return worst;
   }
 
   void move(Swarm& s, const Bounds& bounds, const Vector& vmax, Random& random) const {
@@ -146,20 +179,27 @@ class Pso final : public Solver {
     }
   }
 
-  // Unevaluated particles (budget spent mid-batch) cost +inf and so never become a best.
-  static void remember_bests(Swarm& s) {
+  // Unevaluated particles (budget spent mid-batch) cost +inf and so never become a best. The
+  // leader is the first of the best (penalty: Eigen's minCoeff).
+  static void remember_bests(Swarm& s, const FeasibilityRule& rule) {
     for (Eigen::Index j = 0; j < s.x.cols(); ++j) {
-      if (s.cost(j) < s.best_cost(j)) {
+      if (rule.better(s.cost(j), s.violation(j), s.best_cost(j), s.best_violation(j))) {
         s.best_cost(j) = s.cost(j);
+        s.best_violation(j) = s.violation(j);
         s.best_x.col(j) = s.x.col(j);
       }
     }
-    s.best_cost.minCoeff(&s.leader);
+    s.leader = 0;
+    for (Eigen::Index j = 1; j < s.x.cols(); ++j)
+      if (rule.better(s.best_cost(j), s.best_violation(j), s.best_cost(s.leader),
+                      s.best_violation(s.leader)))
+        s.leader = j;
   }
 
   std::int64_t population_;
   std::optional<std::int64_t> iterations_;
   double w_, c1_, c2_, vmax_fraction_;
+  FeasibilityRule rule_;
 };
 
 }  // namespace

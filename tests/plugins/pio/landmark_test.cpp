@@ -31,8 +31,10 @@ Swarm five_pigeons() {
   swarm.x << 0.0, 1.0, 2.0, 3.0, 4.0,  //
       4.0, 3.0, 2.0, 1.0, 0.0;
   swarm.cost = Vector::Map(std::vector<double>{4.0, 2.0, 5.0, 1.0, 3.0}.data(), 5);
+  swarm.violation = Vector::Zero(5);
   swarm.best_x = swarm.x;
   swarm.best_cost = swarm.cost;
+  swarm.best_violation = swarm.violation;
   swarm.global_x = swarm.x.col(3);
   swarm.global_cost = 1.0;
   return swarm;
@@ -58,8 +60,27 @@ TEST(PioLandmark, KeepBestKeepsTheLowestCostsInOrder) {
 }
 
 TEST(PioLandmark, RankingKeepsIndexOrderOnTies) {
-  const Vector cost = Vector::Map(std::vector<double>{2.0, 1.0, 2.0, 1.0}.data(), 4);
-  EXPECT_EQ(ranking(cost), (std::vector<Eigen::Index>{1, 3, 0, 2}));
+  Swarm swarm;
+  swarm.cost = Vector::Map(std::vector<double>{2.0, 1.0, 2.0, 1.0}.data(), 4);
+  swarm.violation = Vector::Zero(4);
+  EXPECT_EQ(ranking(swarm), (std::vector<Eigen::Index>{1, 3, 0, 2}));
+}
+
+TEST(PioLandmark, FeasibilityRulesRankFeasiblePointsFirst) {
+  Swarm swarm;
+  swarm.cost = Vector::Map(std::vector<double>{2.0, 1.0, 3.0, 0.5}.data(), 4);
+  swarm.violation = Vector::Map(std::vector<double>{0.0, 0.4, 0.0, 0.2}.data(), 4);
+  OptionSet declared;
+  declare_constraint_handling(declared);
+  swarm.rule =
+      FeasibilityRule(declared.resolve({{"constraint_handling", "feasibility"}}, "test"));
+  // Feasible 0 (f = 2) and 2 (f = 3) first, then by violation: 3 (0.2), 1 (0.4).
+  EXPECT_EQ(ranking(swarm), (std::vector<Eigen::Index>{0, 2, 3, 1}));
+  // Deb's fitness: f where feasible, the worst feasible f (3) plus the violation elsewhere.
+  const Vector fitness = swarm.rule.fitness(swarm.cost, swarm.violation);
+  EXPECT_DOUBLE_EQ(fitness[1], 3.4);
+  EXPECT_DOUBLE_EQ(fitness[3], 3.2);
+  EXPECT_DOUBLE_EQ(fitness[0], 2.0);
 }
 
 TEST(PioLandmark, PopulationAndCompressionFollowTheSwitches) {

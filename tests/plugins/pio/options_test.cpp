@@ -44,11 +44,11 @@ TEST(PioOptions, TheLibraryExportsThreeSolvers) {
 
 TEST(PioOptions, EachSolverDeclaresItsOwnOptions) {
   using Names = std::vector<std::string>;
-  EXPECT_EQ(option_names("pio"), (Names{"population", "Nc1", "Nc2", "R", "landmark_center"}));
+  EXPECT_EQ(option_names("pio"), (Names{"population", "Nc1", "Nc2", "R", "landmark_center", "constraint_handling", "epsilon_cp", "epsilon_tc"}));
   EXPECT_EQ(option_names("qpio"),
-            (Names{"population", "Nc1", "Nc2", "R", "landmark_center", "q", "sign_draw"}));
+            (Names{"population", "Nc1", "Nc2", "R", "landmark_center", "constraint_handling", "epsilon_cp", "epsilon_tc", "q", "sign_draw"}));
   EXPECT_EQ(option_names("aoqpio"),
-            (Names{"population", "Nc1", "Nc2", "R", "landmark_center", "q", "sign_draw", "init",
+            (Names{"population", "Nc1", "Nc2", "R", "landmark_center", "constraint_handling", "epsilon_cp", "epsilon_tc", "q", "sign_draw", "init",
                    "chaotic_pool", "mu", "adaptive_r", "a", "b", "landmark",
                    "population_schedule", "compression_clock", "w", "s", "N_dec"}));
 }
@@ -61,7 +61,8 @@ TEST(PioOptions, DefaultsAreTable1AndTheSpec) {
       {"landmark_center", "weighted_mean"}, {"q", 0.5}, {"sign_draw", "independent"},
       {"init", "chaotic"}, {"chaotic_pool", 1}, {"mu", 4.0}, {"adaptive_r", true},
       {"a", 1.0}, {"b", 100.0}, {"landmark", "adaptive"}, {"population_schedule", "geometric"},
-      {"compression_clock", "phase"}, {"w", 0.8}, {"s", 0.5}, {"N_dec", 10}};
+      {"compression_clock", "phase"}, {"w", 0.8}, {"s", 0.5}, {"N_dec", 10},
+      {"constraint_handling", "penalty"}, {"epsilon_cp", 5.0}, {"epsilon_tc", 0.2}};
   EXPECT_EQ(values, expected);
 }
 
