@@ -17,26 +17,10 @@ namespace {
 
 using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-Vector random_sorted_point(const Model& m, std::mt19937_64& engine) {
-  std::uniform_real_distribution<double> u(0, m.track_length);
-  std::uniform_real_distribution<double> v(-m.scenario.half_width, m.scenario.half_width);
-  std::uniform_real_distribution<double> h(m.scenario.z_min, m.scenario.z_max);
-  Vector x(m.dimension());
-  for (int i = 0; i < m.waypoints; ++i) {
-    x[i] = u(engine);
-    x[m.waypoints + i] = v(engine);
-    x[2 * m.waypoints + i] = h(engine);
-  }
-  return sorted_along_track(m, x);
-}
+using test::central_difference;
 
-double central_difference(const std::function<double(const Vector&)>& f, Vector x, int i) {
-  const double x0 = x[i], step = 1e-6;
-  x[i] = x0 + step;
-  const double plus = f(x), upper = x[i];
-  x[i] = x0 - step;
-  const double minus = f(x), lower = x[i];
-  return (plus - minus) / (upper - lower);
+Vector random_sorted_point(const Model& m, std::mt19937_64& engine) {
+  return sorted_along_track(m, test::random_point(m, engine));
 }
 
 Model small_bundled(const std::string& map, int waypoints) {

@@ -13,29 +13,8 @@
 namespace columba::uav {
 namespace {
 
-Vector random_point(const Model& m, std::mt19937_64& engine) {
-  std::uniform_real_distribution<double> u(0, m.track_length), v(-m.scenario.half_width,
-                                                                 m.scenario.half_width);
-  std::uniform_real_distribution<double> h(m.scenario.z_min, m.scenario.z_max);
-  Vector x(m.dimension());
-  for (int i = 0; i < m.waypoints; ++i) {
-    x[i] = u(engine);
-    x[m.waypoints + i] = v(engine);
-    x[2 * m.waypoints + i] = h(engine);
-  }
-  return x;
-}
-
-// Central difference of f along coordinate i, with the step as represented in floating point.
-template <class F>
-double central_difference(F&& f, Vector x, int i) {
-  const double x0 = x[i], step = 1e-6;
-  x[i] = x0 + step;
-  const double plus = f(x), upper = x[i];
-  x[i] = x0 - step;
-  const double minus = f(x), lower = x[i];
-  return (plus - minus) / (upper - lower);
-}
+using test::central_difference;
+using test::random_point;
 
 // |g_i − fd_i| ≤ 1e-6·‖g‖_∞ for every i: relative to the gradient's scale, since a component
 // that nearly cancels is only known to the finite difference's rounding error.

@@ -2,6 +2,7 @@
 // Shared helpers of the uav_path tests: a small scenario to mutate, models built from JSON, and
 // the straight-line decision vector.
 
+#include <random>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -44,6 +45,31 @@ inline Vector straight_line(const Model& m, double h) {
     x[2 * w + i] = h;
   }
   return x;
+}
+
+// A decision vector drawn uniformly in the bounds (waypoints in any order).
+inline Vector random_point(const Model& m, std::mt19937_64& engine) {
+  std::uniform_real_distribution<double> u(0, m.track_length), v(-m.scenario.half_width,
+                                                                 m.scenario.half_width);
+  std::uniform_real_distribution<double> h(m.scenario.z_min, m.scenario.z_max);
+  Vector x(m.dimension());
+  for (int i = 0; i < m.waypoints; ++i) {
+    x[i] = u(engine);
+    x[m.waypoints + i] = v(engine);
+    x[2 * m.waypoints + i] = h(engine);
+  }
+  return x;
+}
+
+// Central difference of f along coordinate i, with the step as represented in floating point.
+template <class F>
+double central_difference(F&& f, Vector x, int i) {
+  const double x0 = x[i], step = 1e-6;
+  x[i] = x0 + step;
+  const double plus = f(x), upper = x[i];
+  x[i] = x0 - step;
+  const double minus = f(x), lower = x[i];
+  return (plus - minus) / (upper - lower);
 }
 
 }  // namespace columba::uav::test
