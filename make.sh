@@ -10,7 +10,7 @@ set -euo pipefail
 cd "$(dirname "$0")"
 
 readonly PACKAGES=(
-  g++ cmake make git pkg-config
+  g++ cmake make git pkg-config clang-format
   libeigen3-dev libnlopt-cxx-dev libceres-dev libboost-dev libboost-filesystem-dev
   nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   libgdal-dev gnuplot-nox libopenmpi-dev openmpi-bin libompl-dev ompl-demos

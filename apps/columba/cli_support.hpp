@@ -2,13 +2,12 @@
 // What several subcommands share: the registry (with its load failures reported), files read and
 // written with errors that name them, and the --problem / --problem-opt pair.
 
+#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 
 #include "columba/registry.hpp"
 

@@ -9,32 +9,32 @@
 #include <limits>
 #include <set>
 
+#include "cli_support.hpp"
 #include "columba/campaign/cluster.hpp"
 #include "columba/campaign/diff.hpp"
 #include "columba/campaign/progress.hpp"
 #include "columba/campaign/results.hpp"
 #include "columba/campaign/runner.hpp"
 #include "columba/campaign/spec.hpp"
-#include "cli_support.hpp"
 #include "columba/error.hpp"
 #include "commands.hpp"
 
 namespace columba::cli {
 
 using campaign::Campaign;
+using campaign::campaign_from_json;
 using campaign::CampaignProgress;
 using campaign::CampaignRunner;
+using campaign::check_against_registry;
+using campaign::check_resumable;
 using campaign::Cluster;
+using campaign::drop_torn_line;
+using campaign::format_duration;
 using campaign::ProgressObserver;
 using campaign::ResultsScan;
 using campaign::ResultsWriter;
-using campaign::RunKey;
-using campaign::campaign_from_json;
-using campaign::check_against_registry;
-using campaign::check_resumable;
-using campaign::drop_torn_line;
-using campaign::format_duration;
 using campaign::run_identity;
+using campaign::RunKey;
 using campaign::scan_results;
 
 namespace {
@@ -54,7 +54,8 @@ struct BenchArguments {
 
 // Rank 0: checks DIR against the campaign, stores the campaign, and returns the indices (into
 // campaign.all_runs()) of the runs not yet in results.jsonl.
-std::vector<long long> prepare_directory(const Campaign& campaign, const fs::path& dir, bool fresh) {
+std::vector<long long> prepare_directory(const Campaign& campaign, const fs::path& dir,
+                                         bool fresh) {
   const fs::path stored = dir / "campaign.json", results = dir / "results.jsonl";
   fs::create_directories(dir);
   if (fresh) {
@@ -64,7 +65,8 @@ std::vector<long long> prepare_directory(const Campaign& campaign, const fs::pat
   if (fs::exists(stored))
     check_resumable(read_json(stored), campaign.source, dir.string());
   else if (fs::exists(results))
-    throw usage_error("'" + results.string() + "' exists without the campaign.json beside it, so "
+    throw usage_error("'" + results.string() +
+                      "' exists without the campaign.json beside it, so "
                       "it cannot be resumed safely; use --fresh or another --out");
   write_text(stored, campaign.source.dump(2) + "\n");
 
@@ -77,7 +79,8 @@ std::vector<long long> prepare_directory(const Campaign& campaign, const fs::pat
     const auto where = results.string() + ":" + std::to_string(i + 1);
     const auto identity = run_identity(scan.records[i], where);
     if (!wanted.count(identity))
-      throw usage_error(where + ": run '" + identity + "' is not part of campaign '" + campaign.name + "'");
+      throw usage_error(where + ": run '" + identity + "' is not part of campaign '" +
+                        campaign.name + "'");
     done.insert(identity);
   }
   std::vector<long long> pending;
@@ -100,7 +103,8 @@ void run_as_root(const Campaign& campaign, const CampaignRunner& runner, Cluster
   std::size_t written = 0;
   auto write = [&](const nlohmann::json& record) {
     writer.append(record);
-    progress.finished(run_identity(record, "record"), cost_of(record), record["seconds"].get<double>());
+    progress.finished(run_identity(record, "record"), cost_of(record),
+                      record["seconds"].get<double>());
     ++written;
   };
   auto write_remote = [&](const std::string& text) { write(nlohmann::json::parse(text)); };
@@ -138,10 +142,11 @@ void bench_on(Cluster& cluster, const BenchArguments& args) {
   const auto start = std::chrono::steady_clock::now();
   if (!cluster.is_root()) return run_as_worker(campaign, runner, cluster, pending);
   run_as_root(campaign, runner, cluster, dir, pending);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << "campaign '" << campaign.name << "': all " << campaign.all_runs().size()
-            << " runs in " << (dir / "results.jsonl").string() << " (" << pending.size()
-            << " new, " << format_duration(seconds) << " wall, " << cluster.size() << " process"
+            << " runs in " << (dir / "results.jsonl").string() << " (" << pending.size() << " new, "
+            << format_duration(seconds) << " wall, " << cluster.size() << " process"
             << (cluster.size() > 1 ? "es" : "") << " x " << runner.threads() << " thread"
             << (runner.threads() > 1 ? "s" : "") << ")\n";
 }
@@ -164,8 +169,9 @@ void bench(const BenchArguments& args) {
 void add_bench_command(CLI::App& app) {
   auto args = std::make_shared<BenchArguments>();
   auto* cmd = app.add_subcommand(
-      "bench", "Run a campaign (problems x pipelines x runs) into DIR/results.jsonl, resuming "
-               "where an earlier invocation stopped; under mpirun the runs are spread over the ranks");
+      "bench",
+      "Run a campaign (problems x pipelines x runs) into DIR/results.jsonl, resuming "
+      "where an earlier invocation stopped; under mpirun the runs are spread over the ranks");
   cmd->add_option("campaign", args->campaign_file, "Campaign JSON file")
       ->required()
       ->check(CLI::ExistingFile);

@@ -4,14 +4,14 @@
 #include <iostream>
 #include <map>
 
+#include "cli_support.hpp"
+#include "columba/campaign/report_keys.hpp"
+#include "columba/campaign/results.hpp"
+#include "columba/error.hpp"
+#include "commands.hpp"
 #include "plot/data.hpp"
 #include "plot/figures.hpp"
 #include "plot/gnuplot.hpp"
-#include "columba/campaign/results.hpp"
-#include "cli_support.hpp"
-#include "columba/campaign/report_keys.hpp"
-#include "columba/error.hpp"
-#include "commands.hpp"
 
 namespace columba::cli {
 
@@ -36,7 +36,8 @@ std::map<std::string, World> read_worlds(const std::vector<std::string>& argumen
   for (const auto& argument : arguments) {
     const auto equals = argument.find('=');
     if (equals == std::string::npos || equals == 0 || equals + 1 == argument.size())
-      throw usage_error("--world " + argument + ": expected LABEL=FILE.json (a problem label of the results)");
+      throw usage_error("--world " + argument +
+                        ": expected LABEL=FILE.json (a problem label of the results)");
     const std::string file = argument.substr(equals + 1);
     const nlohmann::json json = read_json(file);
     // A whole report (saved from `columba evaluate`) or its "world" object.
@@ -55,7 +56,9 @@ void check_labels(const PlotData& data, const std::map<std::string, World>& worl
       known = known || problem.label == label;
       labels += (labels.empty() ? "" : ", ") + problem.label;
     }
-    if (!known) throw usage_error("--world " + label + "=...: no problem label '" + label + "' in the results; known: " + labels);
+    if (!known)
+      throw usage_error("--world " + label + "=...: no problem label '" + label +
+                        "' in the results; known: " + labels);
   }
 }
 
@@ -86,12 +89,14 @@ void plot(const PlotArguments& args) {
 void add_plot_command(CLI::App& app) {
   auto args = std::make_shared<PlotArguments>();
   auto* cmd = app.add_subcommand(
-      "plot", "Figures of a campaign (gnuplot, PNG and SVG): convergence per problem; for path "
-              "problems the best paths from above and in 3-D, and their altitude profiles");
+      "plot",
+      "Figures of a campaign (gnuplot, PNG and SVG): convergence per problem; for path "
+      "problems the best paths from above and in 3-D, and their altitude profiles");
   cmd->add_option("results", args->results, "DIR/results.jsonl written by `columba bench`")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("--out", args->out, "Folder for the figures, scripts and data (default: DIR/figures)");
+  cmd->add_option("--out", args->out,
+                  "Folder for the figures, scripts and data (default: DIR/figures)");
   cmd->add_option("--world", args->worlds,
                   "LABEL=FILE.json: terrain and threats to draw under problem LABEL's paths when "
                   "its reports carry no \"world\": a report saved from `columba evaluate`, or its "

@@ -3,35 +3,39 @@
 #include <iostream>
 
 #include "cli_support.hpp"
+#include "columba/campaign/text_table.hpp"
 #include "columba/error.hpp"
 #include "commands.hpp"
-#include "columba/campaign/text_table.hpp"
 
 namespace columba::cli {
 
-using campaign::TextTable;
 using campaign::format_number;
+using campaign::TextTable;
 
 namespace {
 
 std::string default_text(const OptionSpec& spec) {
   if (spec.default_value.is_null()) return "(unset)";
   if (spec.default_value.is_string()) return spec.default_value.get<std::string>();
-  if (spec.default_value.is_number_float()) return format_number(spec.default_value.get<double>(), 10);
+  if (spec.default_value.is_number_float())
+    return format_number(spec.default_value.get<double>(), 10);
   return spec.default_value.dump();
 }
 
 std::string allowed_text(const OptionSpec& spec) {
   switch (spec.type) {
     case OptionType::integer:
-    case OptionType::real: return spec.range.to_string();
-    case OptionType::boolean: return "true | false";
+    case OptionType::real:
+      return spec.range.to_string();
+    case OptionType::boolean:
+      return "true | false";
     case OptionType::choice: {
       std::string all;
       for (const auto& c : spec.choices) all += (all.empty() ? "" : " | ") + c;
       return all;
     }
-    case OptionType::text: return "text";
+    case OptionType::text:
+      return "text";
   }
   return {};
 }
@@ -41,7 +45,8 @@ void list_plugins(const Registry& registry) {
   for (const auto kind : {ComponentKind::solver, ComponentKind::problem})
     for (const auto& c : registry.components())
       if (c.kind == kind)
-        table.add_row({c.name, to_string(c.kind), c.version, c.summary, c.file.filename().string()});
+        table.add_row(
+            {c.name, to_string(c.kind), c.version, c.summary, c.file.filename().string()});
   table.print(std::cout);
   if (!registry.failures().empty()) {
     std::cout << "\nFiles that failed to load:\n";
@@ -72,7 +77,8 @@ void show_plugin(const Registry& registry, const std::string& name) {
   }
   TextTable table({"option", "type", "default", "allowed", "description"});
   for (const auto& spec : c.options.specs())
-    table.add_row({spec.name, to_string(spec.type), default_text(spec), allowed_text(spec), spec.doc});
+    table.add_row(
+        {spec.name, to_string(spec.type), default_text(spec), allowed_text(spec), spec.doc});
   table.print(std::cout);
 }
 
@@ -80,7 +86,8 @@ void show_plugin(const Registry& registry, const std::string& name) {
 
 void add_plugins_command(CLI::App& app) {
   auto* plugins = app.add_subcommand("plugins", "List the solvers and problems found in plugins");
-  auto* show = plugins->add_subcommand("show", "Show one plugin's options (type, default, range, doc)");
+  auto* show =
+      plugins->add_subcommand("show", "Show one plugin's options (type, default, range, doc)");
   auto name = std::make_shared<std::string>();
   show->add_option("name", *name, "Solver or problem name")->required();
   show->callback([name] { show_plugin(open_registry(), *name); });

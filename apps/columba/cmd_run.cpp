@@ -6,18 +6,18 @@
 #include <optional>
 
 #include "cli_support.hpp"
+#include "columba/campaign/text_table.hpp"
 #include "columba/error.hpp"
 #include "columba/pipeline.hpp"
 #include "columba/record.hpp"
 #include "columba/thread_pool.hpp"
 #include "commands.hpp"
 #include "path_output.hpp"
-#include "columba/campaign/text_table.hpp"
 
 namespace columba::cli {
 
-using campaign::TextTable;
 using campaign::format_number;
+using campaign::TextTable;
 
 namespace {
 
@@ -64,6 +64,9 @@ void print_summary(const Problem& problem, const RunDescription& run, const Pipe
   TextTable summary({"", ""});
   summary.add_row({"problem", problem.extra_info()});
   summary.add_row({"solver", run.pipeline.text()});
+  for (std::size_t k = 0; k < out.stages.size(); ++k)
+    summary.add_row({out.stages.size() == 1 ? "settings" : "settings " + std::to_string(k + 1),
+                     out.stages[k].summary});
   summary.add_row({"seed", std::to_string(run.seed)});
   summary.add_row({"best cost", format_number(r.best_cost, 12)});
   if (const auto best = problem.best_known_cost(); best && *best != 0.0)
@@ -75,11 +78,13 @@ void print_summary(const Problem& problem, const RunDescription& run, const Pipe
   if (report.is_object())
     for (const auto& [key, value] : report.items())
       if (key != "cost" && (value.is_primitive()))
-        summary.add_row({key, value.is_number_float() ? format_number(value.get<double>(), 10) : value.dump()});
+        summary.add_row(
+            {key, value.is_number_float() ? format_number(value.get<double>(), 10) : value.dump()});
   summary.print(std::cout, /*with_header=*/false);
   if (out.stages.size() < 2) return;
   std::cout << '\n';
-  TextTable stages({"stage", "solver", "cost in", "cost out", "evaluations", "time (s)", "stop reason"});
+  TextTable stages(
+      {"stage", "solver", "cost in", "cost out", "evaluations", "time (s)", "stop reason"});
   for (std::size_t k = 0; k < out.stages.size(); ++k) {
     const StageResult& s = out.stages[k];
     stages.add_row({std::to_string(k + 1), s.solver, format_number(s.cost_in, 10),
@@ -92,8 +97,9 @@ void print_summary(const Problem& problem, const RunDescription& run, const Pipe
 void run(const RunArguments& args) {
   const Registry registry = open_registry();
   const auto problem = args.problem.make(registry);
-  RunDescription description{args.problem.name, args.problem.option_json(), args.pipeline(),
-                             args.seed_value(), args.budget(), 0};
+  RunDescription description{args.problem.name, args.problem.option_json(),
+                             args.pipeline(),   args.seed_value(),
+                             args.budget(),     0};
   ThreadPool pool(args.threads);
   description.threads = pool.size();
   RunSettings settings{description.seed, description.budget, &pool, {}};
@@ -120,7 +126,8 @@ void add_run_command(CLI::App& app) {
                   "Solver option KEY=VALUE (repeatable); in a pipeline STAGE.KEY=VALUE, STAGE a "
                   "1-based index or a solver name");
   cmd->add_option("--seed", args->seed, "Seed of the run's random engine")->capture_default_str();
-  cmd->add_option("--budget-evals", args->budget_evaluations, "Stop after N evaluations (the pipeline's total)")
+  cmd->add_option("--budget-evals", args->budget_evaluations,
+                  "Stop after N evaluations (the pipeline's total)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--budget-iters", args->budget_iterations, "Stop each stage after N iterations")
       ->check(CLI::PositiveNumber);
@@ -128,7 +135,8 @@ void add_run_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--target", args->target, "Stop once a cost <= F is found");
   cmd->add_option("--threads", args->threads, "Evaluation threads (0: all cores)")
-      ->check(CLI::NonNegativeNumber)->capture_default_str();
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--json", args->json_file, "Write the whole result as JSON");
   cmd->add_option("--trace", args->trace_file, "Write the convergence trace as CSV");
   cmd->add_option("--path-out", args->path_file,

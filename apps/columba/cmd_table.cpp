@@ -11,13 +11,13 @@
 
 namespace columba::cli {
 
-using campaign::CampaignTable;
-using campaign::TableRow;
-using campaign::TextTable;
 using campaign::build_table;
+using campaign::CampaignTable;
 using campaign::long_layout;
 using campaign::paper_layout;
 using campaign::read_results;
+using campaign::TableRow;
+using campaign::TextTable;
 
 namespace {
 
@@ -47,10 +47,12 @@ void tabulate(const TableArguments& args) {
   const CampaignTable table = build_table(read_results(args.results), args.reference);
   print(args.layout == "paper" ? paper_layout(table) : long_layout(table), args.format);
   if (args.layout == "long" && args.format != "csv")
-    std::cout << "\np: two-sided Wilcoxon rank-sum test of the best costs against " << table.reference
+    std::cout << "\np: two-sided Wilcoxon rank-sum test of the best costs against "
+              << table.reference
               << " on the same problem (normal approximation, tie and continuity corrections); "
                  "p (Holm): Holm-corrected over the table's "
-              << std::count_if(table.rows.begin(), table.rows.end(), [](const TableRow& r) { return r.test.has_value(); })
+              << std::count_if(table.rows.begin(), table.rows.end(),
+                               [](const TableRow& r) { return r.test.has_value(); })
               << " comparisons.\n";
 }
 
@@ -58,7 +60,8 @@ void tabulate(const TableArguments& args) {
 
 void add_table_command(CLI::App& app) {
   auto args = std::make_shared<TableArguments>();
-  auto* cmd = app.add_subcommand("table", "Statistics of a campaign's results per problem and pipeline");
+  auto* cmd =
+      app.add_subcommand("table", "Statistics of a campaign's results per problem and pipeline");
   cmd->add_option("results", args->results, "DIR/results.jsonl written by `columba bench`")
       ->required()
       ->check(CLI::ExistingFile);

@@ -1,17 +1,17 @@
 // columba: run solvers and problems loaded by name from plugins.
 
+#include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
-
-#include <CLI/CLI.hpp>
 
 #include "columba/error.hpp"
 #include "commands.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"Columba: plugin-based optimisation for UAV path planning (AOQPIO, PIO, QPIO, PSO, "
-               "NLopt and Ceres refiners)",
-               "columba"};
+  CLI::App app{
+      "Columba: plugin-based optimisation for UAV path planning (AOQPIO, PIO, QPIO, PSO, "
+      "NLopt and Ceres refiners)",
+      "columba"};
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "Print help for every subcommand");
   columba::cli::add_plugins_command(app);

@@ -15,22 +15,27 @@ nlohmann::json path_from_report(const nlohmann::json& report, const std::string&
   nlohmann::json path;
   if (report.is_object() && report.contains(keys::path)) {
     path = report[keys::path];
-  } else if (report.is_object() && report.contains(keys::waypoints) && report.contains(keys::start) &&
-             report.contains(keys::goal) && report[keys::waypoints].is_array()) {
+  } else if (report.is_object() && report.contains(keys::waypoints) &&
+             report.contains(keys::start) && report.contains(keys::goal) &&
+             report[keys::waypoints].is_array()) {
     path = nlohmann::json::array({report[keys::start]});
     for (const auto& p : report[keys::waypoints]) path.push_back(p);
     path.push_back(report[keys::goal]);
   } else {
-    throw usage_error("problem '" + problem + "' reports no path (\"path\", or \"start\", "
+    throw usage_error("problem '" + problem +
+                      "' reports no path (\"path\", or \"start\", "
                       "\"waypoints\" and \"goal\"), so there is no path to write or draw");
   }
   if (!path.is_array())
-    throw usage_error("problem '" + problem + "' reports a \"path\" that is not an array of points");
+    throw usage_error("problem '" + problem +
+                      "' reports a \"path\" that is not an array of points");
   for (std::size_t i = 0; i < path.size(); ++i) {
     const auto& p = path[i];
-    if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() || !p[2].is_number())
-      throw usage_error("problem '" + problem + "' reports path vertex " + std::to_string(i) + " as " +
-                        p.dump() + "; a path's vertices must be [x, y, z] (docs/plugins.md, report keys)");
+    if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() ||
+        !p[2].is_number())
+      throw usage_error("problem '" + problem + "' reports path vertex " + std::to_string(i) +
+                        " as " + p.dump() +
+                        "; a path's vertices must be [x, y, z] (docs/plugins.md, report keys)");
   }
   return path;
 }

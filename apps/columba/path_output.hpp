@@ -3,9 +3,8 @@
 // reports and CSV files of x,y,z lines.
 
 #include <filesystem>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace columba::cli {
 

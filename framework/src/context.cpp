@@ -54,7 +54,8 @@ bool Context::next_iteration_allowed() { return !budget_stop().has_value(); }
 
 void Context::end_iteration(std::int64_t population, const std::string& phase) {
   ++iterations_;
-  trace_.push_back({iterations_, evaluator_.evaluations(), evaluator_.best_cost(), population, phase});
+  trace_.push_back(
+      {iterations_, evaluator_.evaluations(), evaluator_.best_cost(), population, phase});
   for (Observer* observer : observers_)
     if (!observer->on_iteration(trace_.back())) observer_stop_ = true;
 }
@@ -75,9 +76,9 @@ Result Context::finish(StopReason solver_reason) {
   result.stop_reason = budget_stop().value_or(solver_reason);
   result.trace = trace_;
   if (candidate_count_ > 0) {
-    for (const Eigen::Index j : distinct_points(candidate_points_, candidate_costs_,
-                                                evaluator_.problem().bounds(), candidate_count_,
-                                                result.best_x)) {
+    for (const Eigen::Index j :
+         distinct_points(candidate_points_, candidate_costs_, evaluator_.problem().bounds(),
+                         candidate_count_, result.best_x)) {
       result.candidates.push_back(candidate_points_.col(j));
       result.candidate_costs.push_back(candidate_costs_[j]);
     }

@@ -51,12 +51,14 @@ bool Evaluator::target_reached() const { return budget_.target && best_cost_ <= 
 bool Evaluator::exhausted() const { return evaluations_spent() || target_reached() || time_up(); }
 
 double Evaluator::checked(double cost, ConstVectorRef x) const {
-  const bool legitimate_infinity = cost == std::numeric_limits<double>::infinity() &&
-                                   problem_.may_return_infinity();
+  const bool legitimate_infinity =
+      cost == std::numeric_limits<double>::infinity() && problem_.may_return_infinity();
   if (!std::isfinite(cost) && !legitimate_infinity)
-    throw Error("problem '" + problem_.name() + "' returned " + (std::isnan(cost) ? "NaN" : "an infinite cost") +
-                " at x = " + point_text(x) +
-                (std::isinf(cost) && cost > 0 ? " (a problem may declare that +inf is legitimate: may_return_infinity())" : ""));
+    throw Error("problem '" + problem_.name() + "' returned " +
+                (std::isnan(cost) ? "NaN" : "an infinite cost") + " at x = " + point_text(x) +
+                (std::isinf(cost) && cost > 0
+                     ? " (a problem may declare that +inf is legitimate: may_return_infinity())"
+                     : ""));
   return cost;
 }
 
@@ -74,8 +76,8 @@ void Evaluator::consider(double cost, ConstVectorRef x, bool feasible) {
 
 void Evaluator::check_constrained(ConstVectorRef constraints, ConstVectorRef x) const {
   if (constraints.hasNaN())
-    throw Error("problem '" + problem_.name() + "' returned a NaN constraint at x = " +
-                point_text(x));
+    throw Error("problem '" + problem_.name() +
+                "' returned a NaN constraint at x = " + point_text(x));
 }
 
 double Evaluator::violation(ConstVectorRef constraints) const {
@@ -122,9 +124,9 @@ ConstrainedValue Evaluator::evaluate_constrained_with_derivatives(ConstVectorRef
   const bool finite_jacobian =
       jacobian == nullptr || Eigen::Map<const Vector>(jacobian, n * m).allFinite();
   if (!objective_gradient.allFinite() || !finite_jacobian)
-    throw Error("problem '" + problem_.name() +
-                "' returned a non-finite derivative of its constrained form at x = " +
-                point_text(x));
+    throw Error(
+        "problem '" + problem_.name() +
+        "' returned a non-finite derivative of its constrained form at x = " + point_text(x));
   consider(value.cost, x, violation(constraints) == 0.0);
   return value;
 }
@@ -173,13 +175,14 @@ double Evaluator::evaluate(ConstVectorRef x) {
   return cost;
 }
 
-void Evaluator::evaluate(const Population& population, VectorRef costs) {
+void Evaluator::evaluate_batch(const Population& population, VectorRef costs) {
   const auto n = population.cols();
   const auto k = static_cast<Eigen::Index>(std::min<std::int64_t>(n, remaining()));
   costs.setConstant(std::numeric_limits<double>::infinity());
   auto evaluate_column = [&](std::size_t j) {
     const auto column = population.col(static_cast<Eigen::Index>(j));
-    costs[static_cast<Eigen::Index>(j)] = checked(guarded(problem_, column, [&] { return problem_.evaluate(column); }), column);
+    costs[static_cast<Eigen::Index>(j)] =
+        checked(guarded(problem_, column, [&] { return problem_.evaluate(column); }), column);
   };
   if (pool_ != nullptr) {
     pool_->parallel_for(static_cast<std::size_t>(k), evaluate_column);
@@ -190,9 +193,9 @@ void Evaluator::evaluate(const Population& population, VectorRef costs) {
   for (Eigen::Index j = 0; j < k; ++j) consider(costs[j], population.col(j));
 }
 
-Vector Evaluator::evaluate(const Population& population) {
+Vector Evaluator::evaluate_batch(const Population& population) {
   Vector costs(population.cols());
-  evaluate(population, costs);
+  evaluate_batch(population, costs);
   return costs;
 }
 
@@ -205,18 +208,20 @@ double Evaluator::evaluate_with_gradient(ConstVectorRef x, VectorRef gradient) {
   const double cost = checked(
       guarded(problem_, x, [&] { return problem_.evaluate_with_gradient(x, gradient); }), x);
   if (!gradient.allFinite())
-    throw Error("problem '" + problem_.name() + "' returned a non-finite gradient at x = " +
-                point_text(x));
+    throw Error("problem '" + problem_.name() +
+                "' returned a non-finite gradient at x = " + point_text(x));
   consider(cost, x);
   return cost;
 }
 
-void Evaluator::residuals(ConstVectorRef x, VectorRef residuals, double* jacobian) {
+bool Evaluator::residuals(ConstVectorRef x, VectorRef residuals, double* jacobian) {
+  if (remaining() == 0) return false;
   ++evaluations_;
   guarded(problem_, x, [&] { problem_.residuals(x, residuals, jacobian); });
   if (!residuals.allFinite())
-    throw Error("problem '" + problem_.name() + "' returned non-finite residuals at x = " +
-                point_text(x));
+    throw Error("problem '" + problem_.name() +
+                "' returned non-finite residuals at x = " + point_text(x));
+  return true;
 }
 
 }  // namespace columba

@@ -10,22 +10,22 @@ namespace columba {
 
 OptionSet& declare_constraint_handling(OptionSet& options) {
   return options
-      .choice("constraint_handling", "penalty", {"penalty", "feasibility", "epsilon"},
+      .choice("constraint_handling", ConstraintHandling::penalty,
+              {{"penalty", ConstraintHandling::penalty},
+               {"feasibility", ConstraintHandling::feasibility},
+               {"epsilon", ConstraintHandling::epsilon}},
               "penalty: the problem's cost; feasibility: Deb's rules on f and the violation; "
               "epsilon: Takahama and Sakai's epsilon-level comparison")
-      .real("epsilon_cp", 5.0, Range{0.0, std::nullopt, true, false},
+      .real("epsilon_cp", 5.0, Range::above(0.0),
             "epsilon: exponent cp of the level's decay (1 - t/T_c)^cp")
-      .real("epsilon_tc", 0.2, Range{0.0, 1.0, true, false},
+      .real("epsilon_tc", 0.2, Range::left_open(0.0, 1.0),
             "epsilon: the level reaches 0 at this fraction T_c of the run's iterations");
 }
 
 FeasibilityRule::FeasibilityRule(const Options& options)
-    : cp_(options.real("epsilon_cp")), tc_(options.real("epsilon_tc")) {
-  const std::string text = options.text("constraint_handling");
-  handling_ = text == "feasibility" ? ConstraintHandling::feasibility
-              : text == "epsilon"   ? ConstraintHandling::epsilon
-                                    : ConstraintHandling::penalty;
-}
+    : handling_(options.choice<ConstraintHandling>("constraint_handling")),
+      cp_(options.real("epsilon_cp")),
+      tc_(options.real("epsilon_tc")) {}
 
 void FeasibilityRule::add_requirements(Requirements& needs) const {
   if (handling_ != ConstraintHandling::penalty) needs.constraints = true;
@@ -44,7 +44,7 @@ std::string FeasibilityRule::describe() const {
 void FeasibilityRule::evaluate(Evaluator& evaluator, const Population& population,
                                VectorRef objectives, VectorRef violations) const {
   if (handling_ == ConstraintHandling::penalty) {
-    evaluator.evaluate(population, objectives);
+    evaluator.evaluate_batch(population, objectives);
     violations.setZero();
   } else {
     evaluator.evaluate_constrained_batch(population, objectives, violations);

@@ -10,11 +10,16 @@ namespace columba {
 
 const char* to_string(OptionType type) {
   switch (type) {
-    case OptionType::integer: return "integer";
-    case OptionType::real: return "real";
-    case OptionType::boolean: return "boolean";
-    case OptionType::choice: return "choice";
-    case OptionType::text: return "text";
+    case OptionType::integer:
+      return "integer";
+    case OptionType::real:
+      return "real";
+    case OptionType::boolean:
+      return "boolean";
+    case OptionType::choice:
+      return "choice";
+    case OptionType::text:
+      return "text";
   }
   return "?";
 }
@@ -57,12 +62,17 @@ OptionSet& OptionSet::add(OptionSpec spec) {
 OptionSet& OptionSet::integer(std::string name, std::int64_t default_value,
                               std::optional<double> min, std::optional<double> max,
                               std::string doc) {
-  return add({std::move(name), OptionType::integer, default_value, Range{min, max}, {},
-              std::move(doc)});
+  return add({std::move(name),
+              OptionType::integer,
+              default_value,
+              Range{min, max},
+              {},
+              std::move(doc),
+              {}});
 }
 
 OptionSet& OptionSet::real(std::string name, double default_value, Range range, std::string doc) {
-  return add({std::move(name), OptionType::real, default_value, range, {}, std::move(doc)});
+  return add({std::move(name), OptionType::real, default_value, range, {}, std::move(doc), {}});
 }
 
 OptionSet& OptionSet::real(std::string name, double default_value, std::optional<double> min,
@@ -71,28 +81,33 @@ OptionSet& OptionSet::real(std::string name, double default_value, std::optional
 }
 
 OptionSet& OptionSet::boolean(std::string name, bool default_value, std::string doc) {
-  return add({std::move(name), OptionType::boolean, default_value, {}, {}, std::move(doc)});
+  return add({std::move(name), OptionType::boolean, default_value, {}, {}, std::move(doc), {}});
 }
 
 OptionSet& OptionSet::choice(std::string name, std::string default_value,
                              std::vector<std::string> choices, std::string doc) {
-  return add({std::move(name), OptionType::choice, std::move(default_value), {},
-              std::move(choices), std::move(doc)});
+  return add({std::move(name),
+              OptionType::choice,
+              std::move(default_value),
+              {},
+              std::move(choices),
+              std::move(doc),
+              {}});
 }
 
 OptionSet& OptionSet::text(std::string name, std::string default_value, std::string doc) {
-  return add({std::move(name), OptionType::text, std::move(default_value), {}, {},
-              std::move(doc)});
+  return add(
+      {std::move(name), OptionType::text, std::move(default_value), {}, {}, std::move(doc), {}});
 }
 
 OptionSet& OptionSet::optional_integer(std::string name, std::optional<double> min,
                                        std::optional<double> max, std::string doc) {
-  return add({std::move(name), OptionType::integer, nullptr, Range{min, max}, {},
-              std::move(doc)});
+  return add(
+      {std::move(name), OptionType::integer, nullptr, Range{min, max}, {}, std::move(doc), {}});
 }
 
 OptionSet& OptionSet::optional_real(std::string name, Range range, std::string doc) {
-  return add({std::move(name), OptionType::real, nullptr, range, {}, std::move(doc)});
+  return add({std::move(name), OptionType::real, nullptr, range, {}, std::move(doc), {}});
 }
 
 const OptionSpec* OptionSet::find(const std::string& name) const {
@@ -110,11 +125,16 @@ class ValueParser {
 
   nlohmann::json parse(const nlohmann::json& given) const {
     switch (spec_.type) {
-      case OptionType::integer: return in_range(integer(given));
-      case OptionType::real: return in_range(real(given));
-      case OptionType::boolean: return boolean(given);
-      case OptionType::choice: return choice(given);
-      case OptionType::text: return text(given);
+      case OptionType::integer:
+        return in_range(integer(given));
+      case OptionType::real:
+        return in_range(real(given));
+      case OptionType::boolean:
+        return boolean(given);
+      case OptionType::choice:
+        return choice(given);
+      case OptionType::text:
+        return text(given);
     }
     return nullptr;
   }
@@ -220,7 +240,10 @@ Options OptionSet::resolve(const nlohmann::json& given, const std::string& owner
       values[key] = ValueParser(*spec, owner).parse(value);
     }
   }
-  return Options(std::move(values), owner);
+  std::vector<std::pair<std::string, std::vector<std::pair<std::string, int>>>> choice_values;
+  for (const auto& spec : specs_)
+    if (!spec.choice_values.empty()) choice_values.emplace_back(spec.name, spec.choice_values);
+  return Options(std::move(values), owner, std::move(choice_values));
 }
 
 bool Options::has(const std::string& name) const { return values_.contains(name); }
@@ -230,6 +253,16 @@ const nlohmann::json& Options::at(const std::string& name) const {
   if (it == values_.end())
     throw Error(owner_ + ": option '" + name + "' is not set (undeclared or without default)");
   return *it;
+}
+
+int Options::choice_value(const std::string& name) const {
+  const std::string chosen = at(name).get<std::string>();
+  for (const auto& [option, values] : choice_values_) {
+    if (option != name) continue;
+    for (const auto& [choice, value] : values)
+      if (choice == chosen) return value;
+  }
+  throw Error(owner_ + ": option '" + name + "' is not a choice declared with enum values");
 }
 
 std::int64_t Options::integer(const std::string& name) const {

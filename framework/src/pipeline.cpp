@@ -78,7 +78,8 @@ PipelineSpec parse_pipeline(const std::string& text) {
   std::size_t begin = 0;
   for (;;) {
     const auto arrow = text.find("->", begin);
-    const std::string name = trim(text.substr(begin, arrow == std::string::npos ? std::string::npos : arrow - begin));
+    const std::string name =
+        trim(text.substr(begin, arrow == std::string::npos ? std::string::npos : arrow - begin));
     if (name.empty()) throw usage_error("pipeline '" + text + "' has an empty stage");
     spec.stages.push_back({name, nlohmann::json::object(), {}, 1});
     if (arrow == std::string::npos) break;
@@ -93,7 +94,8 @@ PipelineSpec pipeline_from_json(const nlohmann::json& json, const std::string& w
   if (json.is_object()) {
     for (const auto& [key, value] : json.items())
       if (key != "stages" && key != "budget")
-        throw usage_error(where + ": unknown pipeline key \"" + key + "\"; valid keys: stages, budget");
+        throw usage_error(where + ": unknown pipeline key \"" + key +
+                          "\"; valid keys: stages, budget");
     if (!json.contains("stages")) throw usage_error(where + ": missing key \"stages\"");
     stages = &json["stages"];
     if (json.contains("budget")) spec.budget = budget_from_json(json["budget"], where);
@@ -167,7 +169,8 @@ Budget remaining_of(const Budget& total, std::int64_t evaluations_used, double s
 
 void append_trace(std::vector<TraceRow>& all, const Result& stage, const std::string& solver,
                   bool label_phase, std::int64_t evaluation_offset, std::int64_t iteration_offset) {
-  const double best_before = all.empty() ? std::numeric_limits<double>::infinity() : all.back().best_cost;
+  const double best_before =
+      all.empty() ? std::numeric_limits<double>::infinity() : all.back().best_cost;
   for (TraceRow row : stage.trace) {
     row.iteration += iteration_offset;
     row.evaluations += evaluation_offset;
@@ -193,7 +196,8 @@ Result run_stage(const Problem& problem, Solver& solver, const std::vector<Vecto
         std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
     Budget share = remaining_of(settings.budget, evaluations, used);
     const auto parts = static_cast<double>(count - i);
-    if (share.evaluations) share.evaluations = *share.evaluations / static_cast<std::int64_t>(count - i);
+    if (share.evaluations)
+      share.evaluations = *share.evaluations / static_cast<std::int64_t>(count - i);
     if (share.seconds) share.seconds = *share.seconds / parts;
     if ((share.evaluations && *share.evaluations <= 0) || (share.seconds && *share.seconds <= 0))
       break;
@@ -247,7 +251,8 @@ PipelineResult run_pipeline(const Registry& registry, const Problem& problem,
   Result& result = out.result;
   result.best_cost = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < spec.stages.size(); ++k) {
-    const double used = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
+    const double used =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
     const Budget left = remaining_of(total, result.evaluations, used);
     if ((left.evaluations && *left.evaluations <= 0) || (left.seconds && *left.seconds <= 0)) break;
     if (k > 0 && total.target && result.best_cost <= *total.target) break;
@@ -266,13 +271,15 @@ PipelineResult run_pipeline(const Registry& registry, const Problem& problem,
       }
     }
     std::vector<StartResult> starts;
-    const Result stage = run_stage(problem, *solvers[k], start, start_costs,
-                                   spec.stages[k].starts, stage_settings, starts);
+    const Result stage = run_stage(problem, *solvers[k], start, start_costs, spec.stages[k].starts,
+                                   stage_settings, starts);
     StageResult record;
     record.solver = spec.stages[k].solver;
     record.version = registry.find(ComponentKind::solver, record.solver).version;
-    record.options = registry.resolve_options(ComponentKind::solver, record.solver,
-                                              spec.stages[k].options).json();
+    record.summary = solvers[k]->extra_info();
+    record.options =
+        registry.resolve_options(ComponentKind::solver, record.solver, spec.stages[k].options)
+            .json();
     record.cost_in = result.best_cost;
     record.cost_out = stage.best_cost;
     record.evaluations = stage.evaluations;
@@ -294,7 +301,8 @@ PipelineResult run_pipeline(const Registry& registry, const Problem& problem,
     result.iterations += stage.iterations;
     result.stop_reason = stage.stop_reason;
   }
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
+  result.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
   return out;
 }
 
@@ -319,6 +327,7 @@ nlohmann::json starts_json(const std::vector<StartResult>& starts) {
 nlohmann::json to_json(const StageResult& stage) {
   return {{"solver", stage.solver},
           {"version", stage.version},
+          {"summary", stage.summary},
           {"options", stage.options},
           {"cost_in", finite_or_null(stage.cost_in)},
           {"cost_out", finite_or_null(stage.cost_out)},

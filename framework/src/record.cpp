@@ -18,7 +18,8 @@ Vector vector_from_json(const nlohmann::json& json, const std::string& where) {
   if (!json.is_array()) throw usage_error(where + ": expected an array of numbers");
   Vector x(static_cast<Eigen::Index>(json.size()));
   for (std::size_t i = 0; i < json.size(); ++i) {
-    if (!json[i].is_number()) throw usage_error(where + ": entry " + std::to_string(i) + " is not a number");
+    if (!json[i].is_number())
+      throw usage_error(where + ": entry " + std::to_string(i) + " is not a number");
     x[static_cast<Eigen::Index>(i)] = json[i].get<double>();
   }
   return x;
@@ -70,7 +71,8 @@ nlohmann::json make_run_record(const Registry& registry, const Problem& problem,
   record["threads"] = run.threads;
   record["budget"] = to_json(run.budget);
   record["options"] = {
-      {"problem", registry.resolve_options(ComponentKind::problem, run.problem, run.problem_options).json()},
+      {"problem",
+       registry.resolve_options(ComponentKind::problem, run.problem, run.problem_options).json()},
       {"solver", solver_options},
       {"pipeline_budget", to_json(run.pipeline.budget)}};
   record["plugins"] = plugin_versions(registry, run);

@@ -1,13 +1,12 @@
 #include "columba/registry.hpp"
 
 #include <algorithm>
+#include <boost/dll/runtime_symbol_info.hpp>
+#include <boost/dll/shared_library.hpp>
 #include <cstdlib>
 #include <map>
 #include <set>
 #include <sstream>
-
-#include <boost/dll/runtime_symbol_info.hpp>
-#include <boost/dll/shared_library.hpp>
 
 #include "columba/error.hpp"
 #include "plugin_file.hpp"
@@ -69,8 +68,9 @@ struct Registry::Impl {
       return;
     }
     if (!library->has("columba_abi_version") || !library->has("columba_plugin")) {
-      failures.push_back({file, "is not a Columba plugin (no columba_abi_version/columba_plugin "
-                                "symbols; was it built with the COLUMBA_PLUGIN macro?)"});
+      failures.push_back({file,
+                          "is not a Columba plugin (no columba_abi_version/columba_plugin "
+                          "symbols; was it built with the COLUMBA_PLUGIN macro?)"});
       return;
     }
     const int abi = library->get<const int>("columba_abi_version");
@@ -86,8 +86,12 @@ struct Registry::Impl {
     try {
       const auto& descriptor = library->get_alias<const PluginDescriptor&()>("columba_plugin")();
       for (const auto& component : descriptor.components) {
-        ComponentInfo info{component.kind, component.name, component.version, component.summary,
-                           file, component.options ? component.options() : OptionSet()};
+        ComponentInfo info{component.kind,
+                           component.name,
+                           component.version,
+                           component.summary,
+                           file,
+                           component.options ? component.options() : OptionSet()};
         described.push_back({std::move(info), &component, library});
       }
     } catch (const std::exception& e) {

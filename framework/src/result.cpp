@@ -35,9 +35,8 @@ StopReason stop_reason_from_string(const std::string& text) {
 }
 
 nlohmann::json to_json(const TraceRow& row) {
-  nlohmann::json j = {{"iteration", row.iteration},
-                      {"evaluations", row.evaluations},
-                      {"best_cost", row.best_cost}};
+  nlohmann::json j = {
+      {"iteration", row.iteration}, {"evaluations", row.evaluations}, {"best_cost", row.best_cost}};
   if (row.population > 0) j["population"] = row.population;
   if (!row.phase.empty()) j["phase"] = row.phase;
   return j;
@@ -70,8 +69,8 @@ void write_trace_csv(const std::vector<TraceRow>& trace, const std::string& path
   out.precision(17);
   out << "iteration,evaluations,best_cost,population,phase\n";
   for (const auto& row : trace)
-    out << row.iteration << ',' << row.evaluations << ',' << row.best_cost << ','
-        << row.population << ',' << row.phase << '\n';
+    out << row.iteration << ',' << row.evaluations << ',' << row.best_cost << ',' << row.population
+        << ',' << row.phase << '\n';
   if (!out) throw Error("error while writing trace file '" + path + "'");
 }
 

@@ -35,7 +35,8 @@ void check_requirements(const Solver& solver, const Problem& problem, bool has_s
   if (needs.start && !has_start)
     throw usage_error("solver '" + solver.name() +
                       "' is a local method and needs a start point: put a global solver before it "
-                      "in a pipeline, e.g. \"pso -> " + solver.name() + "\"");
+                      "in a pipeline, e.g. \"pso -> " +
+                      solver.name() + "\"");
 }
 
 }  // namespace columba

@@ -70,7 +70,8 @@ int ThreadPool::hardware_threads() {
 
 ThreadPool::ThreadPool(int threads) : state_(std::make_unique<State>()) {
   const int total = threads <= 0 ? hardware_threads() : threads;
-  for (int i = 1; i < total; ++i) state_->workers.emplace_back([s = state_.get()] { s->worker_loop(); });
+  for (int i = 1; i < total; ++i)
+    state_->workers.emplace_back([s = state_.get()] { s->worker_loop(); });
 }
 
 ThreadPool::~ThreadPool() {

@@ -19,14 +19,12 @@ namespace columba::ceres_plugin {
 
 class CeresSolver final : public Solver {
  public:
-  CeresSolver(Method method, const Options& options)
-      : settings_(read_settings(method, options)) {}
+  CeresSolver(Method method, const Options& options) : settings_(read_settings(method, options)) {}
 
   std::string name() const override { return std::string("ceres:") + to_string(settings_.method); }
   std::string extra_info() const override;
   Requirements requirements() const override;
-  Result solve(const Problem& problem, const std::vector<Vector>& start,
-               Context& context) override;
+  Result solve(const Problem& problem, const std::vector<Vector>& start, Context& context) override;
 
  private:
   Settings settings_;

@@ -24,11 +24,13 @@ class ResidualCost final : public ceres::CostFunction {
 
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
-    return monitor_.guard([&] {
+    bool evaluated = false;  // false once the budget is spent: Ceres then stops
+    const bool healthy = monitor_.guard([&] {
       const Eigen::Map<const Vector> x(parameters[0], dimension_);
       Eigen::Map<Vector> r(residuals, num_residuals());
-      evaluator_.residuals(x, r, jacobians != nullptr ? jacobians[0] : nullptr);
+      evaluated = evaluator_.residuals(x, r, jacobians != nullptr ? jacobians[0] : nullptr);
     });
+    return healthy && evaluated;
   }
 
  private:

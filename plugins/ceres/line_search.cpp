@@ -43,11 +43,15 @@ ceres::GradientProblemSolver::Options solver_options(const Settings& settings, C
   ceres::GradientProblemSolver::Options options;
   apply_common(settings, context, monitor, options);
   switch (settings.method) {
-    case Method::bfgs: options.line_search_direction_type = ceres::BFGS; break;
+    case Method::bfgs:
+      options.line_search_direction_type = ceres::BFGS;
+      break;
     case Method::ncg:
       options.line_search_direction_type = ceres::NONLINEAR_CONJUGATE_GRADIENT;
       break;
-    default: options.line_search_direction_type = ceres::LBFGS; break;
+    default:
+      options.line_search_direction_type = ceres::LBFGS;
+      break;
   }
   return options;
 }

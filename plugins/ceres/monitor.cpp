@@ -1,8 +1,8 @@
 #include "monitor.hpp"
 
-#include <mutex>
-
 #include <glog/logging.h>
+
+#include <mutex>
 
 namespace columba::ceres_plugin {
 
@@ -24,10 +24,14 @@ void RunMonitor::evaluate_state() {
 StopReason stop_reason(ceres::TerminationType type) {
   switch (type) {
     case ceres::CONVERGENCE:
-    case ceres::USER_SUCCESS: return StopReason::converged;
-    case ceres::NO_CONVERGENCE: return StopReason::finished;
-    case ceres::USER_FAILURE: return StopReason::observer;
-    case ceres::FAILURE: break;
+    case ceres::USER_SUCCESS:
+      return StopReason::converged;
+    case ceres::NO_CONVERGENCE:
+      return StopReason::finished;
+    case ceres::USER_FAILURE:
+      return StopReason::observer;
+    case ceres::FAILURE:
+      break;
   }
   return StopReason::failure;
 }

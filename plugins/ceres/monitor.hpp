@@ -13,11 +13,11 @@
 //   surrogate of the cost), so for least squares the monitor evaluates the true cost of Ceres'
 //   current point after every successful step (update_state_every_iteration) and once at the end.
 
-#include <algorithm>
-#include <exception>
-
 #include <ceres/iteration_callback.h>
 #include <ceres/types.h>
+
+#include <algorithm>
+#include <exception>
 
 #include "columba/context.hpp"
 #include "columba/result.hpp"

@@ -1,11 +1,12 @@
 // The Ceres plugin: trust-region least squares (ceres:lm, ceres:dogleg) and line search
 // (ceres:lbfgs, ceres:bfgs, ceres:ncg) refiners.
 
+#include "columba/plugin.hpp"
+
 #include <memory>
 #include <vector>
 
 #include "ceres_solver.hpp"
-#include "columba/plugin.hpp"
 
 namespace columba::ceres_plugin {
 namespace {

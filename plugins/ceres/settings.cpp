@@ -4,11 +4,16 @@ namespace columba::ceres_plugin {
 
 const char* to_string(Method method) {
   switch (method) {
-    case Method::lm: return "lm";
-    case Method::dogleg: return "dogleg";
-    case Method::lbfgs: return "lbfgs";
-    case Method::bfgs: return "bfgs";
-    case Method::ncg: break;
+    case Method::lm:
+      return "lm";
+    case Method::dogleg:
+      return "dogleg";
+    case Method::lbfgs:
+      return "lbfgs";
+    case Method::bfgs:
+      return "bfgs";
+    case Method::ncg:
+      break;
   }
   return "ncg";
 }

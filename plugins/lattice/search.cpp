@@ -10,8 +10,8 @@ namespace {
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 struct Layer {
-  std::vector<double> best;   // best(node)
-  std::vector<int> parent;    // index in the previous layer, −1 for none
+  std::vector<double> best;  // best(node)
+  std::vector<int> parent;   // index in the previous layer, −1 for none
 };
 
 bool within(const Node& a, const Node& b, StepBounds bounds) {

@@ -11,11 +11,11 @@
 // as `nlopt:AUGLAG+<local>`: the augmented Lagrangian folds the constraints into a sequence of
 // bound-constrained subproblems that the named local method solves.
 
+#include <nlopt.h>
+
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlopt.h>
 
 namespace columba::nlopt {
 

@@ -35,7 +35,7 @@ Population difference_points(const Bounds& bounds, ConstVectorRef x, DifferenceS
 double finite_difference_gradient(Evaluator& evaluator, const Bounds& bounds, ConstVectorRef x,
                                   DifferenceScheme scheme, VectorRef gradient) {
   const Population points = difference_points(bounds, x, scheme);
-  const Vector costs = evaluator.evaluate(points);
+  const Vector costs = evaluator.evaluate_batch(points);
   for (Eigen::Index i = 0; i < x.size(); ++i) {
     const bool forward = scheme == DifferenceScheme::forward;
     const Eigen::Index high = forward ? 1 + i : 1 + 2 * i;

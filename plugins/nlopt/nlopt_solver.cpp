@@ -12,34 +12,28 @@ namespace {
 
 using OptimizerHandle = std::unique_ptr<nlopt_opt_s, decltype(&nlopt_destroy)>;
 
-GradientChoice gradient_choice(const std::string& text) {
-  if (text == "analytic") return GradientChoice::analytic;
-  if (text == "central") return GradientChoice::central;
-  if (text == "forward") return GradientChoice::forward;
-  return GradientChoice::automatic;
-}
-
-ConstraintChoice constraint_choice(const std::string& text) {
-  if (text == "explicit") return ConstraintChoice::explicit_constraints;
-  if (text == "penalty") return ConstraintChoice::penalty;
-  return ConstraintChoice::automatic;
-}
-
 const char* to_string(ConstraintChoice choice) {
   switch (choice) {
-    case ConstraintChoice::explicit_constraints: return "explicit";
-    case ConstraintChoice::penalty: return "penalty";
-    case ConstraintChoice::automatic: break;
+    case ConstraintChoice::explicit_constraints:
+      return "explicit";
+    case ConstraintChoice::penalty:
+      return "penalty";
+    case ConstraintChoice::automatic:
+      break;
   }
   return "auto";
 }
 
 const char* to_string(GradientChoice choice) {
   switch (choice) {
-    case GradientChoice::analytic: return "analytic";
-    case GradientChoice::central: return "central";
-    case GradientChoice::forward: return "forward";
-    case GradientChoice::automatic: break;
+    case GradientChoice::analytic:
+      return "analytic";
+    case GradientChoice::central:
+      return "central";
+    case GradientChoice::forward:
+      return "forward";
+    case GradientChoice::automatic:
+      break;
   }
   return "auto";
 }
@@ -58,8 +52,9 @@ void expect_success(nlopt_result code, nlopt_opt optimizer, const std::string& s
 
 OptionSet NloptSolver::options(const Algorithm& algorithm) {
   OptionSet set;
-  set.real("xtol_rel", 1e-8, 0.0, std::nullopt, "stop when a step changes every x_i by less "
-                                                "than this fraction of |x_i| (0: off)")
+  set.real("xtol_rel", 1e-8, 0.0, std::nullopt,
+           "stop when a step changes every x_i by less "
+           "than this fraction of |x_i| (0: off)")
       .real("ftol_rel", 1e-10, 0.0, std::nullopt,
             "stop when a step changes the cost by less than this fraction of it (0: off)")
       .real("ftol_abs", 0.0, 0.0, std::nullopt,
@@ -67,22 +62,29 @@ OptionSet NloptSolver::options(const Algorithm& algorithm) {
       .optional_integer("maxeval", 1, std::nullopt,
                         "at most this many objective calls (unset: only the run's budget)");
   if (algorithm.uses_gradient()) {
-    set.choice("gradient", "auto", {"auto", "analytic", "central", "forward"},
+    set.choice("gradient", GradientChoice::automatic,
+               {{"auto", GradientChoice::automatic},
+                {"analytic", GradientChoice::analytic},
+                {"central", GradientChoice::central},
+                {"forward", GradientChoice::forward}},
                "where the gradient comes from: auto = analytic when the problem has one, "
                "central differences otherwise; differences count as evaluations");
   } else {
-    set.optional_real("initial_step", Range{0.0, 1.0, true, false},
+    set.optional_real("initial_step", Range::left_open(0.0, 1.0),
                       "first step as a fraction of each variable's bound width "
                       "(unset: NLopt's default)");
   }
   if (algorithm.constrained) {
-    set.choice("constraints", "auto", {"auto", "explicit", "penalty"},
+    set.choice("constraints", ConstraintChoice::automatic,
+               {{"auto", ConstraintChoice::automatic},
+                {"explicit", ConstraintChoice::explicit_constraints},
+                {"penalty", ConstraintChoice::penalty}},
                "explicit: f and g <= 0 to NLopt; penalty: the penalised cost; auto: explicit "
                "when the problem has a constrained form")
-        .real("constraint_margin", 1e-7, 0.0, std::nullopt,
+        .real("constraint_margin", 1e-6, 0.0, std::nullopt,
               "explicit constraints reach NLopt as g + margin <= 0, so its answers pass the "
               "problem's exact feasibility test")
-        .optional_real("screen", Range{0.0, std::nullopt, false, false},
+        .optional_real("screen", Range::at_least(0.0),
                        "explicit constraints: only rows with g >= -screen at the start reach "
                        "NLopt; violated rows join later (unset: every row)");
   }
@@ -99,12 +101,12 @@ NloptSolver::NloptSolver(const Algorithm& algorithm, const Options& options)
   settings_.ftol_abs = options.real("ftol_abs");
   if (options.has("maxeval")) settings_.maxeval = options.integer("maxeval");
   if (algorithm_.uses_gradient()) {
-    settings_.gradient = gradient_choice(options.text("gradient"));
+    settings_.gradient = options.choice<GradientChoice>("gradient");
   } else if (options.has("initial_step")) {
     settings_.initial_step = options.real("initial_step");
   }
   if (algorithm_.constrained) {
-    settings_.constraints = constraint_choice(options.text("constraints"));
+    settings_.constraints = options.choice<ConstraintChoice>("constraints");
     settings_.constraint_margin = options.real("constraint_margin");
     if (options.has("screen")) settings_.screen = options.real("screen");
   }
@@ -137,9 +139,12 @@ Requirements NloptSolver::requirements() const {
 bool NloptSolver::explicit_constraints(const Problem& problem) const {
   if (!algorithm_.constrained) return false;
   switch (settings_.constraints) {
-    case ConstraintChoice::explicit_constraints: return true;
-    case ConstraintChoice::penalty: return false;
-    case ConstraintChoice::automatic: break;
+    case ConstraintChoice::explicit_constraints:
+      return true;
+    case ConstraintChoice::penalty:
+      return false;
+    case ConstraintChoice::automatic:
+      break;
   }
   return problem.has_constraints() &&
          (!algorithm_.uses_gradient() || problem.has_constraint_derivatives());
@@ -160,18 +165,18 @@ Vector NloptSolver::initial_point(const Problem& problem, const std::vector<Vect
   return bounds.clamp(canonical ? problem.canonical_point(start.front()) : start.front());
 }
 
-void NloptSolver::add_constraints(nlopt_opt optimizer, const Problem& problem,
-                                  Objective& objective, std::vector<int> rows) const {
+void NloptSolver::add_constraints(nlopt_opt optimizer, const Problem& problem, Objective& objective,
+                                  std::vector<int> rows) const {
   const auto m = static_cast<unsigned>(rows.size());
   objective.use_constraints(algorithm_.uses_gradient(), settings_.constraint_margin,
                             std::move(rows));
-  expect_success(nlopt_remove_inequality_constraints(optimizer), optimizer, name(),
-                 "constraints");
+  expect_success(nlopt_remove_inequality_constraints(optimizer), optimizer, name(), "constraints");
   // NLopt aims at g + margin <= 0 but judges its own best point by g <= tolerance, the
   // problem's test: so it returns the best point that is feasible for the problem.
-  const std::vector<double> tolerance(m, problem.constraint_tolerance() + settings_.constraint_margin);
-  expect_success(nlopt_add_inequality_mconstraint(optimizer, m, &Objective::constraints,
-                                                  &objective, tolerance.data()),
+  const std::vector<double> tolerance(m,
+                                      problem.constraint_tolerance() + settings_.constraint_margin);
+  expect_success(nlopt_add_inequality_mconstraint(optimizer, m, &Objective::constraints, &objective,
+                                                  tolerance.data()),
                  optimizer, name(), "constraints");
 }
 
@@ -179,18 +184,21 @@ GradientSource NloptSolver::gradient_source(const Problem& problem) const {
   switch (settings_.gradient) {
     case GradientChoice::analytic:
       if (!problem.has_gradient())
-        throw usage_error("solver '" + name() + "' was asked for gradient = analytic, but problem '" +
-                          problem.name() + "' has no gradient; use gradient = central or forward");
+        throw usage_error("solver '" + name() +
+                          "' was asked for gradient = analytic, but problem '" + problem.name() +
+                          "' has no gradient; use gradient = central or forward");
       return GradientSource::analytic;
-    case GradientChoice::central: return GradientSource::central;
-    case GradientChoice::forward: return GradientSource::forward;
-    case GradientChoice::automatic: break;
+    case GradientChoice::central:
+      return GradientSource::central;
+    case GradientChoice::forward:
+      return GradientSource::forward;
+    case GradientChoice::automatic:
+      break;
   }
   return problem.has_gradient() ? GradientSource::analytic : GradientSource::central;
 }
 
-void NloptSolver::configure(nlopt_opt optimizer, const Problem& problem,
-                            Context& context) const {
+void NloptSolver::configure(nlopt_opt optimizer, const Problem& problem, Context& context) const {
   const Bounds& bounds = problem.bounds();
   const std::string solver = name();
   expect_success(nlopt_set_lower_bounds(optimizer, bounds.lower.data()), optimizer, solver,
@@ -206,8 +214,8 @@ void NloptSolver::configure(nlopt_opt optimizer, const Problem& problem,
   // (NLopt reads maxeval = 0 as "no limit", hence at least 1.)
   std::optional<std::int64_t> calls = settings_.maxeval;
   if (context.budget().evaluations)
-    calls = std::min(calls.value_or(context.evaluator().remaining()),
-                     context.evaluator().remaining());
+    calls =
+        std::min(calls.value_or(context.evaluator().remaining()), context.evaluator().remaining());
   if (calls) {
     const auto limit = std::clamp<std::int64_t>(*calls, 1, std::numeric_limits<int>::max());
     expect_success(nlopt_set_maxeval(optimizer, static_cast<int>(limit)), optimizer, solver,
@@ -240,7 +248,8 @@ void NloptSolver::configure(nlopt_opt optimizer, const Problem& problem,
   if (algorithm_.subsidiary) {
     // AUGLAG's subproblems are bound-constrained; their local method stops on the same
     // tolerances, and the outer budget limits both.
-    OptimizerHandle local(nlopt_create(*algorithm_.subsidiary, problem.dimension()), &nlopt_destroy);
+    OptimizerHandle local(nlopt_create(*algorithm_.subsidiary, problem.dimension()),
+                          &nlopt_destroy);
     if (!local) throw Error(solver + ": NLopt could not create the local optimiser");
     expect_success(nlopt_set_xtol_rel(local.get(), settings_.xtol_rel), local.get(), solver,
                    "local xtol_rel");
@@ -255,16 +264,24 @@ StopReason NloptSolver::stop_reason(nlopt_result code, nlopt_opt optimizer) cons
   switch (code) {
     case NLOPT_SUCCESS:
     case NLOPT_FTOL_REACHED:
-    case NLOPT_XTOL_REACHED: return StopReason::converged;
-    case NLOPT_STOPVAL_REACHED: return StopReason::target;
-    case NLOPT_MAXEVAL_REACHED: return StopReason::evaluations;
-    case NLOPT_MAXTIME_REACHED: return StopReason::seconds;
-    case NLOPT_ROUNDOFF_LIMITED: return StopReason::roundoff_limited;
-    case NLOPT_FAILURE: return StopReason::failure;
+    case NLOPT_XTOL_REACHED:
+      return StopReason::converged;
+    case NLOPT_STOPVAL_REACHED:
+      return StopReason::target;
+    case NLOPT_MAXEVAL_REACHED:
+      return StopReason::evaluations;
+    case NLOPT_MAXTIME_REACHED:
+      return StopReason::seconds;
+    case NLOPT_ROUNDOFF_LIMITED:
+      return StopReason::roundoff_limited;
+    case NLOPT_FAILURE:
+      return StopReason::failure;
     // Only the objective forces a stop, for a spent budget (which Context::finish names) or an
     // observer's request.
-    case NLOPT_FORCED_STOP: return StopReason::observer;
-    default: break;
+    case NLOPT_FORCED_STOP:
+      return StopReason::observer;
+    default:
+      break;
   }
   expect_success(code, optimizer, name(), "problem");
   return StopReason::failure;
@@ -324,8 +341,7 @@ Result NloptSolver::solve(const Problem& problem, const std::vector<Vector>& sta
   objective.attach(optimizer.get());
   expect_success(nlopt_set_min_objective(optimizer.get(), &Objective::call, &objective),
                  optimizer.get(), name(), "objective");
-  const nlopt_result code =
-      optimize(optimizer.get(), problem, context, objective, constrained, x);
+  const nlopt_result code = optimize(optimizer.get(), problem, context, objective, constrained, x);
   objective.rethrow_if_failed();
   objective.finish();
   return context.finish(stop_reason(code, optimizer.get()));

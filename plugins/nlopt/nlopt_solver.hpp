@@ -53,13 +53,13 @@ struct Settings {
   double xtol_rel = 1e-8;
   double ftol_rel = 1e-10;
   double ftol_abs = 0.0;
-  std::optional<std::int64_t> maxeval;      // NLopt calls; unset: only the run's budget
-  std::optional<double> initial_step;       // LN_: fraction of the bound width
+  std::optional<std::int64_t> maxeval;                  // NLopt calls; unset: only the run's budget
+  std::optional<double> initial_step;                   // LN_: fraction of the bound width
   GradientChoice gradient = GradientChoice::automatic;  // LD_
   ConstraintChoice constraints = ConstraintChoice::automatic;  // constrained methods
-  std::int64_t population = 0;                               // ISRES
-  double constraint_margin = 1e-7;                           // explicit constraints
-  std::optional<double> screen;                              // explicit constraints
+  std::int64_t population = 0;                                 // ISRES
+  double constraint_margin = 1e-6;                             // explicit constraints
+  std::optional<double> screen;                                // explicit constraints
 };
 
 class NloptSolver final : public Solver {
@@ -70,14 +70,13 @@ class NloptSolver final : public Solver {
   std::string name() const override { return "nlopt:" + algorithm_.name(); }
   std::string extra_info() const override;
   Requirements requirements() const override;
-  Result solve(const Problem& problem, const std::vector<Vector>& start,
-               Context& context) override;
+  Result solve(const Problem& problem, const std::vector<Vector>& start, Context& context) override;
 
  private:
   GradientSource gradient_source(const Problem& problem) const;
   bool explicit_constraints(const Problem& problem) const;
-  Vector initial_point(const Problem& problem, const std::vector<Vector>& start,
-                       Context& context, bool canonical) const;
+  Vector initial_point(const Problem& problem, const std::vector<Vector>& start, Context& context,
+                       bool canonical) const;
   void add_constraints(nlopt_opt optimizer, const Problem& problem, Objective& objective,
                        std::vector<int> rows) const;
   nlopt_result optimize(nlopt_opt optimizer, const Problem& problem, Context& context,

@@ -1,9 +1,8 @@
 #include "objective.hpp"
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
-
-#include <Eigen/Core>
 
 namespace columba::nlopt {
 
@@ -33,10 +32,10 @@ void Objective::use_constraints(bool derivatives, double margin, std::vector<int
 void Objective::evaluate_constrained(ConstVectorRef x) {
   if (cached_ && x == cached_x_) return;
   Evaluator& evaluator = context_.evaluator();
-  const ConstrainedValue value =
-      derivatives_ ? evaluator.evaluate_constrained_with_derivatives(
-                         x, cached_g_, cached_gradient_, cached_jacobian_.data())
-                   : evaluator.evaluate_constrained(x, cached_g_);
+  const ConstrainedValue value = derivatives_
+                                     ? evaluator.evaluate_constrained_with_derivatives(
+                                           x, cached_g_, cached_gradient_, cached_jacobian_.data())
+                                     : evaluator.evaluate_constrained(x, cached_g_);
   cached_x_ = x;
   cached_f_ = value.objective;
   cached_ = true;
@@ -89,13 +88,12 @@ double Objective::gradient_value(ConstVectorRef x, double* gradient) {
     case GradientSource::analytic:
       return evaluator.evaluate_with_gradient(x, g);
     case GradientSource::forward:
-      return finite_difference_gradient(evaluator, problem_.bounds(), x,
-                                        DifferenceScheme::forward, g);
+      return finite_difference_gradient(evaluator, problem_.bounds(), x, DifferenceScheme::forward,
+                                        g);
     case GradientSource::central:
       break;
   }
-  return finite_difference_gradient(evaluator, problem_.bounds(), x, DifferenceScheme::central,
-                                    g);
+  return finite_difference_gradient(evaluator, problem_.bounds(), x, DifferenceScheme::central, g);
 }
 
 void Objective::record_progress(bool closing) {

@@ -17,11 +17,11 @@
 // (one evaluation, with their derivatives when the method uses them) and the second is served
 // from that, so a point is counted once.
 
+#include <nlopt.h>
+
 #include <exception>
 #include <limits>
 #include <vector>
-
-#include <nlopt.h>
 
 #include "columba/context.hpp"
 #include "columba/problem.hpp"
@@ -46,8 +46,8 @@ class Objective {
   // The signature of nlopt_func; `self` is the Objective.
   static double call(unsigned n, const double* x, double* gradient, void* self);
   // The signature of nlopt_mfunc.
-  static void constraints(unsigned m, double* result, unsigned n, const double* x,
-                          double* gradient, void* self);
+  static void constraints(unsigned m, double* result, unsigned n, const double* x, double* gradient,
+                          void* self);
 
   // The optimiser that stop() interrupts; set before nlopt_optimize.
   void attach(nlopt_opt optimizer) { optimizer_ = optimizer; }

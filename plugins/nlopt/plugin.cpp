@@ -1,10 +1,11 @@
 // The NLopt plugin: one `nlopt:ALGORITHM` solver component per row of the algorithm table.
 
+#include "columba/plugin.hpp"
+
 #include <memory>
 #include <vector>
 
 #include "algorithms.hpp"
-#include "columba/plugin.hpp"
 #include "nlopt_solver.hpp"
 
 namespace columba::nlopt {

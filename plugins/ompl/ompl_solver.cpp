@@ -77,10 +77,10 @@ OptionSet OmplSolver::options(const Planner& planner) {
       .choice("objective", "auto", {"auto", "segments", "length"},
               "what the planner minimises: the problem's decomposed cost (segments), the path "
               "length, or auto: segments when the problem's cost decomposes, else length")
-      .real("longest_valid_segment_fraction", 0.01, Range{0.0, 1.0, true, false},
+      .real("longest_valid_segment_fraction", 0.01, Range::left_open(0.0, 1.0),
             "motion validation resolution: states are tested every this fraction of the "
             "workspace's largest extent along each motion (OMPL's StateSpace setting)")
-      .real("default_seconds", 1.0, Range{0.0, std::nullopt, true, false},
+      .real("default_seconds", 1.0, Range::above(0.0),
             "planning time when the run has neither a time nor an evaluation budget");
 }
 

@@ -39,16 +39,16 @@ Parameter boolean(std::string name, bool value, std::string doc) {
 
 // --- The parameters several planners share, in OMPL's words ---
 Parameter range() {
-  return real("range", 0.0, Range{0.0, std::nullopt},
+  return real("range", 0.0, Range::at_least(0.0),
               "longest motion added to the tree; 0: OMPL's choice, a fifth of the workspace's "
               "largest extent");
 }
 Parameter goal_bias() {
-  return real("goal_bias", 0.05, Range{0.0, 1.0}, "probability of sampling the goal");
+  return real("goal_bias", 0.05, Range::closed(0.0, 1.0), "probability of sampling the goal");
 }
 Parameter rewire_factor(double value, double max) {
   return real(
-      "rewire_factor", value, Range{1.0, max},
+      "rewire_factor", value, Range::closed(1.0, max),
       "scale of the rewiring radius (or number of neighbours) over its theoretical minimum");
 }
 Parameter use_k_nearest(bool value = true) {
@@ -63,7 +63,7 @@ Parameter number_sampling_attempts() {
                  "attempts to draw an informed (or rejection) sample before giving up");
 }
 Parameter prune_threshold(const char* name) {
-  return real(name, 0.05, Range{0.0, 1.0},
+  return real(name, 0.05, Range::closed(0.0, 1.0),
               "prune the tree when the best cost improves by at least this fraction");
 }
 Parameter samples_per_batch(double max) {
@@ -129,18 +129,18 @@ std::vector<Parameter> bit_star_family() {
 
 std::vector<Parameter> abit_star_parameters() {
   std::vector<Parameter> all = bit_star_family();
-  all.push_back(real("initial_inflation_factor", 1e6, Range{1.0, std::nullopt},
+  all.push_back(real("initial_inflation_factor", 1e6, Range::at_least(1.0),
                      "inflation of the heuristic for the first search of each batch"));
-  all.push_back(real("inflation_scaling_parameter", 10.0, Range{1.0, std::nullopt},
+  all.push_back(real("inflation_scaling_parameter", 10.0, Range::at_least(1.0),
                      "how fast the inflation falls with the number of samples"));
-  all.push_back(real("truncation_scaling_parameter", 5.0, Range{1.0, std::nullopt},
+  all.push_back(real("truncation_scaling_parameter", 5.0, Range::at_least(1.0),
                      "how fast the search truncation falls with the number of samples"));
   return all;
 }
 
 std::vector<Parameter> fmt_parameters() {
   return {integer("num_samples", 1000, 1, kBig, "samples drawn before the march starts"),
-          real("radius_multiplier", 1.1, Range{0.0, std::nullopt, true, false},
+          real("radius_multiplier", 1.1, Range::above(0.0),
                "scale of the neighbourhood radius over its theoretical minimum"),
           use_k_nearest(),
           boolean("cache_cc", true, "cache the collision checks of motions"),
@@ -168,14 +168,15 @@ const std::vector<Planner>& planners() {
         boolean("informed_sampling", false, "sample the informed set directly"),
         boolean("sample_rejection", false, "reject samples outside the informed set"),
         integer("rejection_variant", 0, 0, 3, "which samples to reject (0: none, 1-3: variants)"),
-        real("rejection_variant_alpha", 1.0, Range{0.0, 1.0}, "alpha of rejection variants 2, 3"),
+        real("rejection_variant_alpha", 1.0, Range::closed(0.0, 1.0),
+             "alpha of rejection variants 2, 3"),
         boolean("update_children", true, "propagate a cost change to every descendant")}},
       {"LBTRRT",
        "Salzman and Halperin's lower-bound tree RRT: near-optimal in path length",
        "classompl_1_1geometric_1_1LBTRRT.html",
        allocator<og::LBTRRT>(),
        {range(), goal_bias(),
-        real("epsilon", 0.4, Range{0.0, std::nullopt},
+        real("epsilon", 0.4, Range::at_least(0.0),
              "approximation factor: the path is within 1 + epsilon of the shortest")}},
       {"BITstar", "Gammell et al.'s Batch Informed Trees: ordered search of batches of samples",
        "classompl_1_1geometric_1_1BITstar.html", allocator<og::BITstar>(), bit_star_family()},

@@ -66,8 +66,8 @@ double compression_phase(std::int64_t t, std::int64_t nc1, std::int64_t nc2, dou
 }
 
 double compression_global(std::int64_t t, std::int64_t nc2, double s) {
-  return s + (1.0 - s) * std::cos(static_cast<double>(t) * std::numbers::pi /
-                                  static_cast<double>(nc2));
+  return s +
+         (1.0 - s) * std::cos(static_cast<double>(t) * std::numbers::pi / static_cast<double>(nc2));
 }
 
 Vector landmark_weights(const Vector& costs) {
@@ -79,8 +79,8 @@ Vector landmark_weights(const Vector& costs) {
 Vector landmark_center(const Population& positions, const Vector& costs, CenterForm form) {
   const Vector weights = landmark_weights(costs);
   const double total = weights.sum();
-  Vector center = total > 0.0 ? Vector(positions * weights / total)
-                              : Vector(positions.rowwise().mean());
+  Vector center =
+      total > 0.0 ? Vector(positions * weights / total) : Vector(positions.rowwise().mean());
   if (form == CenterForm::paper) center /= static_cast<double>(positions.cols());
   return center;
 }

@@ -1,7 +1,8 @@
 #pragma once
-// The pure formulas of the pigeon-inspired solvers (docs/spec.md §1.2-1.4), free of any swarm state so the
-// tests can check each one against values worked out by hand. Every function is deterministic;
-// the ones that need randomness take the draw as a callable, so a test can script it.
+// The pure formulas of the pigeon-inspired solvers (docs/spec.md §1.2-1.4), free of any swarm state
+// so the tests can check each one against values worked out by hand. Every function is
+// deterministic; the ones that need randomness take the draw as a callable, so a test can script
+// it.
 
 #include <cstdint>
 #include <functional>

@@ -18,8 +18,8 @@ double landmark_compression(const Settings& settings, std::int64_t t) {
 
 void landmark_move(Swarm& swarm, const Settings& settings, std::int64_t t, Random& random) {
   keep_best(swarm, landmark_population(settings, swarm.size()));
-  const Vector center = landmark_center(
-      swarm.x, swarm.rule.fitness(swarm.cost, swarm.violation), settings.center);
+  const Vector center =
+      landmark_center(swarm.x, swarm.rule.fitness(swarm.cost, swarm.violation), settings.center);
   const double omega = landmark_compression(settings, t);
   for (Eigen::Index i = 0; i < swarm.size(); ++i)
     for (Eigen::Index d = 0; d < swarm.x.rows(); ++d)

@@ -1,6 +1,6 @@
 #pragma once
-// The landmark operator, shared by PIO, QPIO and AOQPIO (docs/spec.md §1.2 and §1.4.3): each step keeps
-// the best N_p pigeons by current cost and moves them towards their cost-weighted centre.
+// The landmark operator, shared by PIO, QPIO and AOQPIO (docs/spec.md §1.2 and §1.4.3): each step
+// keeps the best N_p pigeons by current cost and moves them towards their cost-weighted centre.
 
 #include <cstdint>
 

@@ -18,7 +18,7 @@ double PigeonSolver::map_compass_factor(std::int64_t t) const {
 
 Result PigeonSolver::solve(const Problem& problem, const std::vector<Vector>& start,
                            Context& context) {
-  check_inputs(problem, start, name_);
+  check_inputs(problem, name_);
   Swarm swarm = initial_swarm(settings_, start, context);
   prepare(swarm);
   for (std::int64_t t = 1; t <= settings_.nc2 && context.next_iteration_allowed(); ++t) {

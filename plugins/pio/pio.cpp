@@ -16,7 +16,8 @@ class Pio final : public PigeonSolver {
     return declare_common(set);
   }
 
-  explicit Pio(const Options& options) : PigeonSolver("pio", Variant::pio, settings_from(options)) {}
+  explicit Pio(const Options& options)
+      : PigeonSolver("pio", Variant::pio, settings_from(options)) {}
 
  private:
   static Settings settings_from(const Options& options) {
@@ -25,7 +26,8 @@ class Pio final : public PigeonSolver {
     return settings;
   }
 
-  // docs/spec.md §1.2 leaves V(0) open; the swarm starts at rest, so the first move is pure attraction.
+  // docs/spec.md §1.2 leaves V(0) open; the swarm starts at rest, so the first move is pure
+  // attraction.
   void prepare(Swarm& swarm) const override {
     swarm.velocity = Population::Zero(swarm.x.rows(), swarm.x.cols());
   }
@@ -47,8 +49,10 @@ class Pio final : public PigeonSolver {
 Component pio_component() {
   return solver_component<Pio>(
       "pio", kVersion,
-      std::string("Pigeon-inspired optimisation (Duan & Qiao 2014; docs/spec.md §1.2): velocity map and "
-                  "compass, then the halving landmark.") + kStartNote);
+      std::string(
+          "Pigeon-inspired optimisation (Duan & Qiao 2014; docs/spec.md §1.2): velocity map and "
+          "compass, then the halving landmark.") +
+          kStartNote);
 }
 
 }  // namespace columba::pio

@@ -1,4 +1,5 @@
-// QPIO, docs/spec.md §1.3: quantum-behaved map and compass with a constant R, then the halving landmark.
+// QPIO, docs/spec.md §1.3: quantum-behaved map and compass with a constant R, then the halving
+// landmark.
 
 #include "components.hpp"
 #include "quantum.hpp"
@@ -30,8 +31,10 @@ class Qpio final : public QuantumPio {
 Component qpio_component() {
   return solver_component<Qpio>(
       "qpio", kVersion,
-      std::string("Quantum-behaved PIO (docs/spec.md §1.3): quantum map and compass around the personal "
-                  "and global bests, then the halving landmark.") + kStartNote);
+      std::string(
+          "Quantum-behaved PIO (docs/spec.md §1.3): quantum map and compass around the personal "
+          "and global bests, then the halving landmark.") +
+          kStartNote);
 }
 
 }  // namespace columba::pio

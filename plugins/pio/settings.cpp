@@ -9,15 +9,7 @@ namespace columba::pio {
 
 namespace {
 
-Range open_unit() { return Range{0.0, 1.0, true, true}; }
-
-template <class Enum>
-Enum pick(const std::string& text, std::initializer_list<std::pair<const char*, Enum>> table) {
-  for (const auto& [name, value] : table)
-    if (text == name) return value;
-  // Unreachable for resolved options: OptionSet::resolve checks the choice first.
-  throw Error("pio plugin: unexpected choice '" + text + "'");
-}
+Range open_unit() { return Range::open(0.0, 1.0); }
 
 }  // namespace
 
@@ -27,7 +19,8 @@ OptionSet& declare_common(OptionSet& set) {
       .integer("Nc2", 200, 2, 1e7,
                "last iteration Nc2 > Nc1; the landmark phase runs Nc1+1..Nc2 (Table 1: 200)")
       .real("R", 0.2, open_unit(), "constant map-and-compass factor in e^(-R t)")
-      .choice("landmark_center", "weighted_mean", {"weighted_mean", "paper"},
+      .choice("landmark_center", CenterForm::weighted_mean,
+              {{"weighted_mean", CenterForm::weighted_mean}, {"paper", CenterForm::paper}},
               "landmark centre: weighted_mean = sum X F / sum F; paper = Eq. (14) with its extra "
               "1/N_p, which drags the centre to the origin");
   return declare_constraint_handling(set);
@@ -35,27 +28,32 @@ OptionSet& declare_common(OptionSet& set) {
 
 OptionSet& declare_quantum(OptionSet& set) {
   return set.real("q", 0.5, 0.0, 1.0, "epsilon(t) = 1 - q t / Nc1 (Eq. 12; Table 1: 0.5)")
-      .choice("sign_draw", "independent", {"independent", "paper"},
+      .choice("sign_draw", SignDraw::independent,
+              {{"independent", SignDraw::independent}, {"paper", SignDraw::paper}},
               "sign of the quantum step: independent fair draw, or paper = from phi > 0.5 (Eq. 9)");
 }
 
 OptionSet& declare_adaptive(OptionSet& set) {
-  return set.choice("init", "chaotic", {"chaotic", "uniform"},
-                    "initial population: chaotic = logistic map (Eq. 16-17); uniform = U(bounds)")
+  return set
+      .choice("init", Init::chaotic, {{"chaotic", Init::chaotic}, {"uniform", Init::uniform}},
+              "initial population: chaotic = logistic map (Eq. 16-17); uniform = U(bounds)")
       .integer("chaotic_pool", 1, 1, 1000,
                "k: generate k N chaotic vectors and keep the N best (all k N are evaluated)")
-      .real("mu", 4.0, Range{0.0, 4.0, true, false}, "logistic map parameter mu (Eq. 16)")
+      .real("mu", 4.0, Range::left_open(0.0, 4.0), "logistic map parameter mu (Eq. 16)")
       .boolean("adaptive_r", true,
                "R(t) = 1/(a + b e^-tau), tau = -10 + 20 t/Nc1 (Eq. 18-19); false: constant R")
-      .real("a", 1.0, Range{0.0, std::nullopt, true, false}, "a of Eq. (18); R tends to 1/a")
+      .real("a", 1.0, Range::above(0.0), "a of Eq. (18); R tends to 1/a")
       .real("b", 100.0, 0.0, std::nullopt, "b of Eq. (18): how late R rises")
-      .choice("landmark", "adaptive", {"adaptive", "halving"},
+      .choice("landmark", LandmarkRule::adaptive,
+              {{"adaptive", LandmarkRule::adaptive}, {"halving", LandmarkRule::halving}},
               "adaptive = gradual decrease + compression omega (Eq. 20-22); halving = PIO's "
               "N_p/2 (Eq. 13, 15)")
-      .choice("population_schedule", "geometric", {"geometric", "paper"},
+      .choice("population_schedule", PopulationSchedule::geometric,
+              {{"geometric", PopulationSchedule::geometric}, {"paper", PopulationSchedule::paper}},
               "adaptive landmark population: geometric = max(N_dec, ceil(w N_p)); paper = the "
               "constant w N - N_dec of Eq. (20)")
-      .choice("compression_clock", "phase", {"phase", "global"},
+      .choice("compression_clock", CompressionClock::phase,
+              {{"phase", CompressionClock::phase}, {"global", CompressionClock::global}},
               "omega = s + (1-s) cos(pi x): phase = x = (t-Nc1)/(Nc2-Nc1), omega 1 -> 2s-1; "
               "global = x = t/Nc2 (Eq. 21 literally)")
       .real("w", 0.8, 0.0, 1.0, "population decrease factor w (Eq. 20; Table 1: 0.8)")
@@ -68,35 +66,25 @@ void read_common(const Options& options, Settings& settings) {
   settings.nc1 = options.integer("Nc1");
   settings.nc2 = options.integer("Nc2");
   settings.r = options.real("R");
-  settings.center = pick<CenterForm>(options.text("landmark_center"),
-                                     {{"weighted_mean", CenterForm::weighted_mean},
-                                      {"paper", CenterForm::paper}});
+  settings.center = options.choice<CenterForm>("landmark_center");
   settings.constraints = FeasibilityRule(options);
 }
 
 void read_quantum(const Options& options, Settings& settings) {
   settings.q = options.real("q");
-  settings.sign = pick<SignDraw>(options.text("sign_draw"), {{"independent", SignDraw::independent},
-                                                             {"paper", SignDraw::paper}});
+  settings.sign = options.choice<SignDraw>("sign_draw");
 }
 
 void read_adaptive(const Options& options, Settings& settings) {
-  settings.init = pick<Init>(options.text("init"), {{"chaotic", Init::chaotic},
-                                                    {"uniform", Init::uniform}});
+  settings.init = options.choice<Init>("init");
   settings.chaotic_pool = options.integer("chaotic_pool");
   settings.mu = options.real("mu");
   settings.adaptive_r = options.boolean("adaptive_r");
   settings.a = options.real("a");
   settings.b = options.real("b");
-  settings.landmark = pick<LandmarkRule>(options.text("landmark"),
-                                         {{"adaptive", LandmarkRule::adaptive},
-                                          {"halving", LandmarkRule::halving}});
-  settings.schedule = pick<PopulationSchedule>(options.text("population_schedule"),
-                                               {{"geometric", PopulationSchedule::geometric},
-                                                {"paper", PopulationSchedule::paper}});
-  settings.clock = pick<CompressionClock>(options.text("compression_clock"),
-                                          {{"phase", CompressionClock::phase},
-                                           {"global", CompressionClock::global}});
+  settings.landmark = options.choice<LandmarkRule>("landmark");
+  settings.schedule = options.choice<PopulationSchedule>("population_schedule");
+  settings.clock = options.choice<CompressionClock>("compression_clock");
   settings.w = options.real("w");
   settings.s = options.real("s");
   settings.n_dec = options.integer("N_dec");
@@ -111,8 +99,8 @@ void validate(const Settings& settings, const std::string& solver) {
   if (settings.landmark != LandmarkRule::adaptive) return;
   if (settings.n_dec > settings.population)
     throw usage_error(who + "N_dec (" + std::to_string(settings.n_dec) +
-                      ") must not exceed the population N (" +
-                      std::to_string(settings.population) + ")");
+                      ") must not exceed the population N (" + std::to_string(settings.population) +
+                      ")");
   if (settings.schedule == PopulationSchedule::paper &&
       paper_population(settings.population, settings.w, settings.n_dec) < 1)
     throw usage_error(who + "population_schedule = paper keeps w*N - N_dec pigeons, and w = " +
@@ -123,8 +111,7 @@ void validate(const Settings& settings, const std::string& solver) {
 
 std::string describe(const Settings& settings, Variant variant) {
   std::ostringstream out;
-  out << "N = " << settings.population << ", Nc1 = " << settings.nc1
-      << ", Nc2 = " << settings.nc2;
+  out << "N = " << settings.population << ", Nc1 = " << settings.nc1 << ", Nc2 = " << settings.nc2;
   if (variant == Variant::aoqpio && settings.adaptive_r)
     out << ", R = adaptive (a = " << settings.a << ", b = " << settings.b << ")";
   else

@@ -1,5 +1,6 @@
 #pragma once
-// The settings of the pigeon-inspired solvers and the options that set them (docs/spec.md §1.2-1.4).
+// The settings of the pigeon-inspired solvers and the options that set them (docs/spec.md
+// §1.2-1.4).
 //
 // One Settings struct serves PIO, QPIO and AOQPIO. Each solver declares only the options that mean
 // something for it; the others keep the values below, which are the PIO/QPIO behaviour (uniform
@@ -28,7 +29,7 @@ struct Settings {
   std::int64_t nc2 = 200;         // last iteration; the landmark phase runs Nc1+1..Nc2
   double r = 0.2;                 // constant map-and-compass factor R
   CenterForm center = CenterForm::weighted_mean;
-  FeasibilityRule constraints;    // penalty: the problem's cost, as in the paper
+  FeasibilityRule constraints;  // penalty: the problem's cost, as in the paper
 
   // Quantum map and compass (QPIO, AOQPIO).
   double q = 0.5;

@@ -39,7 +39,8 @@ void reset_bests(Swarm& swarm) {
   swarm.global_x = swarm.x.col(best);
 }
 
-// docs/spec.md §1.5 / the pipeline contract: a given start replaces the worst member of the population.
+// docs/spec.md §1.5 / the pipeline contract: a given start replaces the worst member of the
+// population.
 void put_starts(Swarm& swarm, const std::vector<Vector>& start, Context& context) {
   const auto count = std::min<Eigen::Index>(static_cast<Eigen::Index>(start.size()), swarm.size());
   if (count == 0) return;
@@ -66,23 +67,16 @@ Population uniform_population(const Bounds& bounds, Eigen::Index count, Random& 
   return from_unit(bounds, unit);
 }
 
-Population chaotic_population(const Bounds& bounds, Eigen::Index count, double mu,
-                              Random& random) {
+Population chaotic_population(const Bounds& bounds, Eigen::Index count, double mu, Random& random) {
   const Vector u1 = chaotic_seed(bounds.dimension(), [&random] { return random.uniform(); });
   return from_unit(bounds, logistic_sequence(u1, count, mu));
 }
 
-void check_inputs(const Problem& problem, const std::vector<Vector>& start,
-                  const std::string& solver) {
+void check_inputs(const Problem& problem, const std::string& solver) {
   const Bounds& bounds = problem.bounds();
   if (!bounds.lower.allFinite() || !bounds.upper.allFinite())
     throw usage_error("solver '" + solver + "' draws its swarm inside the bounds, but problem '" +
                       problem.name() + "' has an infinite bound");
-  for (const Vector& point : start)
-    if (point.size() != problem.dimension())
-      throw usage_error("solver '" + solver + "': a start point has " +
-                        std::to_string(point.size()) + " entries, problem '" + problem.name() +
-                        "' has dimension " + std::to_string(problem.dimension()));
 }
 
 Swarm initial_swarm(const Settings& settings, const std::vector<Vector>& start, Context& context) {
@@ -90,10 +84,9 @@ Swarm initial_swarm(const Settings& settings, const std::vector<Vector>& start, 
   const Eigen::Index n = settings.population;
   Swarm swarm;
   swarm.rule = settings.constraints;
-  swarm.x = settings.init == Init::chaotic
-                ? chaotic_population(bounds, settings.chaotic_pool * n, settings.mu,
-                                     context.random())
-                : uniform_population(bounds, n, context.random());
+  swarm.x = settings.init == Init::chaotic ? chaotic_population(bounds, settings.chaotic_pool * n,
+                                                                settings.mu, context.random())
+                                           : uniform_population(bounds, n, context.random());
   swarm.cost.resize(swarm.x.cols());
   swarm.violation.resize(swarm.x.cols());
   swarm.rule.evaluate(context.evaluator(), swarm.x, swarm.cost, swarm.violation);

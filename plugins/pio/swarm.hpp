@@ -22,13 +22,13 @@ namespace columba::pio {
 // Costs are the objective and violations 0 under the paper's penalty handling; with the option
 // constraint_handling, the constrained form's f and violation, compared by `rule`.
 struct Swarm {
-  Population x;          // current positions X_i
-  Vector cost;           // f(X_i)
-  Vector violation;      // of X_i
-  Population best_x;     // personal bests Xp_i
-  Vector best_cost;      // f(Xp_i)
+  Population x;       // current positions X_i
+  Vector cost;        // f(X_i)
+  Vector violation;   // of X_i
+  Population best_x;  // personal bests Xp_i
+  Vector best_cost;   // f(Xp_i)
   Vector best_violation;
-  Vector global_x;       // Xg, the best point of the run so far
+  Vector global_x;  // Xg, the best point of the run so far
   double global_cost = std::numeric_limits<double>::infinity();
   double global_violation = 0.0;
   Population velocity;   // V_i, PIO only (Eq. 7); the quantum variants keep none
@@ -43,9 +43,8 @@ Population uniform_population(const Bounds& bounds, Eigen::Index count, Random& 
 Population chaotic_population(const Bounds& bounds, Eigen::Index count, double mu, Random& random);
 
 // Throws a usage error naming the solver and the problem when a bound is not finite (a swarm
-// draws its start inside the box) or a start point has the wrong dimension.
-void check_inputs(const Problem& problem, const std::vector<Vector>& start,
-                  const std::string& solver);
+// draws its start inside the box). The framework has checked the start points' dimension.
+void check_inputs(const Problem& problem, const std::string& solver);
 
 // The evaluated initial swarm: N uniform points, or the best N of chaotic_pool·N chaotic ones;
 // then each start point (clipped to the bounds) replaces the worst member left, one by one.

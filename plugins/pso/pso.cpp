@@ -32,7 +32,7 @@ class Pso final : public Solver {
         .real("w", 0.7298, 0.0, 1.0, "inertia weight (Clerc's constriction factor)")
         .real("c1", 1.49618, 0.0, 4.0, "cognitive weight: pull towards the particle's own best")
         .real("c2", 1.49618, 0.0, 4.0, "social weight: pull towards the swarm's best")
-        .real("vmax_fraction", 0.5, Range{0.0, 1.0, true, false},
+        .real("vmax_fraction", 0.5, Range::left_open(0.0, 1.0),
               "velocity limit per coordinate, as a fraction of the bounds' width");
     return declare_constraint_handling(set);
   }
@@ -65,7 +65,6 @@ class Pso final : public Solver {
 
   Result solve(const Problem& problem, const std::vector<Vector>& start,
                Context& context) override {
-    for (const Vector& point : start) check_dimension(point, problem);
     const Bounds& bounds = problem.bounds();
     const Vector vmax = vmax_fraction_ * (bounds.upper - bounds.lower);
     FeasibilityRule rule = rule_;
@@ -88,10 +87,10 @@ class Pso final : public Solver {
 
  private:
   struct Swarm {
-    Population x, v, best_x;  // D x N: positions, velocities, personal bests
-    Vector cost, best_cost;   // the objective (penalty: the problem's cost)
+    Population x, v, best_x;           // D x N: positions, velocities, personal bests
+    Vector cost, best_cost;            // the objective (penalty: the problem's cost)
     Vector violation, best_violation;  // 0 under penalty
-    Eigen::Index leader = 0;  // column of the global best in best_x
+    Eigen::Index leader = 0;           // column of the global best in best_x
   };
 
   // PSO's constant coefficients give it no schedule to finish: unless told a number of
@@ -109,15 +108,8 @@ class Pso final : public Solver {
     return 200;
   }
 
-  static void check_dimension(const Vector& point, const Problem& problem) {
-    if (point.size() == problem.dimension()) return;
-    throw usage_error("solver 'pso': the start point has " + std::to_string(point.size()) +
-                      " entries but problem '" + problem.name() + "' has dimension " +
-                      std::to_string(problem.dimension()));
-  }
-
-  // The initial swarm is uniform in the bounds. docs/spec.md §1.1 leaves the initial velocity open: we
-  // draw it uniformly in [-vmax, vmax], the common choice, right after each position coordinate.
+  // The initial swarm is uniform in the bounds. docs/spec.md §1.1 leaves the initial velocity open:
+  // we draw it uniformly in [-vmax, vmax], the common choice, right after each position coordinate.
   Swarm initial_swarm(const Bounds& bounds, const Vector& vmax, Random& random) const {
     Swarm s;
     s.x.resize(bounds.dimension(), population_);

@@ -109,8 +109,8 @@ double point_segment_distance(double px, double py, double ax, double ay, double
 double length_cost(const PathView& path) {
   double sum = 0.0;
   for (std::size_t i = 0; i + 1 < path.points(); ++i) {
-    sum += octave_norm({path.x(i + 1) - path.x(i), path.y(i + 1) - path.y(i),
-                        path.z_abs(i + 1) - path.z_abs(i)});
+    sum += octave_norm(
+        {path.x(i + 1) - path.x(i), path.y(i + 1) - path.y(i), path.z_abs(i + 1) - path.z_abs(i)});
   }
   return sum;
 }
@@ -159,7 +159,8 @@ double smoothness_cost(const PathView& path) {
     const Planar after = projection_after(path, i);
     // The climb angles pair each segment's own rise with the run of the projection found above,
     // which is another segment's when this one is vertical.
-    const double climb1 = atan2d(path.z_abs(i + 1) - path.z_abs(i), octave_norm({before.x, before.y}));
+    const double climb1 =
+        atan2d(path.z_abs(i + 1) - path.z_abs(i), octave_norm({before.x, before.y}));
     const double climb2 =
         atan2d(path.z_abs(i + 2) - path.z_abs(i + 1), octave_norm({after.x, after.y}));
     const double cross = octave_norm({before.x * after.y - before.y * after.x});

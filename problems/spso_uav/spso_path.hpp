@@ -34,7 +34,10 @@ struct Scenario {
 class PathView {
  public:
   PathView(const Scenario& scenario, const Terrain& terrain, ConstVectorRef x)
-      : scenario_(scenario), terrain_(terrain), x_(x), nodes_(static_cast<std::size_t>(x.size() / 3)) {}
+      : scenario_(scenario),
+        terrain_(terrain),
+        x_(x),
+        nodes_(static_cast<std::size_t>(x.size() / 3)) {}
 
   std::size_t nodes() const { return nodes_; }
   std::size_t points() const { return nodes_ + 2; }

@@ -1,9 +1,8 @@
 #include "spso_terrain.hpp"
 
 #include <algorithm>
-#include <cmath>
-
 #include <boost/dll/runtime_symbol_info.hpp>
+#include <cmath>
 
 #include "columba/error.hpp"
 #include "columba_raster/elevation_grid.hpp"
@@ -62,8 +61,8 @@ float Terrain::height(std::size_t row, std::size_t column) const {
 }
 
 double Terrain::absolute_altitude(double x, double y, double z) const {
-  const float h = height(static_cast<std::size_t>(std::round(y)),
-                         static_cast<std::size_t>(std::round(x)));
+  const float h =
+      height(static_cast<std::size_t>(std::round(y)), static_cast<std::size_t>(std::round(x)));
   switch (arithmetic_) {
     case HeightArithmetic::single:
       return static_cast<double>(static_cast<float>(z) + h);

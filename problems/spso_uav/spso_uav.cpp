@@ -19,8 +19,8 @@ void require_indexable(const Terrain& terrain, double x, double y, const char* w
   if (!terrain.indexable(x, y)) {
     throw usage_error("problem 'spso_uav': the " + std::string(what) + " (" + std::to_string(x) +
                       ", " + std::to_string(y) + ") lies outside terrain '" +
-                      terrain.file().string() + "' (" + std::to_string(terrain.columns()) +
-                      " x " + std::to_string(terrain.rows()) + " cells)");
+                      terrain.file().string() + "' (" + std::to_string(terrain.columns()) + " x " +
+                      std::to_string(terrain.rows()) + " cells)");
   }
 }
 
@@ -51,14 +51,15 @@ SpsoUavProblem::SpsoUavProblem(const Options& options)
       encoding_(parse_encoding(options.text("encoding"))) {
   require_indexable(*terrain_, scenario_.start_x, scenario_.start_y, "start");
   require_indexable(*terrain_, scenario_.goal_x, scenario_.goal_y, "goal");
-  bounds_ = encoding_bounds(encoding_, scenario_, static_cast<std::size_t>(options.integer("nodes")),
-                            terrain_->columns(), terrain_->rows());
+  bounds_ =
+      encoding_bounds(encoding_, scenario_, static_cast<std::size_t>(options.integer("nodes")),
+                      terrain_->columns(), terrain_->rows());
 }
 
 std::string SpsoUavProblem::extra_info() const {
   return "spso_uav, " + std::to_string(dimension() / 3) + " nodes over " +
-         terrain_->file().filename().string() + " (" + std::to_string(terrain_->columns()) +
-         " x " + std::to_string(terrain_->rows()) + "), heights " + heights_ +
+         terrain_->file().filename().string() + " (" + std::to_string(terrain_->columns()) + " x " +
+         std::to_string(terrain_->rows()) + "), heights " + heights_ +
          (encoding_ == Encoding::spherical ? ", spherical encoding" : "");
 }
 
@@ -126,8 +127,8 @@ nlohmann::json SpsoUavProblem::path_report(ConstVectorRef nodes) const {
             {"objective", f},
             {"violation", violation},
             {"outside_terrain",
-             "node " + std::to_string(outside) + " at (" + std::to_string(path.x(outside)) +
-                 ", " + std::to_string(path.y(outside)) + ") is outside the terrain grid"}};
+             "node " + std::to_string(outside) + " at (" + std::to_string(path.x(outside)) + ", " +
+                 std::to_string(path.y(outside)) + ") is outside the terrain grid"}};
   }
   const CostTerms terms = cost_terms(path);
   nlohmann::json vertices = nlohmann::json::array();

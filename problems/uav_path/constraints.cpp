@@ -85,8 +85,8 @@ int constraint_count(const Model& m, bool order) {
          (order ? std::max(m.waypoints - 1, 0) : 0);
 }
 
-ConstrainedValue evaluate_constrained(const Model& m, const double* decision, bool order,
-                                      double* g, double* objective_gradient, double* jacobian) {
+ConstrainedValue evaluate_constrained(const Model& m, const double* decision, bool order, double* g,
+                                      double* objective_gradient, double* jacobian) {
   Workspace& ws = thread_workspace(m);
   const CostTerms terms = objective_gradient != nullptr
                               ? terms_and_gradient(m, decision, 0.0, objective_gradient, ws)
@@ -97,11 +97,13 @@ ConstrainedValue evaluate_constrained(const Model& m, const double* decision, bo
   const int n = m.check_count(), d = m.dimension();
   const int terrain_end = m.terrain->pieces() * n, threat_end = terrain_end + m.threat_count() * n;
   terrain_rows(m, ws, g, jacobian);
-  threat_rows(m, ws, g + terrain_end,
-              jacobian == nullptr ? nullptr : jacobian + static_cast<std::ptrdiff_t>(terrain_end) * d);
+  threat_rows(
+      m, ws, g + terrain_end,
+      jacobian == nullptr ? nullptr : jacobian + static_cast<std::ptrdiff_t>(terrain_end) * d);
   if (order)
-    order_rows(m, decision, g + threat_end,
-               jacobian == nullptr ? nullptr : jacobian + static_cast<std::ptrdiff_t>(threat_end) * d);
+    order_rows(
+        m, decision, g + threat_end,
+        jacobian == nullptr ? nullptr : jacobian + static_cast<std::ptrdiff_t>(threat_end) * d);
   const double objective =
       m.c_length * terms.length + m.c_threat * terms.threat + m.c_altitude * terms.altitude;
   return {objective, terms.total};

@@ -73,7 +73,8 @@ CostTerms sum_terms(const Model& m, const Workspace& ws) {
     t.threat += len / kSamplesPerSegment * density;
     t.altitude += (ws.z[i - 1] + ws.z[i]) / 2;
   }
-  for (int j = 0; j < m.check_count(); ++j) t.violation += terrain_hinge(m, ws, j) + ws.threat_hinge[j];
+  for (int j = 0; j < m.check_count(); ++j)
+    t.violation += terrain_hinge(m, ws, j) + ws.threat_hinge[j];
   t.total = m.c_length * t.length + m.c_threat * t.threat + m.c_altitude * t.altitude +
             m.penalty * t.violation;
   return t;

@@ -32,7 +32,7 @@ inline SinCos sin_cos(double x) {
   constexpr double kPiOver2High = 1.57079632673412561417e+00;  // the first 33 bits of π/2
   constexpr double kPiOver2Low = 6.07710050650619224932e-11;   // π/2 − kPiOver2High
   constexpr double kShifter = 6755399441055744.0;  // 1.5·2^52: adding it rounds to an integer
-  const double k = (x * kTwoOverPi + kShifter) - kShifter;  // nearest multiple of π/2
+  const double k = (x * kTwoOverPi + kShifter) - kShifter;    // nearest multiple of π/2
   const double r = (x - k * kPiOver2High) - k * kPiOver2Low;  // k·kPiOver2High is exact
   const double z = r * r;
   const double sin_r =
@@ -40,8 +40,8 @@ inline SinCos sin_cos(double x) {
               (-1.66666666666666324348e-01 +
                z * (8.33333333332248946124e-03 +
                     z * (-1.98412698298579493134e-04 +
-                         z * (2.75573137070700676789e-06 +
-                              z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)))));
+                         z * (2.75573137070700676789e-06 + z * (-2.50507602534068634195e-08 +
+                                                                z * 1.58969099521155010221e-10)))));
   const double cos_r =
       1.0 - 0.5 * z +
       z * z *

@@ -33,7 +33,8 @@ void threat_penalty_adjoints(const Model& m, double mu, const double* __restrict
                              double* __restrict ay) {
   const int checks = m.check_count();
   for (int k = 0; k < m.threat_count(); ++k) {
-    const double cx = m.threat_x[k], cy = m.threat_y[k], r2 = m.threat_radius[k] * m.threat_radius[k];
+    const double cx = m.threat_x[k], cy = m.threat_y[k],
+                 r2 = m.threat_radius[k] * m.threat_radius[k];
     for (int j = 0; j < checks; ++j) {
       const double ox = x[j] - cx, oy = y[j] - cy;
       const double d2 = ox * ox + oy * oy;
@@ -111,8 +112,8 @@ void segment_adjoints(const Model& m, Workspace& ws) {
 
 }  // namespace
 
-CostTerms terms_and_gradient(const Model& m, const double* decision, double mu,
-                             double* gradient, Workspace& ws) {
+CostTerms terms_and_gradient(const Model& m, const double* decision, double mu, double* gradient,
+                             Workspace& ws) {
   const CostTerms terms = forward(m, decision, ws, true);
   penalty_adjoints(m, mu, ws);
   threat_cost_adjoints(m, ws);

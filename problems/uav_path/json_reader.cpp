@@ -77,7 +77,8 @@ void JsonReader::expect_object(const nlohmann::json& value, const std::string& k
                                std::initializer_list<const char*> required,
                                std::initializer_list<const char*> optional) const {
   if (!value.is_object()) {
-    fail(key.empty() ? "(root)" : key, std::string("must be an object (got ") + type_name(value) + ")");
+    fail(key.empty() ? "(root)" : key,
+         std::string("must be an object (got ") + type_name(value) + ")");
   }
   for (const char* name : required) {
     if (!value.contains(name)) fail(child(key, name), "missing");
@@ -88,7 +89,8 @@ void JsonReader::expect_object(const nlohmann::json& value, const std::string& k
         std::none_of(optional.begin(), optional.end(), is)) {
       std::string valid;
       for (const auto* list : {&required, &optional}) {
-        for (const char* candidate : *list) valid += (valid.empty() ? "" : ", ") + std::string(candidate);
+        for (const char* candidate : *list)
+          valid += (valid.empty() ? "" : ", ") + std::string(candidate);
       }
       fail(child(key, name.c_str()), "unknown key (valid keys: " + valid + ")");
     }

@@ -7,10 +7,9 @@
 // ("bounds.z_min", "threats[0].x"); the root object itself is the key "(root)".
 
 #include <initializer_list>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
-
-#include <nlohmann/json.hpp>
 
 namespace columba::uav {
 
@@ -36,8 +35,7 @@ class JsonReader {
   double number(const nlohmann::json& object, const std::string& parent, const char* name) const;
   long long integer(const nlohmann::json& object, const std::string& parent,
                     const char* name) const;
-  std::string text(const nlohmann::json& object, const std::string& parent,
-                   const char* name) const;
+  std::string text(const nlohmann::json& object, const std::string& parent, const char* name) const;
   const nlohmann::json& array(const nlohmann::json& object, const std::string& parent,
                               const char* name) const;
 

@@ -61,7 +61,8 @@ void length_and_altitude_rows(const Model& m, const Workspace& ws, RowWriter& ou
     const double delta[3] = {ws.seg_dx[i - 1], ws.seg_dy[i - 1], ws.seg_dz[i - 1]};
     for (int c = 0; c < 3; ++c) {
       if (double* row = out.next(root_c1 * delta[c])) {
-        const double e[3] = {c == 0 ? root_c1 : 0.0, c == 1 ? root_c1 : 0.0, c == 2 ? root_c1 : 0.0};
+        const double e[3] = {c == 0 ? root_c1 : 0.0, c == 1 ? root_c1 : 0.0,
+                             c == 2 ? root_c1 : 0.0};
         out.add_point(row, i, e[0], e[1], e[2]);
         out.add_point(row, i - 1, -e[0], -e[1], -e[2]);
       }

@@ -20,7 +20,8 @@ namespace columba::uav {
 
 inline constexpr std::array<double, 5> kSampleFractions{0.1, 0.3, 0.5, 0.7, 0.9};
 inline constexpr int kSamplesPerSegment = static_cast<int>(kSampleFractions.size());
-// Horizontal distances to a threat axis are floored here (docs/spec.md §2.3); squared, for d² floors.
+// Horizontal distances to a threat axis are floored here (docs/spec.md §2.3); squared, for d²
+// floors.
 inline constexpr double kMinThreatDistance = 1e-6;
 inline constexpr double kMinThreatDistanceSquared = kMinThreatDistance * kMinThreatDistance;
 

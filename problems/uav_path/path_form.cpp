@@ -35,9 +35,9 @@ Vector point(const Point3& p) { return Eigen::Vector3d(p.x, p.y, p.z); }
 double point_penalty(const Model& m, double x, double y, double z, double ground) {
   double violation = std::max(ground + m.clearance - z, 0.0);
   for (int k = 0; k < m.threat_count(); ++k) {
-    const double d2 = std::max((x - m.threat_x[k]) * (x - m.threat_x[k]) +
-                                   (y - m.threat_y[k]) * (y - m.threat_y[k]),
-                               kMinThreatDistanceSquared);
+    const double d2 = std::max(
+        (x - m.threat_x[k]) * (x - m.threat_x[k]) + (y - m.threat_y[k]) * (y - m.threat_y[k]),
+        kMinThreatDistanceSquared);
     violation += std::max(m.threat_radius[k] - std::sqrt(d2), 0.0);
   }
   return m.penalty * violation;
@@ -58,8 +58,8 @@ bool UavPathForm::valid(ConstVectorRef p, double* clearance) const {
                          p[2] >= m.scenario.z_min && p[2] <= m.scenario.z_max;
   double margin = p[2] - m.terrain->height(p[0], p[1]) - m.clearance;
   for (int k = 0; k < m.threat_count(); ++k)
-    margin = std::min(margin, std::hypot(p[0] - m.threat_x[k], p[1] - m.threat_y[k]) -
-                                  m.threat_radius[k]);
+    margin = std::min(margin,
+                      std::hypot(p[0] - m.threat_x[k], p[1] - m.threat_y[k]) - m.threat_radius[k]);
   if (clearance != nullptr) *clearance = margin;
   return encodable && margin >= 0;
 }

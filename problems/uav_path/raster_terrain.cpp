@@ -22,10 +22,12 @@ void RasterTerrain::heights(std::size_t n, const double* x, const double* y, dou
       slope_y = sample->dh_dy;
     } else {
       // Outside by (ox, oy) along each axis (0 inside the rectangle, as over a nodata hole).
-      const double ox = x[i] < extent_.x_min ? x[i] - extent_.x_min
-                        : x[i] > extent_.x_max ? x[i] - extent_.x_max : 0.0;
-      const double oy = y[i] < extent_.y_min ? y[i] - extent_.y_min
-                        : y[i] > extent_.y_max ? y[i] - extent_.y_max : 0.0;
+      const double ox = x[i] < extent_.x_min   ? x[i] - extent_.x_min
+                        : x[i] > extent_.x_max ? x[i] - extent_.x_max
+                                               : 0.0;
+      const double oy = y[i] < extent_.y_min   ? y[i] - extent_.y_min
+                        : y[i] > extent_.y_max ? y[i] - extent_.y_max
+                                               : 0.0;
       const double distance = std::hypot(ox, oy);
       height = wall_ + distance;
       slope_x = distance > 0 ? ox / distance : 0.0;
@@ -39,7 +41,8 @@ void RasterTerrain::heights(std::size_t n, const double* x, const double* y, dou
   }
 }
 
-raster::ElevationGrid read_raster_terrain(const RasterTerrainSpec& spec, const std::string& source) {
+raster::ElevationGrid read_raster_terrain(const RasterTerrainSpec& spec,
+                                          const std::string& source) {
   raster::RasterOptions options;
   options.scale = spec.scale;
   options.offset = spec.offset;

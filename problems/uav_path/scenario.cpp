@@ -68,7 +68,8 @@ RasterTerrainSpec read_raster(const JsonReader& reader, const json& terrain,
 TerrainSpec read_terrain(const JsonReader& reader, const json& root,
                          const std::filesystem::path& base_dir) {
   const json& terrain = root.at("terrain");
-  if (terrain.is_object() && terrain.contains("raster")) return read_raster(reader, terrain, base_dir);
+  if (terrain.is_object() && terrain.contains("raster"))
+    return read_raster(reader, terrain, base_dir);
   reader.expect_object(terrain, "terrain", {"alpha", "beta", "amplitude"});
   AnalyticTerrainSpec spec;
   spec.alpha = reader.number(terrain, "terrain", "alpha");
@@ -146,8 +147,9 @@ void read_optional(const JsonReader& reader, const json& root, Scenario& s) {
 
 void check_endpoints_apart(const JsonReader& reader, const Scenario& s) {
   if (s.start.x == s.goal.x && s.start.y == s.goal.y) {
-    reader.fail("goal", "must differ from start in x or y (the along-track axis points from "
-                        "start to goal)");
+    reader.fail("goal",
+                "must differ from start in x or y (the along-track axis points from "
+                "start to goal)");
   }
 }
 

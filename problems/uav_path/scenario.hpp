@@ -1,6 +1,6 @@
 #pragma once
-// A UAV scenario: start, goal, terrain, threats, weights, bounds (docs/spec.md §2), read from a JSON file
-// and validated key by key. The format is documented in problems/uav_path/README.md.
+// A UAV scenario: start, goal, terrain, threats, weights, bounds (docs/spec.md §2), read from a
+// JSON file and validated key by key. The format is documented in problems/uav_path/README.md.
 
 #include <array>
 #include <filesystem>
@@ -21,7 +21,8 @@ struct Threat {
   double x = 0, y = 0, radius = 1, level = 0;
 };
 
-// The paper's sinusoidal terrain, docs/spec.md §2.1: z = A·|sin(x/5 + 1) + sin(y/5) + cos(α·r) + sin(β·r)|.
+// The paper's sinusoidal terrain, docs/spec.md §2.1: z = A·|sin(x/5 + 1) + sin(y/5) + cos(α·r) +
+// sin(β·r)|.
 struct AnalyticTerrainSpec {
   double alpha = 0, beta = 0, amplitude = 1;
 };

@@ -21,8 +21,8 @@ void heights_only(AnalyticTerrainSpec s, std::size_t n, const double* __restrict
 
 COLUMBA_UAV_VECTOR_CLONES
 void heights_and_gradient(AnalyticTerrainSpec s, std::size_t n, const double* __restrict x,
-                          const double* __restrict y, double* __restrict z,
-                          double* __restrict dzdx, double* __restrict dzdy) {
+                          const double* __restrict y, double* __restrict z, double* __restrict dzdx,
+                          double* __restrict dzdy) {
   for (std::size_t i = 0; i < n; ++i) {
     const double r = std::sqrt(x[i] * x[i] + y[i] * y[i]);
     const SinCos a = sin_cos(x[i] / 5 + 1), b = sin_cos(y[i] / 5);

@@ -4,11 +4,11 @@
 
 #include "bundled_maps.hpp"
 #include "columba/error.hpp"
-#include "path.hpp"
 #include "constraints.hpp"
 #include "cost.hpp"
 #include "gradient.hpp"
 #include "least_squares.hpp"
+#include "path.hpp"
 #include "report.hpp"
 #include "scenario.hpp"
 #include "world.hpp"
@@ -33,7 +33,8 @@ OptionSet UavPathProblem::options() {
   const std::vector<std::string> maps = bundled_map_names();
   return OptionSet()
       .choice("map", maps.front(), maps, "bundled map (used unless scenario is given)")
-      .text("scenario", "", "scenario JSON file (format: problems/uav_path/README.md); overrides map")
+      .text("scenario", "",
+            "scenario JSON file (format: problems/uav_path/README.md); overrides map")
       .optional_integer("waypoints", 1, 100000, "number of waypoints W (overrides the scenario's)")
       .boolean("order_constraints", true,
                "the constrained form holds the waypoints' order along the track (u_i <= u_i+1)");
@@ -41,10 +42,9 @@ OptionSet UavPathProblem::options() {
 
 Model model_from_options(const Options& options) {
   const std::string file = options.text("scenario");
-  Scenario scenario =
-      file.empty()
-          ? parse_scenario(bundled_map(options.text("map")), "bundled map '" + options.text("map") + "'")
-          : load_scenario_file(file);
+  Scenario scenario = file.empty() ? parse_scenario(bundled_map(options.text("map")),
+                                                    "bundled map '" + options.text("map") + "'")
+                                   : load_scenario_file(file);
   std::optional<int> waypoints;
   if (options.has("waypoints")) waypoints = static_cast<int>(options.integer("waypoints"));
   return build_model(std::move(scenario), waypoints);
@@ -61,8 +61,8 @@ UavPathProblem::UavPathProblem(Model model, bool order_constraints)
       world_(describe_world(model_)) {}
 
 std::string UavPathProblem::extra_info() const {
-  return name() + ", " + model_.scenario.name + ", W = " + std::to_string(model_.waypoints) +
-         ", " + std::to_string(model_.threat_count()) + " threats";
+  return name() + ", " + model_.scenario.name + ", W = " + std::to_string(model_.waypoints) + ", " +
+         std::to_string(model_.threat_count()) + " threats";
 }
 
 double UavPathProblem::evaluate(ConstVectorRef x) const { return cost(model_, x.data()); }
@@ -80,8 +80,10 @@ ConstrainedValue UavPathProblem::evaluate_constrained(ConstVectorRef x, VectorRe
                                    nullptr);
 }
 
-ConstrainedValue UavPathProblem::evaluate_constrained_with_derivatives(
-    ConstVectorRef x, VectorRef g, VectorRef objective_gradient, double* jacobian) const {
+ConstrainedValue UavPathProblem::evaluate_constrained_with_derivatives(ConstVectorRef x,
+                                                                       VectorRef g,
+                                                                       VectorRef objective_gradient,
+                                                                       double* jacobian) const {
   return uav::evaluate_constrained(model_, x.data(), order_constraints_, g.data(),
                                    objective_gradient.data(), jacobian);
 }
@@ -119,8 +121,8 @@ Vector UavPathProblem::import_point(const nlohmann::json& description) const {
   Vector x(3 * w);
   for (int i = 0; i < w; ++i) {
     const nlohmann::json& p = points[static_cast<std::size_t>(i)];
-    const bool numeric = p.is_array() && p.size() == 3 && p[0].is_number() && p[1].is_number() &&
-                         p[2].is_number();
+    const bool numeric =
+        p.is_array() && p.size() == 3 && p[0].is_number() && p[1].is_number() && p[2].is_number();
     if (!numeric) throw refuse("point " + std::to_string(i + 1) + " is not three numbers");
     world_to_frame(model_, p[0].get<double>(), p[1].get<double>(), x[i], x[w + i]);
     x[2 * w + i] = p[2].get<double>();

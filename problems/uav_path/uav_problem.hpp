@@ -1,6 +1,6 @@
 #pragma once
-// The `uav_path` problem: docs/spec.md §2's UAV path planning over a terrain with cylinder threats, on a
-// bundled map or a user's scenario file, with the exact gradient, the least-squares form and a
+// The `uav_path` problem: docs/spec.md §2's UAV path planning over a terrain with cylinder threats,
+// on a bundled map or a user's scenario file, with the exact gradient, the least-squares form and a
 // report of the path.
 
 #include <memory>
@@ -65,7 +65,7 @@ class UavPathProblem final : public Problem {
   bool order_constraints_;
   Bounds bounds_;
   std::unique_ptr<UavPathForm> path_form_;  // refers to model_
-  nlohmann::json world_;  // describe_world(model_), added to every report
+  nlohmann::json world_;                    // describe_world(model_), added to every report
 };
 
 // The model the options describe: the scenario file when given, else the bundled map.

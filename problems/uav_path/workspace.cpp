@@ -13,13 +13,12 @@ void grow(std::vector<T>& v, int size) {
 
 void Workspace::fit(const Model& m) {
   grow(order, m.waypoints);
-  for (auto* v : {&x, &y, &z, &ground, &ground_dx, &ground_dy, &threat_hinge, &adj_x, &adj_y,
-                  &adj_z}) {
+  for (auto* v :
+       {&x, &y, &z, &ground, &ground_dx, &ground_dy, &threat_hinge, &adj_x, &adj_y, &adj_z}) {
     grow(*v, m.check_count());
   }
   for (auto* v : {&seg_dx, &seg_dy, &seg_dz, &seg_len}) grow(*v, m.segment_count());
-  for (auto* v : {&piece_z, &piece_dx, &piece_dy})
-    grow(*v, m.terrain->pieces() * m.check_count());
+  for (auto* v : {&piece_z, &piece_dx, &piece_dy}) grow(*v, m.terrain->pieces() * m.check_count());
   grow(threat_density, m.sample_count());
   grow(sample_len, m.sample_count());
 }

@@ -34,7 +34,8 @@ Box figure_box(const Model& m) {
     cover(m.start.x + side * m.nx, m.start.y + side * m.ny, 0);
     cover(m.goal.x + side * m.nx, m.goal.y + side * m.ny, 0);
   }
-  for (int k = 0; k < m.threat_count(); ++k) cover(m.threat_x[k], m.threat_y[k], m.threat_radius[k]);
+  for (int k = 0; k < m.threat_count(); ++k)
+    cover(m.threat_x[k], m.threat_y[k], m.threat_radius[k]);
   const double margin = 0.05 * std::max(box.x1 - box.x0, box.y1 - box.y0);
   return {box.x0 - margin, box.x1 + margin, box.y0 - margin, box.y1 + margin};
 }
@@ -49,8 +50,7 @@ nlohmann::json terrain_grid(const Model& m) {
   nlohmann::json z = nlohmann::json::array();
   for (const double y : ys) {
     nlohmann::json row = nlohmann::json::array();
-    for (const double x : xs)
-      row.push_back(rounded(m.terrain->height(x, y)));
+    for (const double x : xs) row.push_back(rounded(m.terrain->height(x, y)));
     z.push_back(std::move(row));
   }
   return {{"x", xs}, {"y", ys}, {"z", std::move(z)}};

@@ -35,10 +35,11 @@ const Model& model(int map) {
 
 std::vector<std::vector<double>> points(const Model& m) {
   std::mt19937_64 engine(2024);
-  std::uniform_real_distribution<double> u(0, m.track_length), v(-m.scenario.half_width,
-                                                                 m.scenario.half_width);
+  std::uniform_real_distribution<double> u(0, m.track_length),
+      v(-m.scenario.half_width, m.scenario.half_width);
   std::uniform_real_distribution<double> h(m.scenario.z_min, m.scenario.z_max);
-  std::vector<std::vector<double>> all(64, std::vector<double>(static_cast<std::size_t>(m.dimension())));
+  std::vector<std::vector<double>> all(
+      64, std::vector<double>(static_cast<std::size_t>(m.dimension())));
   for (auto& x : all) {
     for (int i = 0; i < m.waypoints; ++i) {
       x[static_cast<std::size_t>(i)] = u(engine);
@@ -128,7 +129,10 @@ BENCHMARK(BM_TerrainHeights)->Apply(fastest_of_repetitions);
 BENCHMARK(BM_Evaluate)->DenseRange(0, 2)->Apply(fastest_of_repetitions);
 BENCHMARK(BM_EvaluateFreshWorkspace)->DenseRange(0, 2)->Apply(fastest_of_repetitions);
 BENCHMARK(BM_Gradient)->DenseRange(0, 2)->Apply(fastest_of_repetitions);
-BENCHMARK(BM_ResidualsWithJacobian)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond)->Apply(fastest_of_repetitions);
+BENCHMARK(BM_ResidualsWithJacobian)
+    ->DenseRange(0, 2)
+    ->Unit(benchmark::kMicrosecond)
+    ->Apply(fastest_of_repetitions);
 
 }  // namespace
 

@@ -1,6 +1,7 @@
 // `columba bench`, `table` and `plot` end to end, on fast PSO campaigns over benchmark problems.
 
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -9,12 +10,10 @@
 #include <algorithm>
 #include <chrono>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <thread>
-
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include "test_support.hpp"
 
@@ -43,8 +42,9 @@ std::vector<nlohmann::json> lines_of(const std::filesystem::path& file) {
 std::map<std::string, double> costs_by_run(const std::vector<nlohmann::json>& records) {
   std::map<std::string, double> costs;
   for (const auto& r : records) {
-    const auto id = r["problem_label"].get<std::string>() + "/" + r["pipeline_label"].get<std::string>() +
-                    "/" + std::to_string(r["run"].get<int>());
+    const auto id = r["problem_label"].get<std::string>() + "/" +
+                    r["pipeline_label"].get<std::string>() + "/" +
+                    std::to_string(r["run"].get<int>());
     EXPECT_TRUE(costs.emplace(id, r["best_cost"].get<double>()).second) << "duplicated run " << id;
   }
   return costs;
@@ -86,7 +86,8 @@ TEST(BenchCli, ChangedCampaignIsRefusedNamingTheChange) {
   write_file(dir / "c.json", campaign(1, 25));
   const auto refused = bench(dir / "c.json", dir / "out");
   EXPECT_EQ(refused.exit_code, 2);
-  EXPECT_NE(refused.err.find("pipelines[0].options.iterations: 20 \u2192 25"), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find("pipelines[0].options.iterations: 20 \u2192 25"), std::string::npos)
+      << refused.err;
   const auto fresh = bench(dir / "c.json", dir / "out", "--fresh");
   ASSERT_EQ(fresh.exit_code, 0) << fresh.err;
   EXPECT_EQ(lines_of(dir / "out" / "results.jsonl").size(), 4u);
@@ -109,7 +110,8 @@ TEST(BenchCli, TornLastLineIsDroppedAndTheRunRedone) {
 }
 
 pid_t spawn_bench(const std::filesystem::path& campaign_file, const std::filesystem::path& out) {
-  std::vector<std::string> words{cli(), "bench", campaign_file.string(), "--out", out.string(), "--threads", "1"};
+  std::vector<std::string> words{
+      cli(), "bench", campaign_file.string(), "--out", out.string(), "--threads", "1"};
   std::vector<char*> argv;
   for (auto& w : words) argv.push_back(w.data());
   argv.push_back(nullptr);
@@ -184,8 +186,10 @@ TEST(PlotCli, ConvergenceFiguresForEveryProblem) {
   ASSERT_EQ(plot.exit_code, 0) << plot.err;
   expect_figure(dir / "out" / "figures" / "convergence_sphere5");
   expect_figure(dir / "out" / "figures" / "convergence_rastrigin");
-  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "figures" / "gnuplot" / "convergence_sphere5.gp"));
-  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "figures" / "topview_sphere5.png"));  // no path
+  EXPECT_TRUE(
+      std::filesystem::exists(dir / "out" / "figures" / "gnuplot" / "convergence_sphere5.gp"));
+  EXPECT_FALSE(
+      std::filesystem::exists(dir / "out" / "figures" / "topview_sphere5.png"));  // no path
 }
 
 // Records of a path problem with a world in its reports, as uav_path writes them.
@@ -194,18 +198,31 @@ std::string path_records() {
   for (int run = 0; run < 2; ++run) {
     nlohmann::json trace = nlohmann::json::array();
     for (int it = 1; it <= 20; ++it)
-      trace.push_back({{"iteration", it}, {"evaluations", 10 * it}, {"best_cost", 100.0 / it + run},
+      trace.push_back({{"iteration", it},
+                       {"evaluations", 10 * it},
+                       {"best_cost", 100.0 / it + run},
                        {"phase", it <= 15 ? "map-compass" : "landmark"}});
     const nlohmann::json report = {
-        {"start", {18, 20, 2}}, {"goal", {90, 105, 2}},
-        {"waypoints", {{40, 30, 6 + run}, {60, 70, 7}, {80, 95, 5}}}, {"path_length", 120.0},
-        {"world", {{"terrain_grid", {{"x", {0, 60, 120}}, {"y", {0, 60, 120}},
-                                     {"z", {{0, 1, 2}, {1, 2, 3}, {2, 3, 4}}}}},
-                   {"threats", {{{"x", 56}, {"y", 60}, {"radius", 10}}}}}}};
+        {"start", {18, 20, 2}},
+        {"goal", {90, 105, 2}},
+        {"waypoints", {{40, 30, 6 + run}, {60, 70, 7}, {80, 95, 5}}},
+        {"path_length", 120.0},
+        {"world",
+         {{"terrain_grid",
+           {{"x", {0, 60, 120}}, {"y", {0, 60, 120}}, {"z", {{0, 1, 2}, {1, 2, 3}, {2, 3, 4}}}}},
+          {"threats", {{{"x", 56}, {"y", 60}, {"radius", 10}}}}}}};
     for (const char* pipeline : {"AOQPIO", "PSO"})
-      text += nlohmann::json{{"problem_label", "map1"}, {"pipeline_label", pipeline}, {"run", run},
-                             {"problem", "uav_path"}, {"best_cost", 10.0 + run}, {"seconds", 0.1},
-                             {"evaluations", 200}, {"trace", trace}, {"report", report}}.dump() + "\n";
+      text += nlohmann::json{{"problem_label", "map1"},
+                             {"pipeline_label", pipeline},
+                             {"run", run},
+                             {"problem", "uav_path"},
+                             {"best_cost", 10.0 + run},
+                             {"seconds", 0.1},
+                             {"evaluations", 200},
+                             {"trace", trace},
+                             {"report", report}}
+                  .dump() +
+              "\n";
   }
   return text;
 }
@@ -231,9 +248,11 @@ TEST(PlotCli, PathFiguresOverTheReportedWorld) {
   }
   EXPECT_EQ(heights, 161u * 161u);
   // The landmark phase is marked where it starts.
-  EXPECT_NE(read_file(dir / "figures" / "gnuplot" / "convergence_map1.gp").find("set arrow from 16,"),
-            std::string::npos);
-  const auto bad = run_command(cli() + " plot " + (dir / "results.jsonl").string() + " --world map9=x.json");
+  EXPECT_NE(
+      read_file(dir / "figures" / "gnuplot" / "convergence_map1.gp").find("set arrow from 16,"),
+      std::string::npos);
+  const auto bad =
+      run_command(cli() + " plot " + (dir / "results.jsonl").string() + " --world map9=x.json");
   EXPECT_EQ(bad.exit_code, 2);
 }
 

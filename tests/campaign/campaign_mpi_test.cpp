@@ -1,10 +1,10 @@
 // `mpirun -n 2 columba bench` gives the same runs as one process (apart from times and order).
 
-#include <map>
-#include <sstream>
-
 #include <gtest/gtest.h>
+
+#include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "test_support.hpp"
 
@@ -19,8 +19,9 @@ std::map<std::string, nlohmann::json> records_without_times(const std::filesyste
     auto r = nlohmann::json::parse(line);
     r.erase("seconds");
     for (auto& stage : r["stages"]) stage.erase("seconds");
-    const auto id = r["problem_label"].get<std::string>() + "/" + r["pipeline_label"].get<std::string>() +
-                    "/" + std::to_string(r["run"].get<int>());
+    const auto id = r["problem_label"].get<std::string>() + "/" +
+                    r["pipeline_label"].get<std::string>() + "/" +
+                    std::to_string(r["run"].get<int>());
     EXPECT_TRUE(records.emplace(id, r).second) << "duplicated run " << id;
   }
   return records;
@@ -29,10 +30,12 @@ std::map<std::string, nlohmann::json> records_without_times(const std::filesyste
 TEST(BenchMpi, TwoRanksGiveTheSingleProcessResults) {
   TempDir dir("bench_mpi");
   const auto campaign = (source_dir() / "campaigns" / "smoke.json").string();
-  const auto single = run_command(cli() + " bench " + campaign + " --threads 1 --out " + (dir / "one").string());
+  const auto single =
+      run_command(cli() + " bench " + campaign + " --threads 1 --out " + (dir / "one").string());
   ASSERT_EQ(single.exit_code, 0) << single.err;
-  const auto mpi = run_command(std::string(COLUMBA_MPIEXEC) + " --allow-run-as-root --oversubscribe -n 2 " +
-                               cli() + " bench " + campaign + " --threads 1 --out " + (dir / "two").string());
+  const auto mpi =
+      run_command(std::string(COLUMBA_MPIEXEC) + " --allow-run-as-root --oversubscribe -n 2 " +
+                  cli() + " bench " + campaign + " --threads 1 --out " + (dir / "two").string());
   ASSERT_EQ(mpi.exit_code, 0) << mpi.err;
   EXPECT_NE(mpi.out.find("2 processes"), std::string::npos) << mpi.out;
   const auto one = records_without_times(dir / "one" / "results.jsonl");

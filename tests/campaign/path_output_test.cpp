@@ -4,6 +4,7 @@
 #include "path_output.hpp"
 
 #include <gtest/gtest.h>
+
 #include <nlohmann/json.hpp>
 
 #include "columba/error.hpp"
@@ -21,7 +22,8 @@ std::string message_of(const nlohmann::json& report) {
 }
 
 TEST(PathOutput, VerticesFromStartWaypointsGoalOrPath) {
-  const nlohmann::json split = {{"start", {0, 0, 1}}, {"waypoints", {{1, 2, 3}}}, {"goal", {4, 5, 6}}};
+  const nlohmann::json split = {
+      {"start", {0, 0, 1}}, {"waypoints", {{1, 2, 3}}}, {"goal", {4, 5, 6}}};
   EXPECT_EQ(path_from_report(split, "p"), nlohmann::json({{0, 0, 1}, {1, 2, 3}, {4, 5, 6}}));
   const nlohmann::json whole = {{"path", {{0, 0, 1}, {4, 5, 6}}}};
   EXPECT_EQ(path_from_report(whole, "p"), whole["path"]);

@@ -2,9 +2,9 @@
 
 #include "columba/campaign/results.hpp"
 
-#include <filesystem>
-
 #include <gtest/gtest.h>
+
+#include <filesystem>
 
 #include "columba/error.hpp"
 #include "test_support.hpp"

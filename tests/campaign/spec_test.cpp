@@ -115,8 +115,10 @@ TEST(CampaignDiff, OnlyMoreRunsMayBeResumed) {
     check_resumable(stored, current, "dir");
     FAIL() << "a changed option was accepted";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("pipelines[0].options.iterations: 30 \u2192 31"), std::string::npos);
-    EXPECT_EQ(std::string(e.what()).find("runs:"), std::string::npos) << "the allowed change is not listed";
+    EXPECT_NE(std::string(e.what()).find("pipelines[0].options.iterations: 30 \u2192 31"),
+              std::string::npos);
+    EXPECT_EQ(std::string(e.what()).find("runs:"), std::string::npos)
+        << "the allowed change is not listed";
   }
 }
 

@@ -3,10 +3,10 @@
 
 #include "columba/campaign/statistics.hpp"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
-
-#include <gtest/gtest.h>
 
 #include "columba/error.hpp"
 

@@ -2,9 +2,9 @@
 
 #include "columba/campaign/table.hpp"
 
-#include <sstream>
-
 #include <gtest/gtest.h>
+
+#include <sstream>
 
 #include "columba/error.hpp"
 
@@ -13,8 +13,12 @@ namespace {
 
 nlohmann::json record(const std::string& problem, const std::string& pipeline, int run, double cost,
                       bool feasible = true) {
-  return {{"problem_label", problem}, {"pipeline_label", pipeline}, {"run", run},
-          {"best_cost", cost},        {"seconds", 0.1},             {"evaluations", 1000 + run},
+  return {{"problem_label", problem},
+          {"pipeline_label", pipeline},
+          {"run", run},
+          {"best_cost", cost},
+          {"seconds", 0.1},
+          {"evaluations", 1000 + run},
           {"best_known_cost", 2.0},
           {"report", {{"path_length", 10 * cost}, {"feasible", feasible}}}};
 }
@@ -84,7 +88,8 @@ TEST(CampaignTable, PaperLayoutIsTable2) {
   std::ostringstream csv;
   paper_layout(build_table(records(), "A")).print_csv(csv);
   EXPECT_EQ(csv.str(),
-            "pipeline,path length map1,path length map2,cost map1,cost map2,time (ms) map1,time (ms) map2\n"
+            "pipeline,path length map1,path length map2,cost map1,cost map2,time (ms) map1,time "
+            "(ms) map2\n"
             "A,25,20,2.5,2,100,100\n"
             "B,65,38,6.5,3.8,100,100\n");
 }

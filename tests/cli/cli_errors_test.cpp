@@ -6,10 +6,10 @@
 namespace columba {
 namespace {
 
-using ::testing::HasSubstr;
 using test::columba;
 using test::expect_usage_error;
 using test::shell_quoted;
+using ::testing::HasSubstr;
 
 const std::string kSphere = "run --problem sphere --problem-opt dim=3 --seed 1 ";
 
@@ -73,9 +73,9 @@ TEST(CliErrors, ASeedOutsideSixtyFourUnsignedBitsExits2) {
 }
 
 TEST(CliErrors, AStageOptionWithoutItsStageExits2) {
-  expect_usage_error(columba(kSphere + "--solver 'pso -> random_search' --solver-opt batch=2",
-                             {"probes"}),
-                     {"name the stage, e.g. 1.batch or pso.batch"});
+  expect_usage_error(
+      columba(kSphere + "--solver 'pso -> random_search' --solver-opt batch=2", {"probes"}),
+      {"name the stage, e.g. 1.batch or pso.batch"});
   expect_usage_error(columba(kSphere + "--solver 'pso ->'"), {"has an empty stage"});
 }
 
@@ -91,38 +91,43 @@ TEST(CliErrors, APipelineFileWithAnUnknownKeyExits2NamingTheFile) {
   const test::TempDir dir("cli_bad_pipeline_key");
   const auto file = dir / "pipeline.json";
   test::write_file(file, R"({"stages": ["pso"], "stops": 3})");
-  expect_usage_error(columba(kSphere + "--pipeline " + shell_quoted(file.string())),
-                     {file.string() + ": unknown pipeline key \"stops\"; valid keys: stages, budget"});
+  expect_usage_error(
+      columba(kSphere + "--pipeline " + shell_quoted(file.string())),
+      {file.string() + ": unknown pipeline key \"stops\"; valid keys: stages, budget"});
   expect_usage_error(columba(kSphere + "--pipeline /no/such/pipeline.json"), {"--pipeline"});
 }
 
 TEST(CliErrors, AProblemThatThrowsDuringARunExits1NamingIt) {
-  const auto r = columba("run --problem throwing --solver pso --seed 1 "
-                         "--solver-opt population=10 --solver-opt iterations=3",
-                         {"faulty"});
+  const auto r = columba(
+      "run --problem throwing --solver pso --seed 1 "
+      "--solver-opt population=10 --solver-opt iterations=3",
+      {"faulty"});
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_THAT(r.err, HasSubstr("problem 'throwing' failed at x = ["));
   EXPECT_THAT(r.err, HasSubstr("deliberate failure in evaluate"));
 }
 
 TEST(CliErrors, AProblemThatReturnsNanDuringARunExits1NamingIt) {
-  const auto r = columba("run --problem nan_cost --problem-opt from=0.5 --solver pso --seed 1 "
-                         "--solver-opt population=20 --solver-opt iterations=50",
-                         {"faulty"});
+  const auto r = columba(
+      "run --problem nan_cost --problem-opt from=0.5 --solver pso --seed 1 "
+      "--solver-opt population=20 --solver-opt iterations=50",
+      {"faulty"});
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_THAT(r.err, HasSubstr("problem 'nan_cost' returned NaN at x = ["));
 }
 
 TEST(CliErrors, AnUndeclaredInfiniteCostExits1) {
-  const auto r = columba("run --problem inf_cost --solver pso --seed 1 --solver-opt population=5 "
-                         "--solver-opt iterations=2",
-                         {"faulty"});
+  const auto r = columba(
+      "run --problem inf_cost --solver pso --seed 1 --solver-opt population=5 "
+      "--solver-opt iterations=2",
+      {"faulty"});
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_THAT(r.err, HasSubstr("problem 'inf_cost' returned an infinite cost"));
 }
 
 TEST(CliErrors, AnUnwritableJsonFileIsReportedByName) {
-  const auto r = columba(kSphere + "--solver pso --solver-opt iterations=1 --json /no/such/dir/run.json");
+  const auto r =
+      columba(kSphere + "--solver pso --solver-opt iterations=1 --json /no/such/dir/run.json");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_FALSE(test::crashed(r));
   EXPECT_THAT(r.err, HasSubstr("/no/such/dir/run.json"));

@@ -5,10 +5,10 @@
 namespace columba {
 namespace {
 
-using ::testing::HasSubstr;
 using test::columba;
 using test::expect_usage_error;
 using test::shell_quoted;
+using ::testing::HasSubstr;
 
 class CliEvaluate : public ::testing::Test {
  protected:
@@ -21,7 +21,8 @@ class CliEvaluate : public ::testing::Test {
 };
 
 TEST_F(CliEvaluate, ReportsTheCostOfAPointOnSphere) {
-  const auto r = columba("evaluate --problem sphere --problem-opt dim=3 --x " + x_file("1 -2\n3\n"));
+  const auto r =
+      columba("evaluate --problem sphere --problem-opt dim=3 --x " + x_file("1 -2\n3\n"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json report = nlohmann::json::parse(r.out);
   EXPECT_EQ(report["cost"], 14.0);
@@ -45,8 +46,9 @@ TEST_F(CliEvaluate, AWrongLengthExits2NamingBothLengths) {
 }
 
 TEST_F(CliEvaluate, ANonNumberExits2NamingTheEntry) {
-  expect_usage_error(columba("evaluate --problem sphere --problem-opt dim=3 --x " + x_file("1 two 3")),
-                     {"x.txt: 'two' is not a number (entry 2)"});
+  expect_usage_error(
+      columba("evaluate --problem sphere --problem-opt dim=3 --x " + x_file("1 two 3")),
+      {"x.txt: 'two' is not a number (entry 2)"});
 }
 
 TEST_F(CliEvaluate, ExactlyOneSourceOfThePointIsRequired) {

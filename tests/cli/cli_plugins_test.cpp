@@ -7,10 +7,10 @@
 namespace columba {
 namespace {
 
-using ::testing::HasSubstr;
-using ::testing::MatchesRegex;
 using test::columba;
 using test::row_of;
+using ::testing::HasSubstr;
+using ::testing::MatchesRegex;
 
 const char* const kBenchmarks[] = {"sphere",   "rosenbrock", "rastrigin",      "ackley",
                                    "griewank", "schwefel",   "styblinski_tang"};
@@ -23,8 +23,9 @@ TEST(CliPlugins, ListsPsoAndTheSevenBenchmarksWithKindVersionAndFile) {
   EXPECT_THAT(header, MatchesRegex("name +kind +version +summary +file *"));
   EXPECT_THAT(row_of(r.out, "pso"), MatchesRegex("pso +solver +[0-9.]+ +.+ +columba_pso\\.so *"));
   for (const char* name : kBenchmarks)
-    EXPECT_THAT(row_of(r.out, name),
-                MatchesRegex(std::string(name) + " +problem +[0-9.]+ +.+ +columba_benchmarks\\.so *"))
+    EXPECT_THAT(
+        row_of(r.out, name),
+        MatchesRegex(std::string(name) + " +problem +[0-9.]+ +.+ +columba_benchmarks\\.so *"))
         << name;
   EXPECT_THAT(r.out, HasSubstr("Searched: " + test::plugin_dir().lexically_normal().string()));
   EXPECT_THAT(r.out, ::testing::Not(HasSubstr("failed to load")));
@@ -35,8 +36,10 @@ TEST(CliPlugins, ShowPsoGivesEveryOptionWithTypeDefaultAndRange) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("pso (solver, version "));
   EXPECT_THAT(r.out, HasSubstr("columba_pso.so"));
-  EXPECT_THAT(row_of(r.out, "option"), MatchesRegex("option +type +default +allowed +description *"));
-  EXPECT_THAT(row_of(r.out, "population"), MatchesRegex("population +integer +150 +\\[2, [0-9]+\\] +.+"));
+  EXPECT_THAT(row_of(r.out, "option"),
+              MatchesRegex("option +type +default +allowed +description *"));
+  EXPECT_THAT(row_of(r.out, "population"),
+              MatchesRegex("population +integer +150 +\\[2, [0-9]+\\] +.+"));
   // iterations has no fixed default: 200 without a budget, else until the budget (its doc says so).
   EXPECT_THAT(row_of(r.out, "iterations"),
               MatchesRegex("iterations +integer +(200|\\(unset\\)) +.*200.*"));
@@ -56,7 +59,8 @@ TEST(CliPlugins, ShowAProblemGivesItsDimOption) {
 TEST(CliPlugins, ShowShowsBooleanAndOptionlessPlugins) {
   const auto faulty = columba("plugins show inf_cost", {"faulty"});
   ASSERT_EQ(faulty.exit_code, 0) << faulty.err;
-  EXPECT_THAT(row_of(faulty.out, "declared"), MatchesRegex("declared +boolean +false +true [|] false +.+"));
+  EXPECT_THAT(row_of(faulty.out, "declared"),
+              MatchesRegex("declared +boolean +false +true [|] false +.+"));
   const auto corner = columba("plugins show far_corner", {"probes"});
   ASSERT_EQ(corner.exit_code, 0) << corner.err;
   EXPECT_THAT(corner.out, HasSubstr("No options."));
@@ -70,8 +74,10 @@ TEST(CliPlugins, ShowAnUnknownNameIsAUsageErrorListingTheKnownOnes) {
 TEST(CliPlugins, PluginPathAddsFolders) {
   const auto r = columba("plugins", {"probes", "faulty"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_THAT(row_of(r.out, "random_search"), MatchesRegex("random_search +solver +0\\.1\\.0 +.+columba_test_probes\\.so *"));
-  EXPECT_THAT(row_of(r.out, "nan_cost"), MatchesRegex("nan_cost +problem +.+columba_test_faulty\\.so *"));
+  EXPECT_THAT(row_of(r.out, "random_search"),
+              MatchesRegex("random_search +solver +0\\.1\\.0 +.+columba_test_probes\\.so *"));
+  EXPECT_THAT(row_of(r.out, "nan_cost"),
+              MatchesRegex("nan_cost +problem +.+columba_test_faulty\\.so *"));
   EXPECT_NE(row_of(r.out, "pso"), "");
   EXPECT_THAT(r.out, HasSubstr(test::test_plugin_dir("faulty").string()));
 }
@@ -83,8 +89,8 @@ TEST(CliPlugins, BrokenFilesAreReportedAndTheOthersStillListed) {
   EXPECT_NE(row_of(r.out, "pso"), "");
   EXPECT_THAT(r.out, HasSubstr("Files that failed to load"));
   const std::string folder = test::test_plugin_dir("broken").string();
-  for (const char* file : {"broken.so", "truncated.so", "not_a_plugin.so",
-                           "columba_test_throwing_descriptor.so"}) {
+  for (const char* file :
+       {"broken.so", "truncated.so", "not_a_plugin.so", "columba_test_throwing_descriptor.so"}) {
     EXPECT_THAT(r.out, HasSubstr(folder + "/" + file)) << file;
     EXPECT_THAT(r.err, HasSubstr("warning: skipped plugin " + folder + "/" + file)) << file;
   }
@@ -106,7 +112,8 @@ TEST(CliPlugins, AnAbiMismatchNamesTheFileAndBothVersions) {
   const auto r = columba("plugins", {"abi"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(row_of(r.out, "from_the_future"), "");
-  EXPECT_THAT(r.err, HasSubstr((test::test_plugin_dir("abi") / "columba_test_abi_mismatch.so").string()));
+  EXPECT_THAT(r.err,
+              HasSubstr((test::test_plugin_dir("abi") / "columba_test_abi_mismatch.so").string()));
   EXPECT_THAT(r.err, HasSubstr("ABI version 999"));
   EXPECT_THAT(r.err, HasSubstr("ABI version " + std::to_string(kAbiVersion)));
 }

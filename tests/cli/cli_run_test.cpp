@@ -6,9 +6,9 @@
 namespace columba {
 namespace {
 
-using ::testing::HasSubstr;
 using test::columba;
 using test::shell_quoted;
+using ::testing::HasSubstr;
 
 const std::string kAcceptance =
     "run --problem sphere --problem-opt dim=30 --solver pso --seed 1 --budget-evals 200000";
@@ -20,7 +20,7 @@ struct RunOutput {
 
 // Runs `columba run ARGUMENTS --json FILE` and reads the record back.
 RunOutput run_json(const std::string& arguments, const std::string& name,
-             const std::vector<std::string>& plugin_cases = {}) {
+                   const std::vector<std::string>& plugin_cases = {}) {
   const test::TempDir dir("cli_run_" + name);
   const auto file = dir / "run.json";
   RunOutput run{columba(arguments + " --json " + shell_quoted(file.string()), plugin_cases), {}};
@@ -53,9 +53,10 @@ TEST(CliRun, AcceptanceSphere30WithPsoReachesBelow1e8) {
 }
 
 TEST(CliRun, TheJsonRecordHasEveryStableKey) {
-  const RunOutput run = run_json("run --problem rastrigin --problem-opt dim=5 --solver pso --seed 4 "
-                           "--solver-opt population=20 --solver-opt iterations=10",
-                           "keys");
+  const RunOutput run = run_json(
+      "run --problem rastrigin --problem-opt dim=5 --solver pso --seed 4 "
+      "--solver-opt population=20 --solver-opt iterations=10",
+      "keys");
   const nlohmann::json& r = run.record;
   for (const char* key : {"best_cost", "best_x", "evaluations", "iterations", "seconds",
                           "stop_reason", "seed", "trace", "options", "plugins", "commit"})
@@ -85,7 +86,8 @@ TEST(CliRun, SameSeedGivesIdenticalOutputApartFromTimes) {
 }
 
 TEST(CliRun, AnotherSeedGivesAnotherRun) {
-  const std::string base = "run --problem sphere --problem-opt dim=30 --solver pso --budget-evals 3000 ";
+  const std::string base =
+      "run --problem sphere --problem-opt dim=30 --solver pso --budget-evals 3000 ";
   const RunOutput a = run_json(base + "--seed 1", "seed_1");
   const RunOutput other = run_json(base + "--seed 2", "seed_2");
   EXPECT_NE(other.record["best_x"], a.record["best_x"]);
@@ -104,9 +106,10 @@ TEST(CliRun, OneAndTwoThreadsGiveTheSameBestPoint) {
 TEST(CliRun, TraceCsvHasAHeaderAndOneRowPerIteration) {
   const test::TempDir dir("cli_trace");
   const auto trace = dir / "trace.csv";
-  const auto r = columba("run --problem ackley --problem-opt dim=4 --solver pso --seed 3 "
-                         "--solver-opt population=10 --solver-opt iterations=7 --trace " +
-                         shell_quoted(trace.string()));
+  const auto r = columba(
+      "run --problem ackley --problem-opt dim=4 --solver pso --seed 3 "
+      "--solver-opt population=10 --solver-opt iterations=7 --trace " +
+      shell_quoted(trace.string()));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto lines = test::lines_of(test::read_file(trace));
   ASSERT_EQ(lines.size(), 8u);
@@ -116,8 +119,9 @@ TEST(CliRun, TraceCsvHasAHeaderAndOneRowPerIteration) {
 }
 
 TEST(CliRun, EachBudgetFlagStopsTheRunWithItsReason) {
-  const std::string base = "run --problem sphere --problem-opt dim=10 --solver pso --seed 5 "
-                           "--solver-opt iterations=100000 ";
+  const std::string base =
+      "run --problem sphere --problem-opt dim=10 --solver pso --seed 5 "
+      "--solver-opt iterations=100000 ";
   const RunOutput evals = run_json(base + "--budget-evals 1000", "budget_evals");
   EXPECT_EQ(evals.record["stop_reason"], "evaluations");
   EXPECT_EQ(evals.record["evaluations"], 1000);
@@ -134,11 +138,12 @@ TEST(CliRun, EachBudgetFlagStopsTheRunWithItsReason) {
 }
 
 TEST(CliRun, APipelineWithStageOptionsFromTheCommandLine) {
-  const RunOutput run = run_json("run --problem sphere --problem-opt dim=3 --seed 2 --solver "
-                           "'pso -> random_search' --solver-opt 1.population=8 "
-                           "--solver-opt 1.iterations=4 --solver-opt random_search.batch=3 "
-                           "--solver-opt 2.iterations=2",
-                           "pipeline_flags", {"probes"});
+  const RunOutput run = run_json(
+      "run --problem sphere --problem-opt dim=3 --seed 2 --solver "
+      "'pso -> random_search' --solver-opt 1.population=8 "
+      "--solver-opt 1.iterations=4 --solver-opt random_search.batch=3 "
+      "--solver-opt 2.iterations=2",
+      "pipeline_flags", {"probes"});
   const nlohmann::json& stages = run.record["stages"];
   ASSERT_EQ(stages.size(), 2u);
   EXPECT_EQ(stages[0]["evaluations"], 8 * 5);
@@ -159,8 +164,8 @@ TEST(CliRun, APipelineFileWithPerStageOptionsAndBudgets) {
   "budget": {"evaluations": 100}
 })");
   const RunOutput run = run_json("run --problem sphere --problem-opt dim=2 --seed 1 --pipeline " +
-                               shell_quoted((dir / "p.json").string()),
-                           "pipeline_file", {"probes"});
+                                     shell_quoted((dir / "p.json").string()),
+                                 "pipeline_file", {"probes"});
   const nlohmann::json& stages = run.record["stages"];
   ASSERT_EQ(stages.size(), 2u);
   EXPECT_EQ(stages[0]["evaluations"], 10);
@@ -171,10 +176,11 @@ TEST(CliRun, APipelineFileWithPerStageOptionsAndBudgets) {
 }
 
 TEST(CliRun, AnInfiniteCostDeclaredLegitimateIsNoError) {
-  const auto r = columba("run --problem inf_cost --problem-opt from=0.5 --problem-opt "
-                         "declared=true --solver pso --seed 1 --solver-opt population=10 "
-                         "--solver-opt iterations=5",
-                         {"faulty"});
+  const auto r = columba(
+      "run --problem inf_cost --problem-opt from=0.5 --problem-opt "
+      "declared=true --solver pso --seed 1 --solver-opt population=10 "
+      "--solver-opt iterations=5",
+      {"faulty"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
 }
 

@@ -6,11 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "test_plugin_dirs.hpp"
 #include "test_support.hpp"
@@ -29,8 +28,10 @@ inline std::string shell_quoted(const std::string& word) {
 inline CommandResult columba(const std::string& arguments,
                              const std::vector<std::string>& plugin_cases = {}) {
   std::string path;
-  for (const auto& name : plugin_cases) path += (path.empty() ? "" : ":") + test_plugin_dir(name).string();
-  return run_command("COLUMBA_PLUGIN_PATH=" + shell_quoted(path) + " " + shell_quoted(cli()) + " " + arguments);
+  for (const auto& name : plugin_cases)
+    path += (path.empty() ? "" : ":") + test_plugin_dir(name).string();
+  return run_command("COLUMBA_PLUGIN_PATH=" + shell_quoted(path) + " " + shell_quoted(cli()) + " " +
+                     arguments);
 }
 
 // The lines of a text.

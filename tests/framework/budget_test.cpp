@@ -1,10 +1,11 @@
 // Budgets: the JSON form (every key, nulls, refusals with their messages), the round trip, and
 // tightening a stage's budget by the pipeline's.
 
+#include "columba/budget.hpp"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "columba/budget.hpp"
 #include "framework_test_support.hpp"
 
 namespace columba {
@@ -59,7 +60,8 @@ TEST(Budget, SecondsMustBePositiveAndTargetFinite) {
 }
 
 TEST(Budget, MustBeAnObject) {
-  EXPECT_THAT(refusal(nlohmann::json::array({1})), HasSubstr("run.json: \"budget\" must be an object"));
+  EXPECT_THAT(refusal(nlohmann::json::array({1})),
+              HasSubstr("run.json: \"budget\" must be an object"));
 }
 
 TEST(Budget, RoundTripsThroughJson) {

@@ -16,10 +16,10 @@
 namespace columba {
 namespace {
 
-using ::testing::HasSubstr;
 using test::FunctionProblem;
 using test_plugins::FarCorner;
 using test_plugins::RandomSearch;
+using ::testing::HasSubstr;
 
 RandomSearch random_search(std::int64_t batch, std::int64_t iterations) {
   return RandomSearch(RandomSearch::options().resolve(
@@ -153,9 +153,8 @@ TEST(Context, ABudgetThatRanOutWinsOverTheSolversOwnReason) {
 }
 
 TEST(Context, SameSeedSameRunForAnyThreadCount) {
-  const FunctionProblem problem("wavy", 8, [](ConstVectorRef x) {
-    return (x.array() * 5.0).cos().sum() + x.squaredNorm();
-  });
+  const FunctionProblem problem(
+      "wavy", 8, [](ConstVectorRef x) { return (x.array() * 5.0).cos().sum() + x.squaredNorm(); });
   RandomSearch solver = random_search(64, 20);
   ThreadPool two(2);
   const Result a = run(problem, solver, {}, {}, nullptr);
@@ -163,7 +162,8 @@ TEST(Context, SameSeedSameRunForAnyThreadCount) {
   EXPECT_EQ(a.best_x, b.best_x);
   EXPECT_EQ(a.best_cost, b.best_cost);
   ASSERT_EQ(a.trace.size(), b.trace.size());
-  for (std::size_t t = 0; t < a.trace.size(); ++t) EXPECT_EQ(a.trace[t].best_cost, b.trace[t].best_cost);
+  for (std::size_t t = 0; t < a.trace.size(); ++t)
+    EXPECT_EQ(a.trace[t].best_cost, b.trace[t].best_cost);
 }
 
 TEST(RunSolver, ALocalMethodWithoutAStartIsAUsageError) {
@@ -175,10 +175,11 @@ TEST(RunSolver, ALocalMethodWithoutAStartIsAUsageError) {
 
 TEST(RunSolver, AStartOfTheWrongDimensionIsAUsageErrorNamingBoth) {
   FarCorner solver{Options()};
-  const Error e = test::expect_error(
-      [&] { run_solver(sphere3(), solver, {Vector::Zero(2)}, RunSettings{}); });
+  const Error e =
+      test::expect_error([&] { run_solver(sphere3(), solver, {Vector::Zero(2)}, RunSettings{}); });
   EXPECT_TRUE(e.is_usage());
-  EXPECT_THAT(e.what(), HasSubstr("solver 'far_corner' has 2 entries; problem 'sphere3' has dimension 3"));
+  EXPECT_THAT(e.what(),
+              HasSubstr("solver 'far_corner' has 2 entries; problem 'sphere3' has dimension 3"));
 }
 
 // Needs a gradient and a least-squares form, which FunctionProblem does not offer.

@@ -2,6 +2,8 @@
 // with messages naming the problem and the point, best-point tracking, and identical results for
 // every thread count.
 
+#include "columba/evaluator.hpp"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -10,16 +12,15 @@
 #include <stdexcept>
 #include <thread>
 
-#include "columba/evaluator.hpp"
 #include "columba/random.hpp"
 #include "framework_test_support.hpp"
 
 namespace columba {
 namespace {
 
-using ::testing::HasSubstr;
 using test::evaluate_one;
 using test::FunctionProblem;
+using ::testing::HasSubstr;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -105,13 +106,17 @@ TEST(Evaluator, GradientAndResidualCallsCountOnceEach) {
   EXPECT_EQ(gradient, Vector::Constant(2, 1.0));
   EXPECT_EQ(evaluator.best_x(), Vector::Constant(2, 0.5));
   EXPECT_EQ(evaluator.evaluations(), 1);
-  evaluator.residuals(Vector::Constant(2, 0.25), r, nullptr);
+  EXPECT_TRUE(evaluator.residuals(Vector::Constant(2, 0.25), r, nullptr));
   EXPECT_EQ(r, Vector::Constant(2, 0.25));
   EXPECT_EQ(evaluator.evaluations(), 2);
   EXPECT_EQ(evaluator.best_x(), Vector::Constant(2, 0.5));  // residual calls never set the best
   // With the budget spent, a gradient call evaluates nothing.
   EXPECT_EQ(evaluator.evaluate_with_gradient(Vector::Zero(2), gradient), kInf);
   EXPECT_EQ(gradient, Vector::Zero(2));
+  EXPECT_EQ(evaluator.evaluations(), 2);
+  // ... and neither does a residual call, which says so instead of returning residuals.
+  EXPECT_FALSE(evaluator.residuals(Vector::Constant(2, 0.75), r, nullptr));
+  EXPECT_EQ(r, Vector::Constant(2, 0.25));
   EXPECT_EQ(evaluator.evaluations(), 2);
 }
 
@@ -121,7 +126,8 @@ TEST(Evaluator, NonFiniteGradientIsAnErrorNamingTheProblem) {
   Vector gradient(2);
   const Error e = test::expect_error(
       [&] { evaluator.evaluate_with_gradient(Vector::Constant(2, 0.5), gradient); });
-  EXPECT_THAT(e.what(), HasSubstr("problem 'smooth' returned a non-finite gradient at x = [0.5, 0.5]"));
+  EXPECT_THAT(e.what(),
+              HasSubstr("problem 'smooth' returned a non-finite gradient at x = [0.5, 0.5]"));
 }
 
 TEST(Evaluator, NanCostIsAnErrorNamingTheProblemAndThePoint) {
@@ -143,7 +149,8 @@ TEST(Evaluator, InfiniteCostIsAnErrorUnlessTheProblemDeclaresIt) {
   EXPECT_THAT(e.what(), HasSubstr("problem 'walls' returned an infinite cost at x = [0.125]"));
   EXPECT_THAT(e.what(), HasSubstr("may_return_infinity()"));
 
-  FunctionProblem declared("walls", 1, [](ConstVectorRef) { return kInf; }, -1.0, 1.0, true);
+  FunctionProblem declared(
+      "walls", 1, [](ConstVectorRef) { return kInf; }, -1.0, 1.0, true);
   Evaluator lenient(declared, {}, nullptr);
   EXPECT_EQ(evaluate_one(lenient, Vector::Constant(1, 0.125)), kInf);
   EXPECT_EQ(lenient.evaluations(), 1);
@@ -151,8 +158,8 @@ TEST(Evaluator, InfiniteCostIsAnErrorUnlessTheProblemDeclaresIt) {
   ASSERT_EQ(lenient.best_x().size(), 1);
   EXPECT_EQ(lenient.best_x()(0), 0.125);
   EXPECT_EQ(lenient.best_cost(), kInf);
-  FunctionProblem plateau("plateau", 1, [](ConstVectorRef x) { return x(0) > 0 ? kInf : 1.0; },
-                          -1.0, 1.0, true);
+  FunctionProblem plateau(
+      "plateau", 1, [](ConstVectorRef x) { return x(0) > 0 ? kInf : 1.0; }, -1.0, 1.0, true);
   Evaluator mixed(plateau, {}, nullptr);
   evaluate_one(mixed, Vector::Constant(1, 0.5));
   evaluate_one(mixed, Vector::Constant(1, -0.5));
@@ -161,11 +168,13 @@ TEST(Evaluator, InfiniteCostIsAnErrorUnlessTheProblemDeclaresIt) {
 }
 
 TEST(Evaluator, MinusInfinityAndNanStayErrorsEvenWhenInfinityIsDeclared) {
-  FunctionProblem minus("pit", 1, [](ConstVectorRef) { return -kInf; }, -1.0, 1.0, true);
+  FunctionProblem minus(
+      "pit", 1, [](ConstVectorRef) { return -kInf; }, -1.0, 1.0, true);
   Evaluator evaluator(minus, {}, nullptr);
   EXPECT_THAT(test::expect_error([&] { evaluate_one(evaluator, Vector::Zero(1)); }).what(),
               HasSubstr("problem 'pit' returned an infinite cost"));
-  FunctionProblem nan("pit", 1, [](ConstVectorRef) { return kNaN; }, -1.0, 1.0, true);
+  FunctionProblem nan(
+      "pit", 1, [](ConstVectorRef) { return kNaN; }, -1.0, 1.0, true);
   Evaluator nan_evaluator(nan, {}, nullptr);
   EXPECT_THAT(test::expect_error([&] { evaluate_one(nan_evaluator, Vector::Zero(1)); }).what(),
               HasSubstr("NaN"));
@@ -194,7 +203,8 @@ TEST(Evaluator, ExceptionFromTheProblemBecomesAnErrorNamingItAndThePoint) {
   });
   ThreadPool pool(2);
   Evaluator evaluator(problem, {}, &pool);
-  const Error single = test::expect_error([&] { evaluate_one(evaluator, Vector::Constant(2, 0.5)); });
+  const Error single =
+      test::expect_error([&] { evaluate_one(evaluator, Vector::Constant(2, 0.5)); });
   EXPECT_THAT(single.what(), HasSubstr("problem 'fragile' failed at x = [0.5, 0.5]"));
   EXPECT_THAT(single.what(), HasSubstr("table lookup out of range"));
   const Error batch = test::expect_error([&] { evaluator.evaluate(random_population(2, 10, 3)); });
@@ -202,7 +212,8 @@ TEST(Evaluator, ExceptionFromTheProblemBecomesAnErrorNamingItAndThePoint) {
 }
 
 TEST(Evaluator, BestIgnoresPointsOutsideTheBounds) {
-  FunctionProblem problem("shifted", 1, [](ConstVectorRef x) { return (x(0) - 3.0) * (x(0) - 3.0); });
+  FunctionProblem problem("shifted", 1,
+                          [](ConstVectorRef x) { return (x(0) - 3.0) * (x(0) - 3.0); });
   Evaluator evaluator(problem, {}, nullptr);
   EXPECT_EQ(evaluator.best_x().size(), 0);
   EXPECT_EQ(evaluator.best_cost(), kInf);

@@ -1,6 +1,8 @@
 // Declared options: defaults, typing of command-line strings, and the message of every refusal
 // (unknown key, wrong type, out of range, bad choice), plus KEY=VALUE parsing.
 
+#include "columba/options.hpp"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -8,7 +10,6 @@
 #include <limits>
 #include <string>
 
-#include "columba/options.hpp"
 #include "framework_test_support.hpp"
 
 namespace columba {
@@ -27,7 +28,9 @@ OptionSet demo_options() {
       .optional_real("scale", Range{0.0, std::nullopt, true, false}, "optional positive real");
 }
 
-Options resolve(const nlohmann::json& given) { return demo_options().resolve(given, "solver 'demo'"); }
+Options resolve(const nlohmann::json& given) {
+  return demo_options().resolve(given, "solver 'demo'");
+}
 
 std::string refusal(const nlohmann::json& given) {
   const Error e = test::expect_error([&] { resolve(given); });
@@ -51,8 +54,12 @@ TEST(Options, MissingKeysTakeTheirDefaultsAndOptionalOnesStayUnset) {
 }
 
 TEST(Options, StringsFromTheCommandLineAreTypedByTheDeclaration) {
-  const Options o = resolve({{"population", "42"}, {"w", "0.25"}, {"elitist", "yes"},
-                             {"init", "uniform"}, {"label", "run 7"}, {"seed_offset", "-3"},
+  const Options o = resolve({{"population", "42"},
+                             {"w", "0.25"},
+                             {"elitist", "yes"},
+                             {"init", "uniform"},
+                             {"label", "run 7"},
+                             {"seed_offset", "-3"},
                              {"scale", "1e-3"}});
   EXPECT_EQ(o.integer("population"), 42);
   EXPECT_DOUBLE_EQ(o.real("w"), 0.25);
@@ -99,7 +106,8 @@ TEST(Options, WrongTypeNamesTheKeyAndTheValue) {
   EXPECT_THAT(refusal({{"population", "12abc"}}), HasSubstr("must be an integer"));
   EXPECT_THAT(refusal({{"population", ""}}), HasSubstr("must be an integer, got ''"));
   EXPECT_THAT(refusal({{"population", true}}), HasSubstr("must be an integer"));
-  EXPECT_EQ(refusal({{"w", "fast"}}), "solver 'demo': option 'w' must be a finite number, got 'fast'");
+  EXPECT_EQ(refusal({{"w", "fast"}}),
+            "solver 'demo': option 'w' must be a finite number, got 'fast'");
   EXPECT_THAT(refusal({{"w", "0.5x"}}), HasSubstr("must be a finite number, got '0.5x'"));
   EXPECT_THAT(refusal({{"label", 5}}), HasSubstr("option 'label' must be a string, got '5'"));
 }
@@ -130,7 +138,8 @@ TEST(Options, IntegersBeyondSixtyFourBitsAreRefusedNotWrapped) {
   try {
     const Options o = unbounded.resolve(huge, "solver 'demo'");
     ADD_FAILURE() << "BUG: framework/src/options.cpp ValueParser::integer accepts the unsigned "
-                     "JSON value 18446744073709551615 as " << o.integer("n");
+                     "JSON value 18446744073709551615 as "
+                  << o.integer("n");
   } catch (const Error& e) {
     EXPECT_TRUE(e.is_usage());
     EXPECT_THAT(e.what(), HasSubstr("option 'n'"));
@@ -184,6 +193,13 @@ TEST(Range, ContainsAndPrintsItsBounds) {
   EXPECT_EQ((Range{0.0, std::nullopt}).to_string(), "[0, inf)");
   EXPECT_EQ((Range{std::nullopt, 5.0}).to_string(), "(-inf, 5]");
   EXPECT_EQ((Range{0.5, 1.5, false, true}).to_string(), "[0.5, 1.5)");
+  // The named forms say the same.
+  EXPECT_EQ(Range::closed(2.0, 100000.0).to_string(), "[2, 100000]");
+  EXPECT_EQ(Range::open(0.0, 1.0).to_string(), "(0, 1)");
+  EXPECT_EQ(Range::left_open(0.0, 1.0).to_string(), "(0, 1]");
+  EXPECT_EQ(Range::right_open(0.5, 1.5).to_string(), "[0.5, 1.5)");
+  EXPECT_EQ(Range::at_least(0.0).to_string(), "[0, inf)");
+  EXPECT_EQ(Range::above(0.0).to_string(), "(0, inf)");
   const Range open{0.0, 1.0, true, true};
   EXPECT_FALSE(open.contains(0.0));
   EXPECT_TRUE(open.contains(0.5));
@@ -207,6 +223,17 @@ TEST(ParseKeyValues, MissingEqualsOrEmptyKeyNamesTheFlagAndTheArgument) {
   EXPECT_STREQ(e.what(), "--problem-opt expects KEY=VALUE, got 'dim30'");
   const Error empty = test::expect_error([] { parse_key_values({"=3"}, "--solver-opt"); });
   EXPECT_STREQ(empty.what(), "--solver-opt expects KEY=VALUE, got '=3'");
+}
+
+TEST(OptionSet, AnEnumChoiceIsDeclaredOnceAndReadBackTyped) {
+  enum class Shape { round, square };
+  const OptionSet set = OptionSet().choice(
+      "shape", Shape::square, {{"round", Shape::round}, {"square", Shape::square}}, "a shape");
+  EXPECT_EQ(set.find("shape")->default_value, "square");
+  EXPECT_EQ(set.find("shape")->choices, (std::vector<std::string>{"round", "square"}));
+  EXPECT_EQ(set.resolve(nullptr, "t").choice<Shape>("shape"), Shape::square);
+  EXPECT_EQ(set.resolve({{"shape", "round"}}, "t").choice<Shape>("shape"), Shape::round);
+  EXPECT_THROW((void)set.resolve({{"shape", "oval"}}, "t"), Error);
 }
 
 }  // namespace

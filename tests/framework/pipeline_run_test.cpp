@@ -31,7 +31,8 @@ const Problem& sphere() {
 PipelineSpec spec_of(const std::string& text, std::int64_t batch = 5, std::int64_t iterations = 4) {
   PipelineSpec spec = parse_pipeline(text);
   for (auto& stage : spec.stages)
-    if (stage.solver == "random_search") stage.options = {{"batch", batch}, {"iterations", iterations}};
+    if (stage.solver == "random_search")
+      stage.options = {{"batch", batch}, {"iterations", iterations}};
   return spec;
 }
 
@@ -174,12 +175,12 @@ class StartRecorder final : public Observer {
 
 TEST(RunPipeline, EverySolverIsMadeAndCheckedBeforeTheFirstStage) {
   StartRecorder recorder;
-  const Error unknown = test::expect_error(
-      [&] { run(spec_of("random_search -> nosuch"), {}, 1, {&recorder}); });
+  const Error unknown =
+      test::expect_error([&] { run(spec_of("random_search -> nosuch"), {}, 1, {&recorder}); });
   EXPECT_TRUE(unknown.is_usage());
   EXPECT_THAT(unknown.what(), HasSubstr("unknown solver 'nosuch'"));
-  const Error local = test::expect_error(
-      [&] { run(spec_of("far_corner -> random_search"), {}, 1, {&recorder}); });
+  const Error local =
+      test::expect_error([&] { run(spec_of("far_corner -> random_search"), {}, 1, {&recorder}); });
   EXPECT_TRUE(local.is_usage());
   EXPECT_THAT(local.what(), HasSubstr("solver 'far_corner' is a local method"));
   const Error options = test::expect_error([&] {

@@ -59,7 +59,8 @@ TEST(PipelineFromJson, ReadsStagesWithTheirOptionsAndBudgets) {
 }
 
 TEST(PipelineFromJson, AcceptsABareArrayOfStages) {
-  const PipelineSpec spec = pipeline_from_json(nlohmann::json::array({"pso", {{"solver", "b"}}}), "p.json");
+  const PipelineSpec spec =
+      pipeline_from_json(nlohmann::json::array({"pso", {{"solver", "b"}}}), "p.json");
   EXPECT_EQ(spec.text(), "pso -> b");
   EXPECT_TRUE(spec.budget.empty());
 }
@@ -89,8 +90,9 @@ TEST(PipelineFromJson, RefusalsNameTheFileAndTheValidKeys) {
   EXPECT_THAT(refusal({{"stages", "pso"}}), HasSubstr("\"stages\" must be a non-empty array"));
   EXPECT_EQ(refusal({{"stages", {{{"solver", "pso"}, {"option", {}}}}}}),
             "p.json: unknown stage key \"option\"; valid keys: solver, options, budget, starts");
-  EXPECT_THAT(refusal({{"stages", {{{"options", {}}}}}}),
-              HasSubstr("p.json: a stage must be a solver name or an object with a \"solver\" key"));
+  EXPECT_THAT(
+      refusal({{"stages", {{{"options", {}}}}}}),
+      HasSubstr("p.json: a stage must be a solver name or an object with a \"solver\" key"));
   EXPECT_THAT(refusal({{"stages", {42}}}), HasSubstr("a stage must be a solver name"));
   EXPECT_EQ(refusal({{"stages", {{{"solver", "pso"}, {"options", {1, 2}}}}}}),
             "p.json: stage \"options\" must be an object");
@@ -138,7 +140,8 @@ TEST(ApplyStageOptions, AnUnknownStageIsAUsageError) {
     PipelineSpec spec = parse_pipeline("pso -> ceres:lm");
     const Error e = test::expect_error([&] { apply_stage_options(spec, {{key, "5"}}); });
     EXPECT_TRUE(e.is_usage()) << key;
-    EXPECT_THAT(e.what(), HasSubstr("in pipeline 'pso -> ceres:lm' (use a 1-based index or a solver name)"));
+    EXPECT_THAT(e.what(),
+                HasSubstr("in pipeline 'pso -> ceres:lm' (use a 1-based index or a solver name)"));
   }
 }
 

@@ -1,14 +1,14 @@
 // The random engine: the platform-independent stream of a seed, the ranges of every draw, and
 // seed derivation (stable, and sensitive to every label and the index).
 
+#include "columba/random.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdint>
 #include <set>
 #include <vector>
-
-#include "columba/random.hpp"
 
 namespace columba {
 namespace {
@@ -137,7 +137,8 @@ TEST(DeriveSeed, DependsOnTheMasterEveryLabelTheirOrderAndTheIndex) {
 
 TEST(DeriveSeed, RunIndicesGiveDistinctSeeds) {
   std::set<std::uint64_t> seeds;
-  for (std::uint64_t run = 0; run < 10000; ++run) seeds.insert(derive_seed(42, {"uav", "aoqpio"}, run));
+  for (std::uint64_t run = 0; run < 10000; ++run)
+    seeds.insert(derive_seed(42, {"uav", "aoqpio"}, run));
   EXPECT_EQ(seeds.size(), 10000u);
 }
 

@@ -1,6 +1,8 @@
 // Run records: the stable top-level keys, values that agree with the run, byte-identical records
 // for the same seed apart from times, exact round trips of points, traces and stop reasons.
 
+#include "columba/record.hpp"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -8,7 +10,6 @@
 #include <limits>
 #include <string>
 
-#include "columba/record.hpp"
 #include "columba/version.hpp"
 #include "framework_test_support.hpp"
 #include "test_support.hpp"
@@ -53,9 +54,9 @@ nlohmann::json without_times(nlohmann::json record) {
 
 TEST(RunRecord, HasEveryStableTopLevelKey) {
   const nlohmann::json record = record_of(1).record;
-  for (const char* key : {"best_cost", "best_x", "evaluations", "iterations", "seconds",
-                          "stop_reason", "seed", "budget", "trace", "options", "plugins",
-                          "commit", "stages", "report"})
+  for (const char* key :
+       {"best_cost", "best_x", "evaluations", "iterations", "seconds", "stop_reason", "seed",
+        "budget", "trace", "options", "plugins", "commit", "stages", "report"})
     EXPECT_TRUE(record.contains(key)) << key;
 }
 
@@ -125,7 +126,9 @@ TEST(RecordVectors, RefusalsNameWhereAndTheEntry) {
   const Error e = test::expect_error([] { vector_from_json({1.0, "two", 3.0}, "x.json"); });
   EXPECT_TRUE(e.is_usage());
   EXPECT_STREQ(e.what(), "x.json: entry 1 is not a number");
-  EXPECT_STREQ(test::expect_error([] { vector_from_json({{"a", 1}}, "x.json"); }).what(),
+  EXPECT_STREQ(test::expect_error([] {
+                 vector_from_json({{"a", 1}}, "x.json");
+               }).what(),
                "x.json: expected an array of numbers");
 }
 

@@ -1,6 +1,8 @@
 // The registry: loading the bundled plugins, names and kinds, the messages for unknown names,
 // refusing ABI mismatches, skipping broken files, duplicate names, and objects that outlive it.
 
+#include "columba/registry.hpp"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <link.h>
@@ -11,7 +13,6 @@
 #include <vector>
 
 #include "columba/abi.hpp"
-#include "columba/registry.hpp"
 #include "columba/run.hpp"
 #include "framework_test_support.hpp"
 #include "test_support.hpp"
@@ -99,14 +100,16 @@ TEST(Registry, MakesComponentsWithResolvedOptions) {
 }
 
 TEST(Registry, OptionErrorsNameThePluginAndTheValidOptions) {
-  const Error e = test::expect_error(
-      [] { test::bundled_registry().make_solver("pso", {{"populaton", 10}}); });
+  const Error e = test::expect_error([] {
+    test::bundled_registry().make_solver("pso", {{"populaton", 10}});
+  });
   EXPECT_TRUE(e.is_usage());
   EXPECT_THAT(e.what(), HasSubstr("solver 'pso'"));
   EXPECT_THAT(e.what(), HasSubstr("unknown option 'populaton'"));
   EXPECT_THAT(e.what(), HasSubstr("population, iterations, w, c1, c2, vmax_fraction"));
-  const Error range = test::expect_error(
-      [] { test::bundled_registry().make_problem("sphere", {{"dim", 0}}); });
+  const Error range = test::expect_error([] {
+    test::bundled_registry().make_problem("sphere", {{"dim", 0}});
+  });
   EXPECT_TRUE(range.is_usage());
   EXPECT_THAT(range.what(), HasSubstr("problem 'sphere': option 'dim' must be in [1, inf)"));
 }
@@ -119,8 +122,7 @@ TEST(Registry, RefusesAPluginBuiltAgainstAnotherAbiNamingTheFileAndBothVersions)
   EXPECT_EQ(failure.file, test::test_plugin_dir("abi") / "columba_test_abi_mismatch.so");
   EXPECT_THAT(failure.reason, HasSubstr("ABI version 999"));
   EXPECT_THAT(failure.reason, HasSubstr("ABI version " + std::to_string(kAbiVersion)));
-  const Error e = test::expect_error(
-      [&] { registry.make_solver("from_the_future"); });
+  const Error e = test::expect_error([&] { registry.make_solver("from_the_future"); });
   EXPECT_THAT(e.what(), HasSubstr("1 plugin file(s) failed to load"));
 }
 

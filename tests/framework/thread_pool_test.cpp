@@ -2,6 +2,8 @@
 // rethrown (after every task has run), the pool stays usable afterwards, and many small jobs in a
 // row neither lose nor repeat work.
 
+#include "columba/thread_pool.hpp"
+
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -9,8 +11,6 @@
 #include <string>
 #include <thread>
 #include <vector>
-
-#include "columba/thread_pool.hpp"
 
 namespace columba {
 namespace {
@@ -72,9 +72,11 @@ TEST(ThreadPool, RethrowsTheLowestIndexExceptionAfterEveryTaskRan) {
 
 TEST(ThreadPool, RethrowsExceptionsOfAnyType) {
   ThreadPool pool(2);
-  EXPECT_THROW(pool.parallel_for(10, [](std::size_t i) {
-    if (i == 3) throw 42;
-  }), int);
+  EXPECT_THROW(pool.parallel_for(10,
+                                 [](std::size_t i) {
+                                   if (i == 3) throw 42;
+                                 }),
+               int);
 }
 
 TEST(ThreadPool, StaysUsableAfterAnException) {

@@ -16,9 +16,9 @@ const Registry& bundled_registry() {
 
 CommandResult run_command(const std::string& command_line) {
   static int counter = 0;
-  const auto err_path = std::filesystem::temp_directory_path() /
-                        ("columba_test_stderr_" + std::to_string(::getpid()) + "_" +
-                         std::to_string(counter++));
+  const auto err_path =
+      std::filesystem::temp_directory_path() /
+      ("columba_test_stderr_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
   const std::string full = command_line + " 2>" + err_path.string();
   FILE* pipe = ::popen(full.c_str(), "r");
   if (pipe == nullptr) throw std::runtime_error("popen failed: " + command_line);

@@ -37,9 +37,12 @@ class FaultyProblem final : public Problem {
 
   std::string name() const override {
     switch (F) {
-      case Fault::throwing: return "throwing";
-      case Fault::nan: return "nan_cost";
-      case Fault::infinity: return "inf_cost";
+      case Fault::throwing:
+        return "throwing";
+      case Fault::nan:
+        return "nan_cost";
+      case Fault::infinity:
+        return "inf_cost";
     }
     return {};
   }
@@ -49,9 +52,12 @@ class FaultyProblem final : public Problem {
   double evaluate(ConstVectorRef x) const override {
     if (x(0) < from_) return x.squaredNorm();
     switch (F) {
-      case Fault::throwing: throw std::runtime_error("deliberate failure in evaluate");
-      case Fault::nan: return std::numeric_limits<double>::quiet_NaN();
-      case Fault::infinity: return std::numeric_limits<double>::infinity();
+      case Fault::throwing:
+        throw std::runtime_error("deliberate failure in evaluate");
+      case Fault::nan:
+        return std::numeric_limits<double>::quiet_NaN();
+      case Fault::infinity:
+        return std::numeric_limits<double>::infinity();
     }
     return 0.0;
   }
@@ -71,8 +77,8 @@ Component faulty(const std::string& name, const std::string& summary) {
 }  // namespace columba::test_plugins
 
 COLUMBA_PLUGIN(
-    columba::test_plugins::faulty<columba::test_plugins::Fault::throwing>(
-        "throwing", "Throws from evaluate"),
+    columba::test_plugins::faulty<columba::test_plugins::Fault::throwing>("throwing",
+                                                                          "Throws from evaluate"),
     columba::test_plugins::faulty<columba::test_plugins::Fault::nan>("nan_cost", "Returns NaN"),
     columba::test_plugins::faulty<columba::test_plugins::Fault::infinity>(
         "inf_cost", "Returns +inf, declared legitimate or not"))

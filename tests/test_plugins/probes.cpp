@@ -5,4 +5,5 @@
 COLUMBA_PLUGIN(columba::solver_component<columba::test_plugins::RandomSearch>(
                    "random_search", "0.1.0", "Uniform random search (test plugin)"),
                columba::solver_component<columba::test_plugins::FarCorner>(
-                   "far_corner", "0.1.0", "Evaluates the corner farthest from its start (test plugin)"))
+                   "far_corner", "0.1.0",
+                   "Evaluates the corner farthest from its start (test plugin)"))

@@ -1,10 +1,9 @@
 // A plugin whose descriptor function throws a std::exception: the registry must record the file
 // as a failure and carry on.
 
-#include <stdexcept>
-
 #include <boost/config.hpp>
 #include <boost/dll/alias.hpp>
+#include <stdexcept>
 
 #include "columba/plugin.hpp"
 

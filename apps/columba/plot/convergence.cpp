@@ -48,8 +48,9 @@ std::string plot_convergence(const PlotData& data, const ProblemPlots& problem,
   auto& script = figure.script();
   std::size_t runs = 0;
   for (const auto& curve : problem.curves) runs = std::max(runs, curve.runs);
-  script << "set title " << gnuplot_quote("Convergence on " + problem.label + ": mean best cost of " +
-                                          std::to_string(runs) + " runs, band = interquartile range")
+  script << "set title "
+         << gnuplot_quote("Convergence on " + problem.label + ": mean best cost of " +
+                          std::to_string(runs) + " runs, band = interquartile range")
          << "\nset xlabel 'iteration'\nset ylabel 'best cost J so far'\n"
          << "set grid\nset key outside right top box\nset border back\n"
          << "set style fill transparent solid 0.18 noborder\n";
@@ -59,10 +60,12 @@ std::string plot_convergence(const PlotData& data, const ProblemPlots& problem,
   for (std::size_t i = 0; i < problem.curves.size(); ++i) {
     const auto& curve = problem.curves[i];
     const auto colour = gnuplot_quote(pipeline_colour(curve.pipeline));
-    const auto file = figure.data_file(file_stem(data.pipelines[curve.pipeline]), curve_data(curve));
+    const auto file =
+        figure.data_file(file_stem(data.pipelines[curve.pipeline]), curve_data(curve));
     script << (i ? ", \\\n     " : "") << file << " using 1:3:4 with filledcurves fillcolor rgb "
-           << colour << " notitle, \\\n     " << file << " using 1:2 with lines linewidth 2.5 linecolor rgb "
-           << colour << " title " << gnuplot_quote(data.pipelines[curve.pipeline]);
+           << colour << " notitle, \\\n     " << file
+           << " using 1:2 with lines linewidth 2.5 linecolor rgb " << colour << " title "
+           << gnuplot_quote(data.pipelines[curve.pipeline]);
   }
   script << "\n";
   figure.render();

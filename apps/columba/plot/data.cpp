@@ -45,7 +45,8 @@ std::vector<double> best_by_iteration(const Json& trace, std::int64_t length) {
 std::int64_t trace_length(const Json& trace) {
   std::int64_t length = 0;
   if (trace.is_array())
-    for (const auto& row : trace) length = std::max(length, row.value("iteration", std::int64_t{0}));
+    for (const auto& row : trace)
+      length = std::max(length, row.value("iteration", std::int64_t{0}));
   return length;
 }
 
@@ -54,7 +55,8 @@ double quantile(std::vector<double> sorted_values, double q) {
   const double h = q * static_cast<double>(sorted_values.size() - 1);
   const auto low = static_cast<std::size_t>(std::floor(h));
   const std::size_t high = std::min(low + 1, sorted_values.size() - 1);
-  return sorted_values[low] + (h - static_cast<double>(low)) * (sorted_values[high] - sorted_values[low]);
+  return sorted_values[low] +
+         (h - static_cast<double>(low)) * (sorted_values[high] - sorted_values[low]);
 }
 
 ConvergenceCurve convergence(std::size_t pipeline, const std::vector<const Json*>& runs) {
@@ -68,7 +70,8 @@ ConvergenceCurve convergence(std::size_t pipeline, const std::vector<const Json*
   for (std::int64_t it = 1; it <= length; ++it) {
     std::vector<double> values;
     for (const auto& run : per_run)
-      if (const double v = run[static_cast<std::size_t>(it - 1)]; !std::isnan(v)) values.push_back(v);
+      if (const double v = run[static_cast<std::size_t>(it - 1)]; !std::isnan(v))
+        values.push_back(v);
     if (values.empty()) continue;
     std::sort(values.begin(), values.end());
     double sum = 0;
@@ -106,18 +109,21 @@ double cost_of(const Json& record) {
 bool reports_path(const Json& record) {
   namespace keys = campaign::report_keys;
   const auto& report = record["report"];
-  return report.is_object() &&
-         (report.contains(keys::path) ||
-          (report.contains(keys::waypoints) && report.contains(keys::start) && report.contains(keys::goal)));
+  return report.is_object() && (report.contains(keys::path) ||
+                                (report.contains(keys::waypoints) && report.contains(keys::start) &&
+                                 report.contains(keys::goal)));
 }
 
 std::optional<BestPath> best_path(std::size_t pipeline, const std::vector<const Json*>& runs) {
-  const Json* best = *std::min_element(runs.begin(), runs.end(),
-                                       [](const Json* a, const Json* b) { return cost_of(*a) < cost_of(*b); });
+  const Json* best = *std::min_element(runs.begin(), runs.end(), [](const Json* a, const Json* b) {
+    return cost_of(*a) < cost_of(*b);
+  });
   if (!reports_path(*best)) return std::nullopt;
   BestPath path{pipeline, (*best)["run"].get<std::int64_t>(), cost_of(*best), {}};
-  for (const auto& vertex : path_from_report((*best)["report"], (*best).value("problem", std::string())))
-    path.vertices.push_back({vertex[0].get<double>(), vertex[1].get<double>(), vertex[2].get<double>()});
+  for (const auto& vertex :
+       path_from_report((*best)["report"], (*best).value("problem", std::string())))
+    path.vertices.push_back(
+        {vertex[0].get<double>(), vertex[1].get<double>(), vertex[2].get<double>()});
   return path;
 }
 
@@ -127,21 +133,24 @@ World world_of(const std::string& label, const std::vector<const Json*>& records
   for (const Json* r : records) {
     const auto& report = (*r)["report"];
     if (report.is_object() && report.contains(campaign::report_keys::world))
-      return world_from_json(report[campaign::report_keys::world], "the report of " + label + "'s records");
+      return world_from_json(report[campaign::report_keys::world],
+                             "the report of " + label + "'s records");
   }
   return {};
 }
 
 }  // namespace
 
-PlotData collect_plot_data(const std::vector<Json>& records, const std::map<std::string, World>& worlds) {
+PlotData collect_plot_data(const std::vector<Json>& records,
+                           const std::map<std::string, World>& worlds) {
   PlotData data;
   std::vector<std::string> problems;
   std::map<std::pair<std::size_t, std::size_t>, std::vector<const Json*>> groups;
   for (const auto& record : records) {
     if (!record.contains("problem_label") || !record.contains("pipeline_label"))
-      throw usage_error("a result record without problem_label and pipeline_label (not written by "
-                        "`columba bench`)");
+      throw usage_error(
+          "a result record without problem_label and pipeline_label (not written by "
+          "`columba bench`)");
     const std::size_t p = index_of(problems, record["problem_label"].get<std::string>());
     const std::size_t s = index_of(data.pipelines, record["pipeline_label"].get<std::string>());
     groups[{p, s}].push_back(&record);

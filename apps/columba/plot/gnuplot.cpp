@@ -31,22 +31,32 @@ std::string GnuplotFigure::data_file(const std::string& suffix, const std::strin
 
 void GnuplotFigure::render() const {
   const std::string size = std::to_string(width_) + "," + std::to_string(height_);
-  std::string text = "# " + name_ + ": written by `columba plot`. Redraw (in this folder): gnuplot -e \"fmt='svg'\" " +
-                     name_ + ".gp\n"
-                     "if (!exists('fmt')) fmt = 'png'\n"
-                     "if (fmt eq 'svg') {\n"
-                     "  set terminal svg size " + size + " dynamic font 'Sans,13' background '#ffffff'\n"
-                     "} else {\n"
-                     "  set terminal pngcairo size " + size + " font 'Sans,11' background '#ffffff'\n"
-                     "}\n"
-                     "set output " + gnuplot_quote("../" + name_) + ".'.'.fmt\n"
-                     "set termoption noenhanced\n" + script_.str();
+  std::string text =
+      "# " + name_ +
+      ": written by `columba plot`. Redraw (in this folder): gnuplot -e \"fmt='svg'\" " + name_ +
+      ".gp\n"
+      "if (!exists('fmt')) fmt = 'png'\n"
+      "if (fmt eq 'svg') {\n"
+      "  set terminal svg size " +
+      size +
+      " dynamic font 'Sans,13' background '#ffffff'\n"
+      "} else {\n"
+      "  set terminal pngcairo size " +
+      size +
+      " font 'Sans,11' background '#ffffff'\n"
+      "}\n"
+      "set output " +
+      gnuplot_quote("../" + name_) +
+      ".'.'.fmt\n"
+      "set termoption noenhanced\n" +
+      script_.str();
   const auto scripts = folder_ / "gnuplot";
   write_text(scripts / (name_ + ".gp"), text);
   for (const char* format : {"png", "svg"}) {
     const std::string log = name_ + "." + format + ".log";
     const std::string command = "cd " + shell_quote(scripts.string()) + " && gnuplot -e \"fmt='" +
-                                format + "'\" " + shell_quote(name_ + ".gp") + " 2> " + shell_quote(log);
+                                format + "'\" " + shell_quote(name_ + ".gp") + " 2> " +
+                                shell_quote(log);
     const int status = std::system(command.c_str());
     const std::string messages = read_text(scripts / log);
     std::filesystem::remove(scripts / log);

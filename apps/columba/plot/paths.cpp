@@ -2,9 +2,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "columba/campaign/text_table.hpp"
 #include "plot/figures.hpp"
 #include "plot/gnuplot.hpp"
-#include "columba/campaign/text_table.hpp"
 
 namespace columba::cli {
 
@@ -36,7 +36,8 @@ std::string terrain_grid(const Terrain2D& terrain, const Extent& e, int n) {
     const double y = e.y0 + (e.y1 - e.y0) * j / (n - 1);
     for (int i = 0; i < n; ++i) {
       const double x = e.x0 + (e.x1 - e.x0) * i / (n - 1);
-      text += data_number(x) + " " + data_number(y) + " " + data_number(terrain.height(x, y)) + "\n";
+      text +=
+          data_number(x) + " " + data_number(y) + " " + data_number(terrain.height(x, y)) + "\n";
     }
     text += "\n";
   }
@@ -81,19 +82,24 @@ std::string path_clauses(const PlotData& data, const ProblemPlots& problem, Gnup
                          const std::string& columns) {
   std::string clauses;
   for (const auto& path : problem.paths)
-    clauses += ", \\\n     " + figure.data_file("path_" + file_stem(data.pipelines[path.pipeline]), path_data(path)) +
-               " using " + columns + " with linespoints linewidth 2.5 pointtype 7 pointsize 0.6 linecolor rgb " +
-               gnuplot_quote(pipeline_colour(path.pipeline)) + " title " + gnuplot_quote(path_title(data, path));
+    clauses +=
+        ", \\\n     " +
+        figure.data_file("path_" + file_stem(data.pipelines[path.pipeline]), path_data(path)) +
+        " using " + columns +
+        " with linespoints linewidth 2.5 pointtype 7 pointsize 0.6 linecolor rgb " +
+        gnuplot_quote(pipeline_colour(path.pipeline)) + " title " +
+        gnuplot_quote(path_title(data, path));
   return clauses;
 }
 
 std::string endpoint_clause(const ProblemPlots& problem, GnuplotFigure& figure, bool three_d) {
   const auto [start, goal] = start_and_goal(problem);
   auto row = [&](const Point3D& p) {
-    return data_number(p[0]) + " " + data_number(p[1]) + (three_d ? " " + data_number(p[2]) : "") + "\n";
+    return data_number(p[0]) + " " + data_number(p[1]) + (three_d ? " " + data_number(p[2]) : "") +
+           "\n";
   };
-  return ", \\\n     " + figure.data_file(three_d ? "ends3d" : "ends", row(start) + row(goal)) + " using " +
-         (three_d ? "1:2:3" : "1:2") +
+  return ", \\\n     " + figure.data_file(three_d ? "ends3d" : "ends", row(start) + row(goal)) +
+         " using " + (three_d ? "1:2:3" : "1:2") +
          " with points pointtype 5 pointsize 1.8 linecolor rgb '#000000' title 'start, goal'";
 }
 
@@ -105,14 +111,15 @@ std::string cylinder_data(const std::vector<ThreatCircle>& threats, double top) 
     for (const double z : {0.0, top}) {
       for (int k = 0; k <= kSides; ++k) {
         const double a = 2 * std::numbers::pi * k / kSides;
-        text += data_number(t.x + t.radius * std::cos(a)) + " " + data_number(t.y + t.radius * std::sin(a)) +
-                " " + data_number(z) + "\n";
+        text += data_number(t.x + t.radius * std::cos(a)) + " " +
+                data_number(t.y + t.radius * std::sin(a)) + " " + data_number(z) + "\n";
       }
       text += "\n";
     }
     for (int k = 0; k < kSides; k += 6) {
       const double a = 2 * std::numbers::pi * k / kSides;
-      const auto xy = data_number(t.x + t.radius * std::cos(a)) + " " + data_number(t.y + t.radius * std::sin(a));
+      const auto xy = data_number(t.x + t.radius * std::cos(a)) + " " +
+                      data_number(t.y + t.radius * std::sin(a));
       text += xy + " 0\n" + xy + " " + data_number(top) + "\n\n";
     }
   }
@@ -127,13 +134,15 @@ void axes(std::ostream& script, const Extent& e) {
 
 }  // namespace
 
-std::string plot_top_view(const PlotData& data, const ProblemPlots& problem, const std::filesystem::path& folder) {
+std::string plot_top_view(const PlotData& data, const ProblemPlots& problem,
+                          const std::filesystem::path& folder) {
   const std::string name = "topview_" + file_stem(problem.label);
   GnuplotFigure figure(folder, name, 1000, 900);
   auto& script = figure.script();
   const Extent e = extent_of(problem);
   // Fixed margins: with an equal-scale plot gnuplot's automatic ones let the key cover the x label.
-  script << "set title " << gnuplot_quote("Best path of each pipeline on " + problem.label + ", from above")
+  script << "set title "
+         << gnuplot_quote("Best path of each pipeline on " + problem.label + ", from above")
          << "\nset size ratio -1\nset lmargin at screen 0.09\nset rmargin at screen 0.84\n"
          << "set bmargin at screen 0.15\nset tmargin at screen 0.95\n"
          << "set key at screen 0.5, screen 0.01 center bottom horizontal maxrows 3 box opaque\n";
@@ -141,15 +150,17 @@ std::string plot_top_view(const PlotData& data, const ProblemPlots& problem, con
   terrain_palette(script, problem, e);
   std::string clauses;
   if (problem.world.terrain)
-    clauses += ", \\\n     " + figure.data_file("terrain", terrain_grid(*problem.world.terrain, e, 161)) +
+    clauses += ", \\\n     " +
+               figure.data_file("terrain", terrain_grid(*problem.world.terrain, e, 161)) +
                " using 1:2:3 with image notitle";
   if (!problem.world.threats.empty()) {
     std::string threats;
     for (const auto& t : problem.world.threats)
       threats += data_number(t.x) + " " + data_number(t.y) + " " + data_number(t.radius) + "\n";
-    clauses += ", \\\n     " + figure.data_file("threats", threats) +
-               " using 1:2:3 with circles linewidth 2 linecolor rgb '#c00000' fillstyle transparent "
-               "solid 0.25 border title 'threat (no-fly cylinder)'";
+    clauses +=
+        ", \\\n     " + figure.data_file("threats", threats) +
+        " using 1:2:3 with circles linewidth 2 linecolor rgb '#c00000' fillstyle transparent "
+        "solid 0.25 border title 'threat (no-fly cylinder)'";
   }
   clauses += path_clauses(data, problem, figure, "1:2") + endpoint_clause(problem, figure, false);
   script << "plot " << clauses.substr(8) << "\n";
@@ -157,7 +168,8 @@ std::string plot_top_view(const PlotData& data, const ProblemPlots& problem, con
   return name;
 }
 
-std::string plot_3d_view(const PlotData& data, const ProblemPlots& problem, const std::filesystem::path& folder) {
+std::string plot_3d_view(const PlotData& data, const ProblemPlots& problem,
+                         const std::filesystem::path& folder) {
   const std::string name = "view3d_" + file_stem(problem.label);
   GnuplotFigure figure(folder, name, 1100, 850);
   auto& script = figure.script();
@@ -165,7 +177,8 @@ std::string plot_3d_view(const PlotData& data, const ProblemPlots& problem, cons
   double top = 0;
   for (const auto& path : problem.paths)
     for (const auto& v : path.vertices) top = std::max(top, v[2]);
-  script << "set title " << gnuplot_quote("Best path of each pipeline on " + problem.label + ", in 3-D")
+  script << "set title "
+         << gnuplot_quote("Best path of each pipeline on " + problem.label + ", in 3-D")
          << "\nset view 58, 33, 1, 1.1\nset key at screen 0.98, screen 0.97 box opaque\n"
          << "set zlabel 'altitude (km)' rotate parallel\nset xyplane at 0\nset zrange [0:*]\n"
          << "set pm3d depthorder noborder lighting primary 0.45 specular 0.1\n"
@@ -175,11 +188,14 @@ std::string plot_3d_view(const PlotData& data, const ProblemPlots& problem, cons
   script << "set cblabel offset 2.5, 0\n";  // clear of the narrow colour box's tic labels
   std::string clauses;
   if (problem.world.terrain)
-    clauses += ", \\\n     " + figure.data_file("terrain", terrain_grid(*problem.world.terrain, e, 61)) +
+    clauses += ", \\\n     " +
+               figure.data_file("terrain", terrain_grid(*problem.world.terrain, e, 61)) +
                " using 1:2:3 with pm3d notitle";
   if (!problem.world.threats.empty())
-    clauses += ", \\\n     " + figure.data_file("threats", cylinder_data(problem.world.threats, 1.15 * top)) +
-               " using 1:2:3 with lines linewidth 1.5 linecolor rgb '#c00000' title 'threat (no-fly cylinder)'";
+    clauses += ", \\\n     " +
+               figure.data_file("threats", cylinder_data(problem.world.threats, 1.15 * top)) +
+               " using 1:2:3 with lines linewidth 1.5 linecolor rgb '#c00000' title 'threat "
+               "(no-fly cylinder)'";
   clauses += path_clauses(data, problem, figure, "1:2:3") + endpoint_clause(problem, figure, true);
   script << "splot " << clauses.substr(8) << "\n";
   figure.render();
@@ -201,7 +217,8 @@ std::string profile_data(const BestPath& path, const World& world) {
       const double t = static_cast<double>(k) / kSamples;
       const double x = a[0] + t * (b[0] - a[0]), y = a[1] + t * (b[1] - a[1]);
       text += data_number(s + t * length) + " " + data_number(a[2] + t * (b[2] - a[2])) + " " +
-              (world.terrain ? data_number(world.terrain->height(x, y)) : std::string("NaN")) + "\n";
+              (world.terrain ? data_number(world.terrain->height(x, y)) : std::string("NaN")) +
+              "\n";
     }
     s += length;
   }
@@ -211,7 +228,8 @@ std::string profile_data(const BestPath& path, const World& world) {
 double along_track_length(const BestPath& path) {
   double s = 0;
   for (std::size_t i = 1; i < path.vertices.size(); ++i)
-    s += std::hypot(path.vertices[i][0] - path.vertices[i - 1][0], path.vertices[i][1] - path.vertices[i - 1][1]);
+    s += std::hypot(path.vertices[i][0] - path.vertices[i - 1][0],
+                    path.vertices[i][1] - path.vertices[i - 1][1]);
   return s;
 }
 
@@ -219,7 +237,9 @@ std::string vertex_profile(const BestPath& path) {
   std::string text;
   double s = 0;
   for (std::size_t i = 0; i < path.vertices.size(); ++i) {
-    if (i > 0) s += std::hypot(path.vertices[i][0] - path.vertices[i - 1][0], path.vertices[i][1] - path.vertices[i - 1][1]);
+    if (i > 0)
+      s += std::hypot(path.vertices[i][0] - path.vertices[i - 1][0],
+                      path.vertices[i][1] - path.vertices[i - 1][1]);
     text += data_number(s) + " " + data_number(path.vertices[i][2]) + "\n";
   }
   return text;
@@ -227,7 +247,8 @@ std::string vertex_profile(const BestPath& path) {
 
 }  // namespace
 
-std::string plot_altitude(const PlotData& data, const ProblemPlots& problem, const std::filesystem::path& folder) {
+std::string plot_altitude(const PlotData& data, const ProblemPlots& problem,
+                          const std::filesystem::path& folder) {
   const std::string name = "altitude_" + file_stem(problem.label);
   const int panels = static_cast<int>(problem.paths.size());
   GnuplotFigure figure(folder, name, 1000, 120 + 210 * panels);
@@ -238,11 +259,14 @@ std::string plot_altitude(const PlotData& data, const ProblemPlots& problem, con
     longest = std::max(longest, along_track_length(path));
   }
   script << "set multiplot layout " << panels << ",1 title "
-         << gnuplot_quote("Altitude of each best path on " + problem.label + " against along-track distance")
+         << gnuplot_quote("Altitude of each best path on " + problem.label +
+                          " against along-track distance")
          << " margins 0.08, 0.97, " << data_number(60.0 / (120 + 210 * panels)) << ", "
-         << data_number(1 - 45.0 / (120 + 210 * panels)) << " spacing 0, " << data_number(30.0 / (120 + 210 * panels))
+         << data_number(1 - 45.0 / (120 + 210 * panels)) << " spacing 0, "
+         << data_number(30.0 / (120 + 210 * panels))
          << "\nset ylabel 'altitude (km)'\nset grid\nset key top right box opaque\n"
-         << "set xrange [0:" << data_number(longest) << "]\nset yrange [0:" << data_number(1.1 * top) << "]\n"
+         << "set xrange [0:" << data_number(longest)
+         << "]\nset yrange [0:" << data_number(1.1 * top) << "]\n"
          << "set style fill solid 0.6 noborder\n";
   for (int k = 0; k < panels; ++k) {
     const auto& path = problem.paths[static_cast<std::size_t>(k)];
@@ -251,11 +275,15 @@ std::string plot_altitude(const PlotData& data, const ProblemPlots& problem, con
     const auto vertices = figure.data_file("vertices_" + stem, vertex_profile(path));
     if (k + 1 == panels) script << "set xlabel 'along-track distance (km)'\n";
     script << "plot ";
-    if (problem.world.terrain) script << samples << " using 1:3 with filledcurves y1=0 fillcolor rgb '#b39b72' title 'terrain under the path', ";
-    script << samples << " using 1:2 with lines linewidth 2.5 linecolor rgb " << gnuplot_quote(pipeline_colour(path.pipeline))
-           << " title " << gnuplot_quote(path_title(data, path)) << ", " << vertices
-           << " using 1:2 with points pointtype 7 pointsize 0.7 linecolor rgb " << gnuplot_quote(pipeline_colour(path.pipeline))
-           << " notitle\n";
+    if (problem.world.terrain)
+      script << samples
+             << " using 1:3 with filledcurves y1=0 fillcolor rgb '#b39b72' title 'terrain under "
+                "the path', ";
+    script << samples << " using 1:2 with lines linewidth 2.5 linecolor rgb "
+           << gnuplot_quote(pipeline_colour(path.pipeline)) << " title "
+           << gnuplot_quote(path_title(data, path)) << ", " << vertices
+           << " using 1:2 with points pointtype 7 pointsize 0.7 linecolor rgb "
+           << gnuplot_quote(pipeline_colour(path.pipeline)) << " notitle\n";
   }
   script << "unset multiplot\n";
   figure.render();

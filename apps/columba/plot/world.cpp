@@ -16,7 +16,8 @@ double number_at(const nlohmann::json& object, const char* key, const std::strin
 }
 
 std::vector<double> numbers(const nlohmann::json& json, const std::string& where) {
-  if (!json.is_array() || json.empty()) throw usage_error(where + ": expected a non-empty array of numbers");
+  if (!json.is_array() || json.empty())
+    throw usage_error(where + ": expected a non-empty array of numbers");
   std::vector<double> out;
   for (const auto& v : json) {
     if (!v.is_number()) throw usage_error(where + ": expected numbers only");
@@ -35,7 +36,9 @@ std::array<double, 3> point(const nlohmann::json& json, const std::string& where
 std::pair<std::size_t, double> locate(const std::vector<double>& axis, double value) {
   if (axis.size() == 1) return {0, 0.0};
   const auto upper = std::upper_bound(axis.begin(), axis.end(), value);
-  const std::size_t i = std::clamp<std::size_t>(static_cast<std::size_t>(upper - axis.begin()), 1, axis.size() - 1) - 1;
+  const std::size_t i =
+      std::clamp<std::size_t>(static_cast<std::size_t>(upper - axis.begin()), 1, axis.size() - 1) -
+      1;
   const double t = (value - axis[i]) / (axis[i + 1] - axis[i]);
   return {i, std::clamp(t, 0.0, 1.0)};
 }
@@ -86,7 +89,8 @@ World world_from_json(const nlohmann::json& json, const std::string& where) {
   if (json.contains("threats")) {
     if (!json["threats"].is_array()) throw usage_error(where + ": \"threats\" must be an array");
     for (const auto& t : json["threats"])
-      world.threats.push_back({number_at(t, "x", where + ": threat"), number_at(t, "y", where + ": threat"),
+      world.threats.push_back({number_at(t, "x", where + ": threat"),
+                               number_at(t, "y", where + ": threat"),
                                number_at(t, "radius", where + ": threat")});
   }
   return world;

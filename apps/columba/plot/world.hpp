@@ -12,11 +12,10 @@
 // between grid points it is interpolated bilinearly, outside the grid held at the edge.
 
 #include <array>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace columba::cli {
 

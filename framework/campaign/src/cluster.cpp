@@ -114,8 +114,9 @@ struct Cluster::Sends {};
 
 Cluster::Cluster() {
   if (launched_by_mpi())
-    throw usage_error("this columba was built without MPI (COLUMBA_WITH_MPI=OFF), so mpirun "
-                      "would run the whole campaign once per rank; run it without mpirun");
+    throw usage_error(
+        "this columba was built without MPI (COLUMBA_WITH_MPI=OFF), so mpirun "
+        "would run the whole campaign once per rank; run it without mpirun");
 }
 
 Cluster::~Cluster() = default;

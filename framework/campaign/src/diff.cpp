@@ -22,16 +22,19 @@ void differences(const nlohmann::json* before, const nlohmann::json* after, cons
     if (before->is_object() && after->is_object()) {
       for (const auto& [key, value] : before->items()) {
         const auto it = after->find(key);
-        differences(&value, it == after->end() ? nullptr : &*it, path.empty() ? key : path + "." + key, out);
+        differences(&value, it == after->end() ? nullptr : &*it,
+                    path.empty() ? key : path + "." + key, out);
       }
       for (const auto& [key, value] : after->items())
-        if (!before->contains(key)) differences(nullptr, &value, path.empty() ? key : path + "." + key, out);
+        if (!before->contains(key))
+          differences(nullptr, &value, path.empty() ? key : path + "." + key, out);
       return;
     }
     if (before->is_array() && after->is_array()) {
       const std::size_t n = std::max(before->size(), after->size());
       for (std::size_t i = 0; i < n; ++i)
-        differences(i < before->size() ? &(*before)[i] : nullptr, i < after->size() ? &(*after)[i] : nullptr,
+        differences(i < before->size() ? &(*before)[i] : nullptr,
+                    i < after->size() ? &(*after)[i] : nullptr,
                     path + "[" + std::to_string(i) + "]", out);
       return;
     }
@@ -49,7 +52,8 @@ bool runs_grew(const nlohmann::json& stored, const nlohmann::json& current) {
 
 }  // namespace
 
-std::vector<std::string> json_differences(const nlohmann::json& before, const nlohmann::json& after) {
+std::vector<std::string> json_differences(const nlohmann::json& before,
+                                          const nlohmann::json& after) {
   std::vector<std::string> out;
   differences(&before, &after, "", out);
   return out;
@@ -67,7 +71,8 @@ void check_resumable(const nlohmann::json& stored, const nlohmann::json& current
   std::string message = "the campaign differs from the one whose results are in '" + directory +
                         "' (its campaign.json):";
   for (const auto& change : changes) message += "\n  " + change;
-  message += "\nrestore the file, raise only \"runs\", or start over with --fresh (or another --out)";
+  message +=
+      "\nrestore the file, raise only \"runs\", or start over with --fresh (or another --out)";
   throw usage_error(message);
 }
 

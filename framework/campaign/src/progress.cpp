@@ -20,17 +20,20 @@ std::string format_duration(double seconds) {
   const auto total = static_cast<long long>(std::llround(std::max(0.0, seconds)));
   char text[32];
   if (total >= 3600)
-    std::snprintf(text, sizeof text, "%lld:%02lld:%02lld", total / 3600, total / 60 % 60, total % 60);
+    std::snprintf(text, sizeof text, "%lld:%02lld:%02lld", total / 3600, total / 60 % 60,
+                  total % 60);
   else
     std::snprintf(text, sizeof text, "%lld:%02lld", total / 60, total % 60);
   return text;
 }
 
-CampaignProgress::CampaignProgress(std::ostream& out, bool terminal, std::size_t total, std::size_t done)
+CampaignProgress::CampaignProgress(std::ostream& out, bool terminal, std::size_t total,
+                                   std::size_t done)
     : out_(out), terminal_(terminal), total_(total), done_(done) {}
 
 std::string CampaignProgress::timing() const {
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   std::string text = "elapsed " + format_duration(elapsed);
   if (done_here_ > 0)
     text += ", ETA " + format_duration(elapsed / static_cast<double>(done_here_) *
@@ -39,8 +42,7 @@ std::string CampaignProgress::timing() const {
 }
 
 void CampaignProgress::draw_bar() {
-  const int filled = total_ == 0 ? kBarWidth
-                                 : static_cast<int>(kBarWidth * done_ / total_);
+  const int filled = total_ == 0 ? kBarWidth : static_cast<int>(kBarWidth * done_ / total_);
   out_ << "\r\033[K[" << std::string(filled, '#') << std::string(kBarWidth - filled, '-') << "] "
        << done_ << '/' << total_;
   if (!current_.empty()) out_ << "  " << current_ << " (iteration " << iteration_ << ')';
@@ -68,7 +70,8 @@ void CampaignProgress::finished(const std::string& identity, double cost, double
     return;
   }
   out_ << '[' << done_ << '/' << total_ << "] " << identity << ": cost " << format_number(cost, 8)
-       << " in " << format_number(seconds * 1e3, 4) << " ms (" << timing() << ")\n" << std::flush;
+       << " in " << format_number(seconds * 1e3, 4) << " ms (" << timing() << ")\n"
+       << std::flush;
 }
 
 void CampaignProgress::close() {

@@ -23,7 +23,7 @@ CampaignRunner::CampaignRunner(const Campaign& campaign, const Registry& registr
 nlohmann::json CampaignRunner::run(const RunKey& key, Observer* observer) const {
   const CampaignProblem& problem = campaign_.problems.at(key.problem);
   const CampaignPipeline& pipeline = campaign_.pipelines.at(key.pipeline);
-  const RunDescription description{problem.problem, problem.options, pipeline.spec,
+  const RunDescription description{problem.problem,        problem.options,  pipeline.spec,
                                    campaign_.seed_of(key), campaign_.budget, pool_.size()};
   RunSettings settings{description.seed, description.budget, &pool_, {}};
   if (observer != nullptr) settings.observers.push_back(observer);
@@ -43,14 +43,16 @@ std::string run_identity(const nlohmann::json& record, const std::string& where)
   const auto run = record.find("run");
   if (problem == record.end() || !problem->is_string() || pipeline == record.end() ||
       !pipeline->is_string() || run == record.end() || !run->is_number_integer())
-    throw usage_error(where + ": a record without problem_label, pipeline_label and run (not "
-                              "written by `columba bench`)");
-  return identity(problem->get<std::string>(), pipeline->get<std::string>(), run->get<std::int64_t>());
+    throw usage_error(where +
+                      ": a record without problem_label, pipeline_label and run (not "
+                      "written by `columba bench`)");
+  return identity(problem->get<std::string>(), pipeline->get<std::string>(),
+                  run->get<std::int64_t>());
 }
 
 std::string run_identity(const Campaign& campaign, const RunKey& key) {
-  return identity(campaign.problems.at(key.problem).label, campaign.pipelines.at(key.pipeline).label,
-                  key.run);
+  return identity(campaign.problems.at(key.problem).label,
+                  campaign.pipelines.at(key.pipeline).label, key.run);
 }
 
 }  // namespace columba::campaign

@@ -37,8 +37,7 @@ std::string required_string(const nlohmann::json& object, const std::string& key
 
 nlohmann::json options_object(const nlohmann::json& object, const std::string& where) {
   if (!object.contains("options")) return nlohmann::json::object();
-  if (!object["options"].is_object())
-    throw usage_error(where + ": \"options\" must be an object");
+  if (!object["options"].is_object()) throw usage_error(where + ": \"options\" must be an object");
   return object["options"];
 }
 
@@ -123,7 +122,8 @@ std::string Campaign::hash() const {
   nlohmann::json content = source;
   content.erase("runs");
   char text[17];
-  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash_text(content.dump())));
+  std::snprintf(text, sizeof text, "%016llx",
+                static_cast<unsigned long long>(hash_text(content.dump())));
   return text;
 }
 
@@ -141,8 +141,10 @@ Campaign campaign_from_json(const nlohmann::json& json, const std::string& where
     throw usage_error(where + ": \"seed\" must be a non-negative integer");
   campaign.seed = seed.get<std::uint64_t>();
   campaign.problems = labelled_list<CampaignProblem>(json, "problems", where, problem_from_json);
-  campaign.pipelines = labelled_list<CampaignPipeline>(json, "pipelines", where, pipeline_from_json_entry);
-  if (json.contains("budget")) campaign.budget = budget_from_json(json["budget"], where + ": budget");
+  campaign.pipelines =
+      labelled_list<CampaignPipeline>(json, "pipelines", where, pipeline_from_json_entry);
+  if (json.contains("budget"))
+    campaign.budget = budget_from_json(json["budget"], where + ": budget");
   return campaign;
 }
 
@@ -157,7 +159,8 @@ void check_against_registry(const Campaign& campaign, const Registry& registry) 
     }
   };
   for (const auto& problem : campaign.problems)
-    check("problem '" + problem.label + "'", ComponentKind::problem, problem.problem, problem.options);
+    check("problem '" + problem.label + "'", ComponentKind::problem, problem.problem,
+          problem.options);
   for (const auto& pipeline : campaign.pipelines)
     for (std::size_t k = 0; k < pipeline.spec.stages.size(); ++k)
       check("pipeline '" + pipeline.label + "' stage " + std::to_string(k + 1),

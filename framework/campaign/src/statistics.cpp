@@ -20,7 +20,8 @@ double median_of_sorted(const std::vector<double>& sorted) {
 std::vector<double> average_ranks(const std::vector<double>& values, double& tie_sum) {
   std::vector<std::size_t> order(values.size());
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return values[a] < values[b]; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](auto a, auto b) { return values[a] < values[b]; });
   std::vector<double> ranks(values.size());
   tie_sum = 0;
   for (std::size_t i = 0; i < order.size();) {
@@ -74,7 +75,8 @@ RankSumTest wilcoxon_rank_sum(const std::vector<double>& x, const std::vector<do
   const double n1 = static_cast<double>(x.size()), n2 = static_cast<double>(y.size());
   const double n = n1 + n2;
   RankSumTest test;
-  test.w = std::accumulate(ranks.begin(), ranks.begin() + static_cast<std::ptrdiff_t>(x.size()), 0.0);
+  test.w =
+      std::accumulate(ranks.begin(), ranks.begin() + static_cast<std::ptrdiff_t>(x.size()), 0.0);
   const double mean = n1 * (n + 1) / 2;
   const double variance = n1 * n2 / 12 * ((n + 1) - tie_sum / (n * (n - 1)));
   if (variance <= 0) return test;  // every value tied: no evidence either way

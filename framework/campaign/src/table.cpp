@@ -94,10 +94,12 @@ std::string choose_reference(const std::vector<std::string>& pipelines, const st
   if (std::find(pipelines.begin(), pipelines.end(), wanted) != pipelines.end()) return wanted;
   std::string known;
   for (const auto& p : pipelines) known += (known.empty() ? "" : ", ") + p;
-  throw usage_error("--reference " + wanted + ": no such pipeline label in the results; known: " + known);
+  throw usage_error("--reference " + wanted +
+                    ": no such pipeline label in the results; known: " + known);
 }
 
-void add_tests(CampaignTable& table, const std::map<std::pair<std::string, std::string>, Records>& groups) {
+void add_tests(CampaignTable& table,
+               const std::map<std::pair<std::string, std::string>, Records>& groups) {
   std::vector<double> p;
   std::vector<TableRow*> tested;
   for (auto& row : table.rows) {
@@ -120,7 +122,8 @@ std::string percent(const std::optional<double>& share) {
   return share ? format_number(100 * *share, 3) + "%" : "-";
 }
 
-const TableRow* find_row(const CampaignTable& table, const std::string& problem, const std::string& pipeline) {
+const TableRow* find_row(const CampaignTable& table, const std::string& problem,
+                         const std::string& pipeline) {
   for (const auto& row : table.rows)
     if (row.problem == problem && row.pipeline == pipeline) return &row;
   return nullptr;
@@ -152,7 +155,8 @@ TextTable long_layout(const CampaignTable& table) {
                  "std cost", "median cost", "best cost", "worst cost", "mean J/J_best", "feasible",
                  "mean evaluations", "p vs " + table.reference, "p (Holm)"});
   for (const auto& row : table.rows) {
-    const auto mean_path = row.path_length ? std::optional<double>(row.path_length->mean) : std::nullopt;
+    const auto mean_path =
+        row.path_length ? std::optional<double>(row.path_length->mean) : std::nullopt;
     out.add_row({row.problem, row.pipeline, std::to_string(row.cost.count), cell(mean_path),
                  format_number(row.cost.mean), format_number(1e3 * row.seconds.mean, 4),
                  format_number(row.cost.std, 4), format_number(row.cost.median),
@@ -170,13 +174,17 @@ TextTable paper_layout(const CampaignTable& table) {
     std::string (*cell)(const TableRow&);
   };
   static const Quantity quantities[] = {
-      {"path length", [](const TableRow& r) { return r.path_length ? format_number(r.path_length->mean, 7) : std::string("-"); }},
+      {"path length",
+       [](const TableRow& r) {
+         return r.path_length ? format_number(r.path_length->mean, 7) : std::string("-");
+       }},
       {"cost", [](const TableRow& r) { return format_number(r.cost.mean, 6); }},
       {"time (ms)", [](const TableRow& r) { return format_number(1e3 * r.seconds.mean, 4); }},
   };
   std::vector<std::string> header{"pipeline"};
   for (const auto& quantity : quantities)
-    for (const auto& problem : table.problems) header.push_back(std::string(quantity.name) + " " + problem);
+    for (const auto& problem : table.problems)
+      header.push_back(std::string(quantity.name) + " " + problem);
   TextTable out(header);
   for (const auto& pipeline : table.pipelines) {
     std::vector<std::string> cells{pipeline};

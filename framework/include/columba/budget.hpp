@@ -2,9 +2,8 @@
 // What a run may spend. Every limit is optional; the first one reached stops the run.
 
 #include <cstdint>
-#include <optional>
-
 #include <nlohmann/json.hpp>
+#include <optional>
 
 namespace columba {
 

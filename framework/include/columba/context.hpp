@@ -4,7 +4,7 @@
 // The solver's loop has one shape:
 //
 //   while (context.next_iteration_allowed()) {
-//     ... update the population, context.evaluator().evaluate(population, costs) ...
+//     ... update the population, context.evaluator().evaluate_batch(population, costs) ...
 //     context.end_iteration(population_size, "map-compass");
 //   }
 //   return context.finish(StopReason::finished);

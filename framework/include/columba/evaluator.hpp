@@ -40,14 +40,21 @@ class Evaluator {
   double evaluate(const Vector& x) { return evaluate(ConstVectorRef(x)); }
   // Every column of a D x N population, in parallel. When the budget allows only k < N more
   // evaluations, columns k..N-1 are not evaluated and get +inf.
-  void evaluate(const Population& population, VectorRef costs);
-  Vector evaluate(const Population& population);
+  void evaluate_batch(const Population& population, VectorRef costs);
+  Vector evaluate_batch(const Population& population);
+  // The batch's first spelling, kept for plugins written against it. A Vector argument is a point
+  // (the overload above); an Eigen expression matches both, which is why the batch got its name.
+  void evaluate(const Population& population, VectorRef costs) {
+    evaluate_batch(population, costs);
+  }
+  Vector evaluate(const Population& population) { return evaluate_batch(population); }
   // Cost and gradient; counts as one evaluation. Requires problem().has_gradient().
   double evaluate_with_gradient(ConstVectorRef x, VectorRef gradient);
   // Least-squares residuals (and Jacobian, row-major, when not null); counts as one evaluation.
-  // Residual calls do not update the best point: their sum of squares may be a surrogate. They
-  // do not check the budget either (residuals cannot be +inf): check exhausted() before calling.
-  void residuals(ConstVectorRef x, VectorRef residuals, double* jacobian);
+  // Residual calls do not update the best point: their sum of squares may be a surrogate. When no
+  // evaluation budget is left, returns false without evaluating (residuals cannot be +inf, so the
+  // refusal is the return value); the caller stops.
+  bool residuals(ConstVectorRef x, VectorRef residuals, double* jacobian);
 
   // --- The constrained form (requires problem().has_constraints()) ---
   // f, g and the cost at one point, counted as one evaluation. When no evaluation budget is
@@ -57,7 +64,7 @@ class Evaluator {
   ConstrainedValue evaluate_constrained_with_derivatives(ConstVectorRef x, VectorRef constraints,
                                                          VectorRef objective_gradient,
                                                          double* jacobian);
-  // Every column of a D x N population, in parallel like evaluate(population): the objectives
+  // Every column of a D x N population, in parallel like evaluate_batch(): the objectives
   // f and the violations Σ_i max(0, g_i − tolerance) (0 exactly when the column is feasible).
   // Columns beyond the budget get +inf for both.
   void evaluate_constrained_batch(const Population& population, VectorRef objectives,

@@ -27,14 +27,14 @@ struct GradientCheckOptions {
 };
 
 struct GradientCheck {
-  Vector analytic;            // the problem's gradient at x
-  Vector numeric;             // central differences
-  double cost = 0.0;          // evaluate(x)
+  Vector analytic;             // the problem's gradient at x
+  Vector numeric;              // central differences
+  double cost = 0.0;           // evaluate(x)
   double gradient_cost = 0.0;  // what evaluate_with_gradient(x) returned with the gradient
-  double max_error = 0.0;     // max_i |analytic_i − numeric_i| / scale
-  Eigen::Index worst = -1;    // the component with that error (-1 when the dimension is 0)
-  bool passed = false;        // max_error <= tolerance and gradient_cost == cost (to rounding)
-  std::string message;        // what failed, naming the component and both values; empty if none
+  double max_error = 0.0;      // max_i |analytic_i − numeric_i| / scale
+  Eigen::Index worst = -1;     // the component with that error (-1 when the dimension is 0)
+  bool passed = false;         // max_error <= tolerance and gradient_cost == cost (to rounding)
+  std::string message;         // what failed, naming the component and both values; empty if none
 };
 
 // Throws a usage error when the problem has no gradient (has_gradient() is false) or x does not

@@ -23,10 +23,9 @@
 // "budget": {"evaluations": 60000}} leaves the refiner at least 40 000.
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "columba/budget.hpp"
 #include "columba/registry.hpp"
@@ -38,7 +37,7 @@ namespace columba {
 struct StageSpec {
   std::string solver;
   nlohmann::json options = nlohmann::json::object();
-  Budget budget;  // the stage's own budget, tightened by what is left of the pipeline's
+  Budget budget;   // the stage's own budget, tightened by what is left of the pipeline's
   int starts = 1;  // start points refined one after another (multi-start)
 };
 
@@ -71,6 +70,7 @@ struct StartResult {
 struct StageResult {
   std::string solver;
   std::string version;
+  std::string summary;     // the solver's extra_info(): its settings in one line
   nlohmann::json options;  // after defaults
   double cost_in = 0.0;    // +inf for a cold start
   double cost_out = 0.0;

@@ -16,15 +16,14 @@
 // returning the descriptor), so the registry refuses a plugin built against another ABI before it
 // touches anything whose layout may differ.
 
+#include <boost/config.hpp>
+#include <boost/dll/alias.hpp>
 #include <functional>
 #include <memory>
 #include <string>
 #include <type_traits>
 #include <utility>
 #include <vector>
-
-#include <boost/config.hpp>
-#include <boost/dll/alias.hpp>
 
 #include "columba/abi.hpp"
 #include "columba/options.hpp"
@@ -83,8 +82,8 @@ Component solver_component(std::string name, std::string version, std::string su
 // A problem component, likewise.
 template <class P>
 Component problem_component(std::string name, std::string version, std::string summary) {
-  return detail::component<Problem, P>(ComponentKind::problem, std::move(name),
-                                       std::move(version), std::move(summary));
+  return detail::component<Problem, P>(ComponentKind::problem, std::move(name), std::move(version),
+                                       std::move(summary));
 }
 
 namespace detail {
@@ -102,14 +101,14 @@ PluginDescriptor make_descriptor(Parts&&... parts) {
 
 }  // namespace columba
 
-#define COLUMBA_PLUGIN(...)                                                              \
-  extern "C" BOOST_SYMBOL_EXPORT const int columba_abi_version;                          \
-  extern "C" BOOST_SYMBOL_EXPORT const int columba_abi_version = COLUMBA_ABI_VERSION;    \
-  namespace {                                                                            \
-  const ::columba::PluginDescriptor& columba_plugin_descriptor() {                       \
-    static const ::columba::PluginDescriptor descriptor =                                \
-        ::columba::detail::make_descriptor(__VA_ARGS__);                                 \
-    return descriptor;                                                                   \
-  }                                                                                      \
-  }                                                                                      \
+#define COLUMBA_PLUGIN(...)                                                           \
+  extern "C" BOOST_SYMBOL_EXPORT const int columba_abi_version;                       \
+  extern "C" BOOST_SYMBOL_EXPORT const int columba_abi_version = COLUMBA_ABI_VERSION; \
+  namespace {                                                                         \
+  const ::columba::PluginDescriptor& columba_plugin_descriptor() {                    \
+    static const ::columba::PluginDescriptor descriptor =                             \
+        ::columba::detail::make_descriptor(__VA_ARGS__);                              \
+    return descriptor;                                                                \
+  }                                                                                   \
+  }                                                                                   \
   BOOST_DLL_ALIAS(columba_plugin_descriptor, columba_plugin)

@@ -6,10 +6,9 @@
 // Capabilities are detected, not demanded: a problem without a gradient is still a full problem,
 // and a solver that needs one is refused before the run with a message naming what is missing.
 
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "columba/export.hpp"
 #include "columba/types.hpp"
@@ -71,8 +70,8 @@ class COLUMBA_EXPORT Problem {
   // --- Constrained form (optional): minimise f(x) subject to g_i(x) <= 0, i = 1..m ---
   // evaluate() stays the problem's cost (typically f plus a penalty on the violation), so every
   // solver still runs on it; constrained solvers (NLopt's SLSQP, MMA, COBYLA; the swarms'
-  // feasibility rules) see f and g apart. x is feasible when every g_i(x) <= constraint_tolerance().
-  // Called only when has_constraints(); the defaults throw.
+  // feasibility rules) see f and g apart. x is feasible when every g_i(x) <=
+  // constraint_tolerance(). Called only when has_constraints(); the defaults throw.
   virtual bool has_constraints() const { return false; }
   virtual Eigen::Index constraint_count() const { return 0; }
   virtual double constraint_tolerance() const { return 0.0; }

@@ -4,9 +4,8 @@
 // iterations, seconds, stop_reason, seed, budget, trace, options, plugins, commit, stages, report.
 
 #include <cstdint>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "columba/pipeline.hpp"
 #include "columba/problem.hpp"

@@ -17,10 +17,9 @@
 
 #include <filesystem>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "columba/options.hpp"
 #include "columba/plugin.hpp"

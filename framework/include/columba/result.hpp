@@ -2,10 +2,9 @@
 // What a run returns: the best point, what it cost, why it stopped, and the convergence trace.
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "columba/types.hpp"
 

@@ -1,7 +1,7 @@
 #include "columba_raster/elevation_grid.hpp"
 
-#include <cassert>
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -27,8 +27,7 @@ void check_shape(std::size_t rows, std::size_t columns, std::size_t values,
                 " cells need " + std::to_string(rows * columns) + " heights, got " +
                 std::to_string(values));
   }
-  if (!finite_transform(transform) || transform.cell_width == 0.0 ||
-      transform.cell_height == 0.0) {
+  if (!finite_transform(transform) || transform.cell_width == 0.0 || transform.cell_height == 0.0) {
     throw Error("elevation grid: the origin must be finite and the cell size finite and non-zero");
   }
 }

@@ -1,13 +1,13 @@
 // Reading an elevation raster through GDAL's C++ API.
 
+#include <cpl_error.h>
+#include <gdal_priv.h>
+
 #include <cmath>
 #include <limits>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <cpl_error.h>
-#include <gdal_priv.h>
 
 #include "columba/error.hpp"
 #include "columba_raster/elevation_grid.hpp"
@@ -51,8 +51,8 @@ GDALRasterBand& elevation_band(GDALDataset& dataset, const std::filesystem::path
   const int count = dataset.GetRasterCount();
   if (count == 0) fail(path, "the file holds no raster band (is it a vector file?)");
   if (band < 1 || band > count) {
-    fail(path, "no band " + std::to_string(band) + "; the file has bands 1.." +
-                   std::to_string(count));
+    fail(path,
+         "no band " + std::to_string(band) + "; the file has bands 1.." + std::to_string(count));
   }
   GDALRasterBand& b = *dataset.GetRasterBand(band);
   if (GDALDataTypeIsComplex(b.GetRasterDataType()) != 0) {
@@ -118,12 +118,11 @@ std::vector<double> read_heights(GDALRasterBand& band, const std::filesystem::pa
 
 }  // namespace
 
-ElevationGrid read_elevation_grid(const std::filesystem::path& path,
-                                  const RasterOptions& options) {
+ElevationGrid read_elevation_grid(const std::filesystem::path& path, const RasterOptions& options) {
   GDALAllRegister();
   const QuietGdalErrors quiet;
-  const GDALDatasetUniquePtr dataset(GDALDataset::Open(
-      path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR));
+  const GDALDatasetUniquePtr dataset(
+      GDALDataset::Open(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR));
   if (!dataset) fail(path, "cannot open it as a raster: " + gdal_reason("GDAL gave no reason"));
   GDALRasterBand& band = elevation_band(*dataset, path, options.band);
   const GeoTransform transform = placement(*dataset, path, options);

@@ -17,7 +17,9 @@ namespace {
 class Known final : public Problem {
  public:
   explicit Known(bool wrong = false, bool gradient = true)
-      : wrong_(wrong), gradient_(gradient), bounds_{Vector::Constant(3, -5), Vector::Constant(3, 5)} {}
+      : wrong_(wrong),
+        gradient_(gradient),
+        bounds_{Vector::Constant(3, -5), Vector::Constant(3, 5)} {}
   std::string name() const override { return "known"; }
   const Bounds& bounds() const override { return bounds_; }
   double evaluate(ConstVectorRef x) const override {

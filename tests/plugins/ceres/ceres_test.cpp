@@ -55,7 +55,9 @@ TEST(CeresPlugin, ListsTheFiveMethodsWithTheirOptions) {
 
 TEST(CeresPlugin, RejectsALinearSolverItDoesNotOffer) {
   const std::string message = error_message(
-      [] { (void)bundled_registry().make_solver("ceres:lm", {{"linear_solver", "dense_schur"}}); },
+      [] {
+        (void)bundled_registry().make_solver("ceres:lm", {{"linear_solver", "dense_schur"}});
+      },
       Error::Kind::usage);
   EXPECT_NE(message.find("dense_qr"), std::string::npos) << message;
 }
@@ -64,8 +66,9 @@ class EveryMethod : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EveryMethod, ReachesTheRosenbrockOptimumFromTheClassicStart) {
   const auto problem = rosenbrock(6);
-  const Result result = refine(GetParam(), {{"max_iterations", 2000}, {"function_tolerance", 1e-14}},
-                               *problem, classic_start(6));
+  const Result result =
+      refine(GetParam(), {{"max_iterations", 2000}, {"function_tolerance", 1e-14}}, *problem,
+             classic_start(6));
   EXPECT_LT(result.best_cost, 1e-8) << to_string(result.stop_reason);
   EXPECT_LT((result.best_x.array() - 1.0).abs().maxCoeff(), 1e-3);
   EXPECT_FALSE(result.trace.empty());

@@ -10,13 +10,12 @@
 namespace columba::test {
 namespace {
 
-INSTANTIATE_TEST_SUITE_P(
-    CeresPlugin, RefinerOnUav,
-    ::testing::Values(UavCase{"ceres:lm", {{"max_iterations", 20}}, 0.5},
-                      UavCase{"ceres:dogleg", {{"max_iterations", 20}}, 0.5},
-                      UavCase{"ceres:lbfgs", nlohmann::json::object(), 0.5},
-                      UavCase{"ceres:bfgs", nlohmann::json::object(), 0.5},
-                      UavCase{"ceres:ncg", nlohmann::json::object(), 0.5}));
+INSTANTIATE_TEST_SUITE_P(CeresPlugin, RefinerOnUav,
+                         ::testing::Values(UavCase{"ceres:lm", {{"max_iterations", 20}}, 0.5},
+                                           UavCase{"ceres:dogleg", {{"max_iterations", 20}}, 0.5},
+                                           UavCase{"ceres:lbfgs", nlohmann::json::object(), 0.5},
+                                           UavCase{"ceres:bfgs", nlohmann::json::object(), 0.5},
+                                           UavCase{"ceres:ncg", nlohmann::json::object(), 0.5}));
 
 }  // namespace
 }  // namespace columba::test

@@ -57,8 +57,8 @@ TEST(LatticeSearch, FindsTheCheapestPathOfTheLatticeExactly) {
   const Node start{0, 0, form.start()}, goal{0, 0, form.goal()};
   const lattice::StepBounds bounds{2.0, 0.0};
   lattice::LatticePath path;
-  ASSERT_TRUE(lattice::find_path(form, layers, start, goal, bounds, nullptr,
-                                 [](std::int64_t) { return true; }, path));
+  ASSERT_TRUE(lattice::find_path(
+      form, layers, start, goal, bounds, nullptr, [](std::int64_t) { return true; }, path));
   // Brute force over every pair of nodes whose steps keep within the bounds.
   double best = std::numeric_limits<double>::infinity();
   for (const Node& a : layers[0]) {
@@ -91,9 +91,9 @@ TEST(LatticeSearch, StopsWhenTheChargeIsRefused) {
                                            grid.nodes(2, -3.0, 1.0, 7, 0, 0, 1)};
   lattice::LatticePath path;
   int calls = 0;
-  EXPECT_FALSE(lattice::find_path(form, layers, {0, 0, form.start()}, {0, 0, form.goal()},
-                                  {9.0, 0.0}, nullptr, [&](std::int64_t) { return ++calls < 2; },
-                                  path));
+  EXPECT_FALSE(lattice::find_path(
+      form, layers, {0, 0, form.start()}, {0, 0, form.goal()}, {9.0, 0.0}, nullptr,
+      [&](std::int64_t) { return ++calls < 2; }, path));
   EXPECT_EQ(calls, 2);
 }
 

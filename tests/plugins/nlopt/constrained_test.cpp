@@ -89,7 +89,9 @@ TEST(NloptConstraints, PenaltyModeSeesOnlyThePenalisedCost) {
 TEST(NloptConstraints, ExplicitConstraintsOnAProblemWithoutThemAreRefusedBeforeTheRun) {
   const ShiftedSphere problem(Vector::Constant(2, 1.0), -5.0, 5.0);
   const std::string message = error_message(
-      [&] { (void)refine("nlopt:LD_SLSQP", {{"constraints", "explicit"}}, problem, Vector::Zero(2)); },
+      [&] {
+        (void)refine("nlopt:LD_SLSQP", {{"constraints", "explicit"}}, problem, Vector::Zero(2));
+      },
       Error::Kind::usage);
   EXPECT_NE(message.find("constrained form"), std::string::npos) << message;
   EXPECT_NE(message.find("shifted_sphere"), std::string::npos) << message;
@@ -108,8 +110,8 @@ TEST(NloptConstraints, IsresIsGlobalSeededAndNeedsABudget) {
   EXPECT_EQ(first.best_x, again.best_x);
   EXPECT_EQ(first.evaluations, again.evaluations);
   settings.budget = Budget{};
-  const std::string message = error_message([&] { (void)run_solver(problem, *isres, {}, settings); },
-                                            Error::Kind::usage);
+  const std::string message =
+      error_message([&] { (void)run_solver(problem, *isres, {}, settings); }, Error::Kind::usage);
   EXPECT_NE(message.find("budget"), std::string::npos) << message;
 }
 

@@ -12,12 +12,26 @@
 namespace columba::test {
 namespace {
 
-const std::vector<std::string> kAlgorithms = {
-    "LN_BOBYQA", "LN_NEWUOA_BOUND", "LN_COBYLA",       "LN_NELDERMEAD",
-    "LN_SBPLX",  "LN_PRAXIS",       "LD_LBFGS",        "LD_VAR1",
-    "LD_VAR2",   "LD_TNEWTON",      "LD_TNEWTON_RESTART", "LD_TNEWTON_PRECOND",
-    "LD_TNEWTON_PRECOND_RESTART",   "LD_MMA",          "LD_CCSAQ", "LD_SLSQP",
-    "AUGLAG+LD_LBFGS", "AUGLAG+LD_TNEWTON_PRECOND_RESTART", "AUGLAG+LN_BOBYQA", "AUGLAG+LN_SBPLX"};
+const std::vector<std::string> kAlgorithms = {"LN_BOBYQA",
+                                              "LN_NEWUOA_BOUND",
+                                              "LN_COBYLA",
+                                              "LN_NELDERMEAD",
+                                              "LN_SBPLX",
+                                              "LN_PRAXIS",
+                                              "LD_LBFGS",
+                                              "LD_VAR1",
+                                              "LD_VAR2",
+                                              "LD_TNEWTON",
+                                              "LD_TNEWTON_RESTART",
+                                              "LD_TNEWTON_PRECOND",
+                                              "LD_TNEWTON_PRECOND_RESTART",
+                                              "LD_MMA",
+                                              "LD_CCSAQ",
+                                              "LD_SLSQP",
+                                              "AUGLAG+LD_LBFGS",
+                                              "AUGLAG+LD_TNEWTON_PRECOND_RESTART",
+                                              "AUGLAG+LN_BOBYQA",
+                                              "AUGLAG+LN_SBPLX"};
 // Global methods are listed too, but start cold and are tested on their own.
 const std::vector<std::string> kGlobalAlgorithms = {"GN_ISRES"};
 
@@ -57,7 +71,9 @@ TEST(NloptPlugin, ListsEveryLocalAlgorithmWithASummaryAndItsFamilyOptions) {
 
 TEST(NloptPlugin, RefusesAnOptionItsFamilyWouldIgnore) {
   const std::string message = error_message(
-      [] { (void)bundled_registry().make_solver("nlopt:LN_BOBYQA", {{"gradient", "central"}}); },
+      [] {
+        (void)bundled_registry().make_solver("nlopt:LN_BOBYQA", {{"gradient", "central"}});
+      },
       Error::Kind::usage);
   EXPECT_NE(message.find("gradient"), std::string::npos) << message;
 }
@@ -116,21 +132,20 @@ TEST(NloptPlugin, FiniteDifferencesStandInForAMissingGradientAndAreCounted) {
 
 TEST(NloptPlugin, AutoGradientUsesTheAnalyticOneWhenThereIsOne) {
   const ShiftedSphere problem(Vector::LinSpaced(4, -1.0, 2.0), -5.0, 5.0);
-  const Result result = refine("nlopt:LD_LBFGS", nlohmann::json::object(), problem,
-                               Vector::Constant(4, 4.0));
+  const Result result =
+      refine("nlopt:LD_LBFGS", nlohmann::json::object(), problem, Vector::Constant(4, 4.0));
   EXPECT_LT(result.best_cost, 1e-12);
   EXPECT_LT(result.evaluations, 10) << "analytic gradients cost one evaluation per call";
 }
 
 TEST(NloptPlugin, HonoursTheEvaluationBudgetExactlyEvenWithDifferences) {
   const auto problem = rosenbrock(10);
-  for (const auto& [solver, options] :
-       std::vector<std::pair<std::string, nlohmann::json>>{
+  for (const auto& [solver, options] : std::vector<std::pair<std::string, nlohmann::json>>{
            {"nlopt:LN_BOBYQA", nlohmann::json::object()},
            {"nlopt:LD_LBFGS", {{"gradient", "central"}}},
            {"nlopt:LD_MMA", {{"gradient", "forward"}}}}) {
-    const Result result = refine(solver, options, *problem, classic_start(10),
-                                 evaluation_budget(100));
+    const Result result =
+        refine(solver, options, *problem, classic_start(10), evaluation_budget(100));
     EXPECT_LE(result.evaluations, 100) << solver;
     EXPECT_GE(result.evaluations, 90) << solver;
     EXPECT_EQ(result.stop_reason, StopReason::evaluations) << solver;
@@ -141,8 +156,8 @@ TEST(NloptPlugin, StopsAtTheTargetCost) {
   const auto problem = rosenbrock(4);
   Budget budget;
   budget.target = 1e-2;
-  const Result result = refine("nlopt:LN_BOBYQA", nlohmann::json::object(), *problem,
-                               classic_start(4), budget);
+  const Result result =
+      refine("nlopt:LN_BOBYQA", nlohmann::json::object(), *problem, classic_start(4), budget);
   EXPECT_EQ(result.stop_reason, StopReason::target);
   EXPECT_LE(result.best_cost, 1e-2);
 }

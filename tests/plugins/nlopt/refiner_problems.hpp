@@ -51,7 +51,8 @@ class ShiftedSphere : public Problem {
   void residuals(ConstVectorRef x, VectorRef r, double* jacobian) const override {
     count(x);
     r = x - centre_;
-    if (jacobian != nullptr) Eigen::Map<Eigen::MatrixXd>(jacobian, x.size(), x.size()).setIdentity();
+    if (jacobian != nullptr)
+      Eigen::Map<Eigen::MatrixXd>(jacobian, x.size(), x.size()).setIdentity();
   }
 
   int evaluations() const { return evaluations_; }
@@ -94,7 +95,8 @@ class FaultyProblem : public Problem {
   void residuals(ConstVectorRef x, VectorRef r, double* jacobian) const override {
     r = x;
     r[0] = checked(r[0]);
-    if (jacobian != nullptr) Eigen::Map<Eigen::MatrixXd>(jacobian, x.size(), x.size()).setIdentity();
+    if (jacobian != nullptr)
+      Eigen::Map<Eigen::MatrixXd>(jacobian, x.size(), x.size()).setIdentity();
   }
 
  private:

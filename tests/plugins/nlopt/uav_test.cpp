@@ -10,13 +10,12 @@
 namespace columba::test {
 namespace {
 
-INSTANTIATE_TEST_SUITE_P(
-    NloptPlugin, RefinerOnUav,
-    ::testing::Values(UavCase{"nlopt:LD_MMA", nlohmann::json::object(), 0.5},
-                      UavCase{"nlopt:LD_LBFGS", nlohmann::json::object(), 0.5},
-                      UavCase{"nlopt:LD_CCSAQ", nlohmann::json::object(), 0.5},
-                      UavCase{"nlopt:LN_SBPLX", {{"initial_step", 0.02}}, 0.5},
-                      UavCase{"nlopt:LN_BOBYQA", {{"maxeval", 400}}, 0.9}));
+INSTANTIATE_TEST_SUITE_P(NloptPlugin, RefinerOnUav,
+                         ::testing::Values(UavCase{"nlopt:LD_MMA", nlohmann::json::object(), 0.5},
+                                           UavCase{"nlopt:LD_LBFGS", nlohmann::json::object(), 0.5},
+                                           UavCase{"nlopt:LD_CCSAQ", nlohmann::json::object(), 0.5},
+                                           UavCase{"nlopt:LN_SBPLX", {{"initial_step", 0.02}}, 0.5},
+                                           UavCase{"nlopt:LN_BOBYQA", {{"maxeval", 400}}, 0.9}));
 
 }  // namespace
 }  // namespace columba::test

@@ -1,13 +1,13 @@
 // The formulas of docs/spec.md §1.2-1.4 one by one, against values worked out by hand.
 
+#include "formulas.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cfloat>
 #include <cmath>
 #include <numbers>
 #include <vector>
-
-#include "formulas.hpp"
 
 namespace columba::pio {
 namespace {
@@ -49,8 +49,7 @@ TEST(PioFormulas, LogisticSequenceFromFixedSeed) {
 TEST(PioFormulas, ChaoticSeedRedrawsNearFixedPoints) {
   for (double u : {0.0, 0.0009, 0.2495, 0.2505, 0.5, 0.7509, 0.9991, 1.0})
     EXPECT_TRUE(near_fixed_point(u)) << u;
-  for (double u : {0.0011, 0.1, 0.2488, 0.4, 0.7511, 0.9})
-    EXPECT_FALSE(near_fixed_point(u)) << u;
+  for (double u : {0.0011, 0.1, 0.2488, 0.4, 0.7511, 0.9}) EXPECT_FALSE(near_fixed_point(u)) << u;
 
   // Component 0: 0.5004 is redrawn, 0.3 kept. Component 1: four near-misses, then 0.6.
   const std::vector<double> script = {0.5004, 0.3, 0.2495, 0.0005, 0.9995, 0.7509, 0.6};
@@ -73,8 +72,7 @@ TEST(PioFormulas, GeometricScheduleFromThePaperSettings) {
 TEST(PioFormulas, HalvingScheduleNeverBelowOne) {
   const std::vector<std::int64_t> expected = {150, 75, 38, 19, 10, 5, 3, 2, 1, 1};
   std::vector<std::int64_t> schedule = {150};
-  while (schedule.size() < expected.size())
-    schedule.push_back(halving_population(schedule.back()));
+  while (schedule.size() < expected.size()) schedule.push_back(halving_population(schedule.back()));
   EXPECT_EQ(schedule, expected);
 }
 

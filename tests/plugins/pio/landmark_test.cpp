@@ -1,12 +1,13 @@
 // The shared phases on their own: survivor choice, the landmark move, the initial swarm.
 
+#include "landmark.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
 #include "columba/context.hpp"
 #include "columba/evaluator.hpp"
-#include "landmark.hpp"
 #include "swarm.hpp"
 
 namespace columba::pio {
@@ -72,8 +73,7 @@ TEST(PioLandmark, FeasibilityRulesRankFeasiblePointsFirst) {
   swarm.violation = Vector::Map(std::vector<double>{0.0, 0.4, 0.0, 0.2}.data(), 4);
   OptionSet declared;
   declare_constraint_handling(declared);
-  swarm.rule =
-      FeasibilityRule(declared.resolve({{"constraint_handling", "feasibility"}}, "test"));
+  swarm.rule = FeasibilityRule(declared.resolve({{"constraint_handling", "feasibility"}}, "test"));
   // Feasible 0 (f = 2) and 2 (f = 3) first, then by violation: 3 (0.2), 1 (0.4).
   EXPECT_EQ(ranking(swarm), (std::vector<Eigen::Index>{0, 2, 3, 1}));
   // Deb's fitness: f where feasible, the worst feasible f (3) plus the violation elsewhere.
@@ -176,7 +176,7 @@ TEST(PioSwarm, EvaluateUpdatesBestsGreedily) {
   Evaluator evaluator(plane, Budget{}, nullptr);
   Random random(1);
   Context context(evaluator, random, Budget{});
-  swarm.x.col(0) = Vector::Zero(2);  // cost 0 < 4: new personal and global best
+  swarm.x.col(0) = Vector::Zero(2);           // cost 0 < 4: new personal and global best
   swarm.x.col(1) = Vector::Constant(2, 3.0);  // cost 18 > 2: personal best stays
   evaluate(swarm, context);
   EXPECT_EQ(swarm.best_cost[0], 0.0);

@@ -44,25 +44,60 @@ TEST(PioOptions, TheLibraryExportsThreeSolvers) {
 
 TEST(PioOptions, EachSolverDeclaresItsOwnOptions) {
   using Names = std::vector<std::string>;
-  EXPECT_EQ(option_names("pio"), (Names{"population", "Nc1", "Nc2", "R", "landmark_center", "constraint_handling", "epsilon_cp", "epsilon_tc"}));
+  EXPECT_EQ(option_names("pio"), (Names{"population", "Nc1", "Nc2", "R", "landmark_center",
+                                        "constraint_handling", "epsilon_cp", "epsilon_tc"}));
   EXPECT_EQ(option_names("qpio"),
-            (Names{"population", "Nc1", "Nc2", "R", "landmark_center", "constraint_handling", "epsilon_cp", "epsilon_tc", "q", "sign_draw"}));
-  EXPECT_EQ(option_names("aoqpio"),
-            (Names{"population", "Nc1", "Nc2", "R", "landmark_center", "constraint_handling", "epsilon_cp", "epsilon_tc", "q", "sign_draw", "init",
-                   "chaotic_pool", "mu", "adaptive_r", "a", "b", "landmark",
-                   "population_schedule", "compression_clock", "w", "s", "N_dec"}));
+            (Names{"population", "Nc1", "Nc2", "R", "landmark_center", "constraint_handling",
+                   "epsilon_cp", "epsilon_tc", "q", "sign_draw"}));
+  EXPECT_EQ(option_names("aoqpio"), (Names{"population",
+                                           "Nc1",
+                                           "Nc2",
+                                           "R",
+                                           "landmark_center",
+                                           "constraint_handling",
+                                           "epsilon_cp",
+                                           "epsilon_tc",
+                                           "q",
+                                           "sign_draw",
+                                           "init",
+                                           "chaotic_pool",
+                                           "mu",
+                                           "adaptive_r",
+                                           "a",
+                                           "b",
+                                           "landmark",
+                                           "population_schedule",
+                                           "compression_clock",
+                                           "w",
+                                           "s",
+                                           "N_dec"}));
 }
 
 TEST(PioOptions, DefaultsAreTable1AndTheSpec) {
   const nlohmann::json values =
       registry().resolve_options(ComponentKind::solver, "aoqpio", nullptr).json();
-  const nlohmann::json expected = {
-      {"population", 150}, {"Nc1", 150}, {"Nc2", 200}, {"R", 0.2},
-      {"landmark_center", "weighted_mean"}, {"q", 0.5}, {"sign_draw", "independent"},
-      {"init", "chaotic"}, {"chaotic_pool", 1}, {"mu", 4.0}, {"adaptive_r", true},
-      {"a", 1.0}, {"b", 100.0}, {"landmark", "adaptive"}, {"population_schedule", "geometric"},
-      {"compression_clock", "phase"}, {"w", 0.8}, {"s", 0.5}, {"N_dec", 10},
-      {"constraint_handling", "penalty"}, {"epsilon_cp", 5.0}, {"epsilon_tc", 0.2}};
+  const nlohmann::json expected = {{"population", 150},
+                                   {"Nc1", 150},
+                                   {"Nc2", 200},
+                                   {"R", 0.2},
+                                   {"landmark_center", "weighted_mean"},
+                                   {"q", 0.5},
+                                   {"sign_draw", "independent"},
+                                   {"init", "chaotic"},
+                                   {"chaotic_pool", 1},
+                                   {"mu", 4.0},
+                                   {"adaptive_r", true},
+                                   {"a", 1.0},
+                                   {"b", 100.0},
+                                   {"landmark", "adaptive"},
+                                   {"population_schedule", "geometric"},
+                                   {"compression_clock", "phase"},
+                                   {"w", 0.8},
+                                   {"s", 0.5},
+                                   {"N_dec", 10},
+                                   {"constraint_handling", "penalty"},
+                                   {"epsilon_cp", 5.0},
+                                   {"epsilon_tc", 0.2}};
   EXPECT_EQ(values, expected);
 }
 
@@ -89,8 +124,8 @@ TEST(PioOptions, NdecMustNotExceedThePopulation) {
   EXPECT_NE(message.find("N_dec (10) must not exceed the population N (8)"), std::string::npos)
       << message;
   // With the halving landmark N_dec plays no part, so it is not held against the population.
-  EXPECT_NO_THROW(registry().make_solver("aoqpio", {{"population", 8}, {"N_dec", 10},
-                                                    {"landmark", "halving"}}));
+  EXPECT_NO_THROW(registry().make_solver(
+      "aoqpio", {{"population", 8}, {"N_dec", 10}, {"landmark", "halving"}}));
 }
 
 TEST(PioOptions, LiteralScheduleMustKeepAPigeon) {

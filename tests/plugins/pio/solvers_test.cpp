@@ -20,12 +20,30 @@ namespace {
 // One run, described fluently: Job("aoqpio").on("rastrigin").seeded(3).
 struct Job {
   explicit Job(std::string name) : solver(std::move(name)) {}
-  Job& with(nlohmann::json value) { options = std::move(value); return *this; }
-  Job& on(std::string name) { problem = std::move(name); return *this; }
-  Job& seeded(std::uint64_t value) { seed = value; return *this; }
-  Job& limited(Budget value) { budget = value; return *this; }
-  Job& threaded(int value) { threads = value; return *this; }
-  Job& from(Vector point) { start.push_back(std::move(point)); return *this; }
+  Job& with(nlohmann::json value) {
+    options = std::move(value);
+    return *this;
+  }
+  Job& on(std::string name) {
+    problem = std::move(name);
+    return *this;
+  }
+  Job& seeded(std::uint64_t value) {
+    seed = value;
+    return *this;
+  }
+  Job& limited(Budget value) {
+    budget = value;
+    return *this;
+  }
+  Job& threaded(int value) {
+    threads = value;
+    return *this;
+  }
+  Job& from(Vector point) {
+    start.push_back(std::move(point));
+    return *this;
+  }
 
   std::string solver;
   nlohmann::json options = nlohmann::json::object();
@@ -36,19 +54,36 @@ struct Job {
   std::vector<Vector> start;
 };
 
-Budget evaluations(std::int64_t n) { Budget b; b.evaluations = n; return b; }
-Budget iterations(std::int64_t n) { Budget b; b.iterations = n; return b; }
-Budget seconds(double s) { Budget b; b.seconds = s; return b; }
-Budget target(double cost) { Budget b; b.target = cost; return b; }
+Budget evaluations(std::int64_t n) {
+  Budget b;
+  b.evaluations = n;
+  return b;
+}
+Budget iterations(std::int64_t n) {
+  Budget b;
+  b.iterations = n;
+  return b;
+}
+Budget seconds(double s) {
+  Budget b;
+  b.seconds = s;
+  return b;
+}
+Budget target(double cost) {
+  Budget b;
+  b.target = cost;
+  return b;
+}
 
-// Sum of (x_i - c_i)^2 around c_i = 1.5 + 0.1 i on [-5.12, 5.12]^D: the registry's sphere, rastrigin
-// and ackley have their optimum at the origin, where an update that drifts towards 0 (a sign
-// error in Eq. 10, say) lands by accident and looks like convergence. Here it cannot.
+// Sum of (x_i - c_i)^2 around c_i = 1.5 + 0.1 i on [-5.12, 5.12]^D: the registry's sphere,
+// rastrigin and ackley have their optimum at the origin, where an update that drifts towards 0 (a
+// sign error in Eq. 10, say) lands by accident and looks like convergence. Here it cannot.
 class ShiftedSphere final : public Problem {
  public:
   explicit ShiftedSphere(Eigen::Index dimension)
       : bounds_{Vector::Constant(dimension, -5.12), Vector::Constant(dimension, 5.12)},
-        center_(Vector::LinSpaced(dimension, 1.5, 1.5 + 0.1 * static_cast<double>(dimension - 1))) {}
+        center_(Vector::LinSpaced(dimension, 1.5, 1.5 + 0.1 * static_cast<double>(dimension - 1))) {
+  }
   std::string name() const override { return "shifted_sphere"; }
   const Bounds& bounds() const override { return bounds_; }
   double evaluate(ConstVectorRef x) const override { return (x - center_).squaredNorm(); }
@@ -108,23 +143,25 @@ TEST_P(PioQuality, ReachesTheMeasuredCost) {
 
 INSTANTIATE_TEST_SUITE_P(
     Benchmarks30D, PioQuality,
-    testing::Values(Quality{"pio", "sphere", 100}, Quality{"pio", "rosenbrock", 1.15e5},
-                    Quality{"pio", "rastrigin", 210}, Quality{"pio", "ackley", 19},
-                    Quality{"qpio", "sphere", 15}, Quality{"qpio", "rosenbrock", 42000},
-                    Quality{"qpio", "rastrigin", 200}, Quality{"qpio", "ackley", 15},
-                    Quality{"aoqpio", "sphere", 0.25}, Quality{"aoqpio", "rosenbrock", 375},
-                    Quality{"aoqpio", "rastrigin", 105}, Quality{"aoqpio", "ackley", 5.5},
-                    Quality{"pio", "sphere", 33, R"({"Nc1": 1, "Nc2": 40})", "_early_landmark"},
-                    Quality{"qpio", "sphere", 30, R"({"Nc1": 1, "Nc2": 40})", "_early_landmark"},
-                    Quality{"aoqpio", "sphere", 70, R"({"Nc1": 1, "Nc2": 40})", "_early_landmark"},
-                    Quality{"aoqpio", "sphere", 3e-9, R"({"Nc1": 1, "Nc2": 40, "landmark_center": "paper"})", "_early_paper_center"},
-                    Quality{"pio", "shifted_sphere", 135}, Quality{"qpio", "shifted_sphere", 60},
-                    Quality{"aoqpio", "shifted_sphere", 0.06},
-                    Quality{"pio", "shifted_sphere", 245, R"({"Nc1": 1, "Nc2": 40})", "_early_landmark"},
-                    Quality{"aoqpio", "shifted_sphere", 280, R"({"Nc1": 1, "Nc2": 40})", "_early_landmark"},
-                    Quality{"pio", "styblinski_tang", -800}, Quality{"qpio", "styblinski_tang", -680},
-                    Quality{"aoqpio", "styblinski_tang", -880},
-                    Quality{"aoqpio", "styblinski_tang", -570, R"({"Nc1": 1, "Nc2": 40})", "_early_landmark"}),
+    testing::Values(
+        Quality{"pio", "sphere", 100}, Quality{"pio", "rosenbrock", 1.15e5},
+        Quality{"pio", "rastrigin", 210}, Quality{"pio", "ackley", 19},
+        Quality{"qpio", "sphere", 15}, Quality{"qpio", "rosenbrock", 42000},
+        Quality{"qpio", "rastrigin", 200}, Quality{"qpio", "ackley", 15},
+        Quality{"aoqpio", "sphere", 0.25}, Quality{"aoqpio", "rosenbrock", 375},
+        Quality{"aoqpio", "rastrigin", 105}, Quality{"aoqpio", "ackley", 5.5},
+        Quality{"pio", "sphere", 33, R"({"Nc1": 1, "Nc2": 40})", "_early_landmark"},
+        Quality{"qpio", "sphere", 30, R"({"Nc1": 1, "Nc2": 40})", "_early_landmark"},
+        Quality{"aoqpio", "sphere", 70, R"({"Nc1": 1, "Nc2": 40})", "_early_landmark"},
+        Quality{"aoqpio", "sphere", 3e-9, R"({"Nc1": 1, "Nc2": 40, "landmark_center": "paper"})",
+                "_early_paper_center"},
+        Quality{"pio", "shifted_sphere", 135}, Quality{"qpio", "shifted_sphere", 60},
+        Quality{"aoqpio", "shifted_sphere", 0.06},
+        Quality{"pio", "shifted_sphere", 245, R"({"Nc1": 1, "Nc2": 40})", "_early_landmark"},
+        Quality{"aoqpio", "shifted_sphere", 280, R"({"Nc1": 1, "Nc2": 40})", "_early_landmark"},
+        Quality{"pio", "styblinski_tang", -800}, Quality{"qpio", "styblinski_tang", -680},
+        Quality{"aoqpio", "styblinski_tang", -880},
+        Quality{"aoqpio", "styblinski_tang", -570, R"({"Nc1": 1, "Nc2": 40})", "_early_landmark"}),
     [](const testing::TestParamInfo<Quality>& info) {
       return std::string(info.param.solver) + "_" + info.param.problem + info.param.label;
     });
@@ -150,19 +187,17 @@ TEST(PioSchedule, HalvingLandmarkAndChaoticPool) {
   // 75+38+19+10+5+3+2 then 43 steps of one pigeon.
   EXPECT_EQ(run(Job("pio")).evaluations, 150 + 22500 + 152 + 43);
   EXPECT_EQ(run(Job("qpio")).evaluations, 150 + 22500 + 152 + 43);
-  EXPECT_EQ(run(Job("aoqpio").with({{"chaotic_pool", 3}})).evaluations,
-            450 + 22500 + 947);
+  EXPECT_EQ(run(Job("aoqpio").with({{"chaotic_pool", 3}})).evaluations, 450 + 22500 + 947);
   const Result literal = run(Job("aoqpio").with({{"population_schedule", "paper"}}));
   EXPECT_EQ(literal.evaluations, 150 + 22500 + 50 * 110);
   EXPECT_EQ(literal.trace.back().population, 110);
 }
 
 TEST(PioSchedule, AoqpioWithItsChangesRevertedIsQpio) {
-  const nlohmann::json reverted = {{"init", "uniform"}, {"adaptive_r", false},
-                                   {"landmark", "halving"}};
+  const nlohmann::json reverted = {
+      {"init", "uniform"}, {"adaptive_r", false}, {"landmark", "halving"}};
   for (const char* problem : {"sphere", "rastrigin"})
-    expect_identical(run(Job("aoqpio").with(reverted).on(problem)),
-                     run(Job("qpio").on(problem)));
+    expect_identical(run(Job("aoqpio").with(reverted).on(problem)), run(Job("qpio").on(problem)));
 }
 
 // Every option must reach the run: changing any one of them from its default changes the result.

@@ -2,11 +2,11 @@
 
 #include "columba_raster/elevation_grid.hpp"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "columba/error.hpp"
 
@@ -101,9 +101,9 @@ TEST(ElevationGrid, RejectsBadShapes) {
   EXPECT_THROW(ElevationGrid(2, 2, std::vector<double>(3, 0.0)), Error);
   EXPECT_THROW(ElevationGrid(2, 2, std::vector<double>(4, 0.0), GeoTransform{0, 0, 0.0, 1.0}),
                Error);
-  EXPECT_THROW(ElevationGrid(2, 2, std::vector<double>(4, 0.0),
-                             GeoTransform{std::nan(""), 0, 1.0, 1.0}),
-               Error);
+  EXPECT_THROW(
+      ElevationGrid(2, 2, std::vector<double>(4, 0.0), GeoTransform{std::nan(""), 0, 1.0, 1.0}),
+      Error);
 }
 
 }  // namespace

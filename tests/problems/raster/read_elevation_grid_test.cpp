@@ -1,12 +1,12 @@
 // Reading rasters through GDAL: a small GeoTIFF written here and read back, and files that are
 // not elevation rasters.
 
+#include <gdal_priv.h>
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <string>
 #include <vector>
-
-#include <gdal_priv.h>
-#include <gtest/gtest.h>
 
 #include "columba/error.hpp"
 #include "columba_raster/elevation_grid.hpp"
@@ -21,9 +21,18 @@ constexpr double kNodata = -9999.0;
 
 // Raw cell values, row-major; cell (2, 0) is nodata.
 std::vector<float> raw_cells() {
-  return {10.0F, 11.0F, 12.5F, 13.0F,   //
-          20.0F, 21.0F, 22.0F, 23.0F,   //
-          static_cast<float>(kNodata), 31.0F, 32.0F, 33.25F};
+  return {10.0F,
+          11.0F,
+          12.5F,
+          13.0F,  //
+          20.0F,
+          21.0F,
+          22.0F,
+          23.0F,  //
+          static_cast<float>(kNodata),
+          31.0F,
+          32.0F,
+          33.25F};
 }
 
 struct TiffSpec {

@@ -1,8 +1,8 @@
 // `columba evaluate --problem spso_uav --x FILE` prints the report of one path.
 
-#include <string>
-
 #include <gtest/gtest.h>
+
+#include <string>
 
 #include "test_support.hpp"
 
@@ -32,8 +32,7 @@ TEST(SpsoCli, AMissingTerrainIsAUsageError) {
   columba::test::write_file(dir / "x.txt", kPath);
   const auto result = columba::test::run_command(
       columba::test::cli() + " evaluate --problem spso_uav --problem-opt nodes=2 " +
-      "--problem-opt terrain=" + (dir / "gone.tif").string() + " --x " +
-      (dir / "x.txt").string());
+      "--problem-opt terrain=" + (dir / "gone.tif").string() + " --x " + (dir / "x.txt").string());
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_NE(result.err.find("gone.tif"), std::string::npos) << result.err;
 }

@@ -1,10 +1,10 @@
 // Costs computed by hand on terrains written by the test, one quirk of MyCost.m at a time.
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <numbers>
-
-#include <gtest/gtest.h>
 
 #include "spso_test_terrain.hpp"
 #include "test_support.hpp"
@@ -33,8 +33,8 @@ class SpsoCost : public ::testing::Test {
 
   static nlohmann::json report(const std::filesystem::path& terrain, int n, const Vector& x,
                                const std::string& heights = "single") {
-    const auto problem = make_spso({{"terrain", terrain.string()}, {"nodes", n},
-                                    {"heights", heights}});
+    const auto problem =
+        make_spso({{"terrain", terrain.string()}, {"nodes", n}, {"heights", heights}});
     const nlohmann::json r = problem->report(x);
     const double cost = problem->evaluate(x);
     if (std::isfinite(cost)) {
@@ -98,8 +98,8 @@ TEST_F(SpsoCost, TheDangerZoneCostsItsDepth) {
 // Node 2 climbs 40 straight up from node 1. Its climb angle is paired with the run of the nearest
 // segment with a horizontal extent (385), so neither neighbour sees a 90-degree climb.
 TEST_F(SpsoCost, AVerticalSegmentBorrowsItsNeighboursRun) {
-  const nlohmann::json r = report(
-      flat(), 4, nodes({200, 200, 200, 800}, {485, 485, 870, 870}, {150, 190, 150, 150}));
+  const nlohmann::json r =
+      report(flat(), 4, nodes({200, 200, 200, 800}, {485, 485, 870, 870}, {150, 190, 150, 150}));
   EXPECT_DOUBLE_EQ(r.at("length_cost").get<double>(),
                    385.0 + 40.0 + std::sqrt(385.0 * 385.0 + 40.0 * 40.0) + 600.0 + 70.0);
   EXPECT_EQ(r.at("altitude_cost").get<double>(), 40.0);
@@ -118,13 +118,13 @@ TEST_F(SpsoCost, AVerticalFirstSegmentClimbsAtNinetyDegrees) {
 }
 
 TEST_F(SpsoCost, CellsAreFoundByRoundingHalfAwayFromZero) {
-  const nlohmann::json r = report(
-      indexed(), 3, nodes({200.5, 200.49, 10.0}, {100.5, 100.49, 10.0}, {150, 150, 150}));
+  const nlohmann::json r =
+      report(indexed(), 3, nodes({200.5, 200.49, 10.0}, {100.5, 100.49, 10.0}, {150, 150, 150}));
   const nlohmann::json& path = r.at("path");
   EXPECT_EQ(path[0][2].get<double>(), 150.0 + 100000 + 200 - 50000);  // start: H(100, 200)
   EXPECT_EQ(path[1][2].get<double>(), 150.0 + 101000 + 201 - 50000);  // H(101, 201)
   EXPECT_EQ(path[2][2].get<double>(), 150.0 + 100000 + 200 - 50000);  // H(100, 200)
-  EXPECT_EQ(path[3][2].get<double>(), 150.0);  // H(10, 10) < 0 is set to 0
+  EXPECT_EQ(path[3][2].get<double>(), 150.0);                         // H(10, 10) < 0 is set to 0
 }
 
 // H is single precision, so MATLAB adds z + H in single: 150.3 + 51201 is not 51351.3.
@@ -148,8 +148,7 @@ TEST_F(SpsoCost, OctaveImreadFlattensEveryAltitude) {
 // Start -> (800, 100) -> goal keeps clear of every threat, so only the node decides.
 TEST_F(SpsoCost, NodesBelowGroundOrOffTheGridCostInfinity) {
   const auto problem = make_spso({{"terrain", flat().string()}, {"nodes", 1}});
-  EXPECT_DOUBLE_EQ(problem->evaluate(nodes({800}, {100}, {150})),
-                   5.0 * (600.0 + 700.0) + 90.0);
+  EXPECT_DOUBLE_EQ(problem->evaluate(nodes({800}, {100}, {150})), 5.0 * (600.0 + 700.0) + 90.0);
   EXPECT_EQ(problem->evaluate(nodes({800}, {100}, {-1})), kInf);
   EXPECT_EQ(problem->evaluate(nodes({0.4}, {100}, {150})), kInf);
   EXPECT_EQ(problem->evaluate(nodes({1045.5}, {100}, {150})), kInf);

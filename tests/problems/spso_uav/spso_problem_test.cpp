@@ -1,9 +1,9 @@
 // The problem's declaration: bounds, options, report fields, the bundled terrain and bad files.
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numbers>
-
-#include <gtest/gtest.h>
 
 #include "columba/error.hpp"
 #include "spso_test_terrain.hpp"
@@ -69,10 +69,10 @@ TEST(SpsoProblem, SphericalStepsAreChainedAndClipped) {
   EXPECT_EQ(path[2][0].get<double>(), 300.0 + 80.0 * std::cos(q));
   EXPECT_EQ(path[3][0].get<double>(), 1045.0);
   // The same nodes given as Cartesian, heights above ground 150, 200 (clipped) and 200.
-  const Vector cartesian = nodes(
-      {path[1][0].get<double>(), path[2][0].get<double>(), path[3][0].get<double>()},
-      {path[1][1].get<double>(), path[2][1].get<double>(), path[3][1].get<double>()},
-      {150.0, 200.0, 200.0});
+  const Vector cartesian =
+      nodes({path[1][0].get<double>(), path[2][0].get<double>(), path[3][0].get<double>()},
+            {path[1][1].get<double>(), path[2][1].get<double>(), path[3][1].get<double>()},
+            {150.0, 200.0, 200.0});
   EXPECT_EQ(make_spso({{"nodes", 3}})->report(cartesian).at("path"), path);
 }
 
@@ -80,8 +80,8 @@ TEST(SpsoProblem, ReportsEveryTermAndThePath) {
   const auto problem = make_spso(nullptr);
   const Vector x = (problem->bounds().lower + problem->bounds().upper) / 2.0;
   const nlohmann::json r = problem->report(x);
-  for (const char* key : {"cost", "length_cost", "threat_cost", "altitude_cost",
-                          "smoothness_cost", "feasible", "path_length", "path"}) {
+  for (const char* key : {"cost", "length_cost", "threat_cost", "altitude_cost", "smoothness_cost",
+                          "feasible", "path_length", "path"}) {
     EXPECT_TRUE(r.contains(key)) << key;
   }
   ASSERT_EQ(r.at("path").size(), 12u);

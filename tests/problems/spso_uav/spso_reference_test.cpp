@@ -1,6 +1,8 @@
 // The bundled benchmark against the benchmark's own code: MyCost.m run by GNU Octave on points
 // chosen to exercise every branch (octave_reference.txt says how).
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -8,8 +10,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "spso_test_terrain.hpp"
 
@@ -45,7 +45,8 @@ std::vector<ReferencePoint> load_reference() {
   for (const auto& v : load_lines(SPSO_OCTAVE_REFERENCE)) {
     EXPECT_EQ(v.size(), 40u);
     if (v.size() != 40u) continue;
-    points.push_back({Eigen::Map<const Vector>(v.data(), 30), {v.begin() + 30, v.begin() + 35},
+    points.push_back({Eigen::Map<const Vector>(v.data(), 30),
+                      {v.begin() + 30, v.begin() + 35},
                       {v.begin() + 35, v.end()}});
   }
   return points;
@@ -65,7 +66,7 @@ double term(const nlohmann::json& report, const char* key) {
   return v.is_null() ? std::numeric_limits<double>::infinity() : v.get<double>();
 }
 
-void check(const std::string& heights, std::vector<double> ReferencePoint::* expected) {
+void check(const std::string& heights, std::vector<double> ReferencePoint::*expected) {
   const auto points = load_reference();
   ASSERT_GE(points.size(), 15u);
   const auto problem = make_spso({{"heights", heights}});

@@ -1,9 +1,9 @@
 #include "spso_test_terrain.hpp"
 
-#include <vector>
-
 #include <gdal_priv.h>
 #include <gtest/gtest.h>
+
+#include <vector>
 
 #include "test_support.hpp"
 

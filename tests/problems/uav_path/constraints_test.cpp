@@ -2,11 +2,12 @@
 // vectors), and ∇f and the Jacobian of g against central differences; the path form: its
 // decomposition sums to J, validity agrees with the violation, waypoints round-trip.
 
+#include "constraints.hpp"
+
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "constraints.hpp"
 #include "cost.hpp"
 #include "path_form.hpp"
 #include "uav_problem.hpp"
@@ -38,7 +39,8 @@ TEST_P(ConstrainedOnMap, ObjectivePlusPenaltyIsTheCost) {
   for (int trial = 0; trial < 20; ++trial) {
     const Vector x = random_sorted_point(m, engine);
     const CostTerms terms = forward(m, x.data(), thread_workspace(m), false);
-    const ConstrainedValue value = evaluate_constrained(m, x.data(), true, g.data(), nullptr, nullptr);
+    const ConstrainedValue value =
+        evaluate_constrained(m, x.data(), true, g.data(), nullptr, nullptr);
     EXPECT_EQ(value.cost, cost(m, x.data()));
     EXPECT_NEAR(value.objective + m.penalty * terms.violation, value.cost, 1e-12 * value.cost);
   }
@@ -58,7 +60,8 @@ Model with_threat_beside_the_track(const std::string& map) {
 TEST_P(ConstrainedOnMap, FeasibleExactlyWhenTheViolationIsZero) {
   std::mt19937_64 engine(5);
   int feasible = 0, trials = 0;
-  for (const Model& m : {test::bundled_model(GetParam()), with_threat_beside_the_track(GetParam())}) {
+  for (const Model& m :
+       {test::bundled_model(GetParam()), with_threat_beside_the_track(GetParam())}) {
     Vector g(constraint_count(m, true));
     for (int trial = 0; trial < 60; ++trial, ++trials) {
       const Vector x = trial < 30 ? random_sorted_point(m, engine)
@@ -143,9 +146,9 @@ TEST(ConstrainedForm, CanonicalPointSortsWaypointsAndKeepsTheCost) {
   UavPathProblem problem(test::bundled_model("map2"));
   std::mt19937_64 engine(17);
   std::uniform_real_distribution<double> unit(0, 1);
-  Vector x = problem.bounds().lower +
-             (problem.bounds().upper - problem.bounds().lower)
-                 .cwiseProduct(Vector::NullaryExpr(problem.dimension(), [&] { return unit(engine); }));
+  Vector x = problem.bounds().lower + (problem.bounds().upper - problem.bounds().lower)
+                                          .cwiseProduct(Vector::NullaryExpr(
+                                              problem.dimension(), [&] { return unit(engine); }));
   const Vector sorted = problem.canonical_point(x);
   EXPECT_EQ(problem.evaluate(sorted), problem.evaluate(x));
   Vector g(problem.constraint_count());

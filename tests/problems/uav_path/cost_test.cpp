@@ -1,13 +1,14 @@
 // The cost of docs/spec.md §2.3 on hand-worked scenarios, the bundled maps' straight lines, and the
 // report's terms.
 
+#include "cost.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 #include <random>
 
-#include "cost.hpp"
 #include "report.hpp"
 #include "uav_test_util.hpp"
 
@@ -57,8 +58,8 @@ TEST(Cost, OneWaypointWithTerrainAndThreatViolations) {
   const CostTerms t = forward(m, x, ws, false);
   EXPECT_NEAR(t.violation, terrain + inside, 1e-12);
   EXPECT_NEAR(t.threat, threat, 1e-15);
-  EXPECT_NEAR(cost(m, x),
-              0.5 * length + 0.3 * threat + 0.2 * altitude + 100 * (terrain + inside), 1e-10);
+  EXPECT_NEAR(cost(m, x), 0.5 * length + 0.3 * threat + 0.2 * altitude + 100 * (terrain + inside),
+              1e-10);
 
   const nlohmann::json r = report(m, x);
   EXPECT_EQ(r["feasible"], false);

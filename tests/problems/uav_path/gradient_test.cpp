@@ -1,12 +1,13 @@
 // The exact gradient and the least-squares Jacobian against central differences, and the
 // least-squares identity Σ r² = J on a feasible path.
 
+#include "gradient.hpp"
+
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "cost.hpp"
-#include "gradient.hpp"
 #include "least_squares.hpp"
 #include "uav_test_util.hpp"
 
@@ -18,7 +19,8 @@ using test::random_point;
 
 // |g_i − fd_i| ≤ 1e-6·‖g‖_∞ for every i: relative to the gradient's scale, since a component
 // that nearly cancels is only known to the finite difference's rounding error.
-void expect_matches_differences(const Vector& exact, const Vector& numeric, const std::string& where) {
+void expect_matches_differences(const Vector& exact, const Vector& numeric,
+                                const std::string& where) {
   const double scale = std::max(exact.lpNorm<Eigen::Infinity>(), 1.0);
   for (Eigen::Index i = 0; i < exact.size(); ++i) {
     EXPECT_NEAR(exact[i], numeric[i], 1e-6 * scale) << where << ", component " << i;
@@ -50,7 +52,8 @@ TEST_P(GradientOnMap, LeastSquaresJacobianMatchesCentralDifferences) {
   for (int trial = 0; trial < 3; ++trial) {
     const Vector x = random_point(m, engine);
     Vector r(rows);
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> jacobian(rows, m.dimension());
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> jacobian(rows,
+                                                                                    m.dimension());
     residuals(m, x.data(), r.data(), jacobian.data());
     for (int i = 0; i < m.dimension(); ++i) {
       Vector numeric(rows);
@@ -62,7 +65,8 @@ TEST_P(GradientOnMap, LeastSquaresJacobianMatchesCentralDifferences) {
         };
         numeric[row] = central_difference(f, x, i);
       }
-      expect_matches_differences(jacobian.col(i), numeric, GetParam() + " column " + std::to_string(i));
+      expect_matches_differences(jacobian.col(i), numeric,
+                                 GetParam() + " column " + std::to_string(i));
     }
   }
 }
@@ -103,9 +107,11 @@ TEST(LeastSquares, PenaltiesEnterAsSquaredHinges) {
   double squared_hinges = 0;
   Workspace& ws = thread_workspace(m);
   forward(m, x, ws, false);
-  for (int j = 0; j < m.check_count(); ++j) squared_hinges += terrain_hinge(m, ws, j) * terrain_hinge(m, ws, j);
+  for (int j = 0; j < m.check_count(); ++j)
+    squared_hinges += terrain_hinge(m, ws, j) * terrain_hinge(m, ws, j);
   EXPECT_GT(terms.violation, 0);
-  EXPECT_NEAR(r.squaredNorm(), terms.total - m.penalty * terms.violation + m.penalty * squared_hinges,
+  EXPECT_NEAR(r.squaredNorm(),
+              terms.total - m.penalty * terms.violation + m.penalty * squared_hinges,
               1e-10 * terms.total);
 }
 

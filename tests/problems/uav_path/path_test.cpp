@@ -1,5 +1,7 @@
 // The decision vector → path transform: frame orientation, the stable sort, the check points.
 
+#include "path.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,7 +10,6 @@
 #include <random>
 
 #include "cost.hpp"
-#include "path.hpp"
 #include "uav_test_util.hpp"
 
 namespace columba::uav {

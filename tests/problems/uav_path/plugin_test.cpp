@@ -27,7 +27,8 @@ TEST(Plugin, DefaultsToMap1WithThirtyWaypoints) {
 }
 
 TEST(Plugin, BoundsFollowTheScenario) {
-  const auto problem = bundled_registry().make_problem("uav_path", {{"map", "map3"}, {"waypoints", 2}});
+  const auto problem =
+      bundled_registry().make_problem("uav_path", {{"map", "map3"}, {"waypoints", 2}});
   const Bounds& b = problem->bounds();
   ASSERT_EQ(b.dimension(), 6);
   const double track = std::hypot(72.0, 85.0);
@@ -101,7 +102,8 @@ TEST(Plugin, ReportsTheWorldTheFiguresDraw) {
     }
   EXPECT_FALSE(world.contains("terrain"));
   ASSERT_EQ(world["threats"].size(), 5u);
-  EXPECT_EQ(world["threats"][2], nlohmann::json({{"x", 62.0}, {"y", 66.0}, {"radius", 10.0}, {"level", 60000.0}}));
+  EXPECT_EQ(world["threats"][2],
+            nlohmann::json({{"x", 62.0}, {"y", 66.0}, {"radius", 10.0}, {"level", 60000.0}}));
   EXPECT_EQ(world["start"], nlohmann::json({18.0, 20.0, 2.0}));
   EXPECT_EQ(world["goal"], nlohmann::json({90.0, 105.0, 2.0}));
 }

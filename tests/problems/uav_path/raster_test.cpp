@@ -1,9 +1,8 @@
 // uav_path over an elevation raster: a small GeoTIFF written here through GDAL, read back by the
 // scenario, differentiated, and planned over by PSO.
 
-#include <gtest/gtest.h>
-
 #include <gdal.h>
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
@@ -44,7 +43,8 @@ void write_hill(const std::filesystem::path& file) {
   std::vector<float> heights(kCells * kCells);
   for (int row = 0; row < kCells; ++row) {
     for (int column = 0; column < kCells; ++column) {
-      heights[row * kCells + column] = static_cast<float>(hill_metres(column * kCell, 20 - row * kCell));
+      heights[row * kCells + column] =
+          static_cast<float>(hill_metres(column * kCell, 20 - row * kCell));
     }
   }
   heights[2 * kCells + 2] = -9999;  // centred on (1, 19)
@@ -145,7 +145,8 @@ TEST_F(RasterTerrainTest, GradientAndJacobianMatchCentralDifferences) {
     Vector g(m.dimension());
     cost_and_gradient(m, x.data(), g.data());
     const Eigen::Index rows = residual_count(m);
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> jacobian(rows, m.dimension());
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> jacobian(rows,
+                                                                                    m.dimension());
     Vector r(rows), r_plus(rows), r_minus(rows);
     residuals(m, x.data(), r.data(), jacobian.data());
     const double scale = std::max(g.lpNorm<Eigen::Infinity>(), 1.0);

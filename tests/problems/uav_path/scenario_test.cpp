@@ -13,8 +13,6 @@
 namespace columba::uav {
 namespace {
 
-
-
 using nlohmann::json;
 
 // Builds the model (so the terrain-dependent checks run too) and returns the usage error message.
@@ -50,15 +48,23 @@ const Case kCases[] = {
     {"missing_nested", [](json& s) { s["bounds"].erase("z_max"); }, "key 'bounds.z_max': missing"},
     {"missing_threat_key", [](json& s) { s["threats"][0].erase("level"); },
      "key 'threats[0].level': missing"},
-    {"unknown", [](json& s) { s["colour"] = "red"; }, "key 'colour': unknown key (valid keys: name"},
-    {"unknown_nested", [](json& s) { s["terrain"]["gamma"] = 1; }, "key 'terrain.gamma': unknown key"},
+    {"unknown", [](json& s) { s["colour"] = "red"; },
+     "key 'colour': unknown key (valid keys: name"},
+    {"unknown_nested", [](json& s) { s["terrain"]["gamma"] = 1; },
+     "key 'terrain.gamma': unknown key"},
     {"type_integer", [](json& s) { s["waypoints"] = "30"; }, "key 'waypoints': must be an integer"},
     {"type_fraction", [](json& s) { s["waypoints"] = 2.5; }, "key 'waypoints': must be an integer"},
     {"type_number", [](json& s) { s["clearance"] = true; }, "key 'clearance': must be a number"},
     {"type_string", [](json& s) { s["name"] = 3; }, "key 'name': must be a string"},
-    {"type_object", [](json& s) { s["weights"] = json::array(); }, "key 'weights': must be an object"},
-    {"type_array", [](json& s) { s["threats"] = json::object(); }, "key 'threats': must be an array"},
-    {"point_size", [](json& s) { s["start"] = {1, 2}; }, "key 'start': must be an array of 3 numbers"},
+    {"type_object", [](json& s) { s["weights"] = json::array(); },
+     "key 'weights': must be an object"},
+    {"type_array", [](json& s) { s["threats"] = json::object(); },
+     "key 'threats': must be an array"},
+    {"point_size",
+     [](json& s) {
+       s["start"] = {1, 2};
+     },
+     "key 'start': must be an array of 3 numbers"},
     {"point_type", [](json& s) { s["goal"][1] = "y"; }, "key 'goal[1]': must be a number"},
     {"radius_zero", [](json& s) { s["threats"][0]["radius"] = 0; },
      "key 'threats[0].radius': must be > 0 (got 0)"},
@@ -73,14 +79,21 @@ const Case kCases[] = {
     {"half_width", [](json& s) { s["bounds"]["half_width"] = 0; },
      "key 'bounds.half_width': must be > 0"},
     {"clearance_negative", [](json& s) { s["clearance"] = -1; }, "key 'clearance': must be >= 0"},
-    {"same_xy", [](json& s) { s["goal"] = {0, 0, 5}; }, "key 'goal': must differ from start"},
+    {"same_xy",
+     [](json& s) {
+       s["goal"] = {0, 0, 5};
+     },
+     "key 'goal': must differ from start"},
     {"start_in_threat",
      [](json& s) {
        s["threats"][0]["x"] = 0.5;
        s["threats"][0]["y"] = 0.5;
      },
      "key 'start': the point lies inside threats[0]"},
-    {"goal_in_threat", [](json& s) { s["threats"][0] = {{"x", 10}, {"y", 1}, {"radius", 2}, {"level", 1}}; },
+    {"goal_in_threat",
+     [](json& s) {
+       s["threats"][0] = {{"x", 10}, {"y", 1}, {"radius", 2}, {"level", 1}};
+     },
      "key 'goal': the point lies inside threats[0]"},
     {"start_below_terrain", [](json& s) { s["start"][2] = 0.4; },
      "key 'start': z = 0.4 is below the terrain plus clearance"},

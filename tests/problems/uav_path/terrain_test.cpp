@@ -1,5 +1,7 @@
-// The analytic terrain against docs/spec.md §2.1 written with std::sin, its gradient against central
-// differences, and the branch-free sin/cos it uses against glibc.
+// The analytic terrain against docs/spec.md §2.1 written with std::sin, its gradient against
+// central differences, and the branch-free sin/cos it uses against glibc.
+
+#include "terrain.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +9,6 @@
 #include <random>
 
 #include "fast_math.hpp"
-#include "terrain.hpp"
 
 namespace columba::uav {
 namespace {
@@ -16,8 +17,8 @@ const AnalyticTerrainSpec kMapTerrain{0.21, 0.27, 2.0};
 
 double reference_height(const AnalyticTerrainSpec& s, double x, double y) {
   const double r = std::sqrt(x * x + y * y);
-  return s.amplitude *
-         std::abs(std::sin(x / 5 + 1) + std::sin(y / 5) + std::cos(s.alpha * r) + std::sin(s.beta * r));
+  return s.amplitude * std::abs(std::sin(x / 5 + 1) + std::sin(y / 5) + std::cos(s.alpha * r) +
+                                std::sin(s.beta * r));
 }
 
 TEST(FastMath, SinCosWithinTwoUlpOfGlibc) {
@@ -59,8 +60,12 @@ TEST(Terrain, GradientMatchesCentralDifferences) {
     double x = draw(engine), y = draw(engine), z = 0, zx = 0, zy = 0;
     terrain.heights(1, &x, &y, &z, &zx, &zy);
     const double h = 1e-6;
-    const double fx = (reference_height(kMapTerrain, x + h, y) - reference_height(kMapTerrain, x - h, y)) / (2 * h);
-    const double fy = (reference_height(kMapTerrain, x, y + h) - reference_height(kMapTerrain, x, y - h)) / (2 * h);
+    const double fx =
+        (reference_height(kMapTerrain, x + h, y) - reference_height(kMapTerrain, x - h, y)) /
+        (2 * h);
+    const double fy =
+        (reference_height(kMapTerrain, x, y + h) - reference_height(kMapTerrain, x, y - h)) /
+        (2 * h);
     if (z < 1e-4) continue;  // next to the crease of |·|, where the difference straddles the kink
     EXPECT_NEAR(zx, fx, 1e-7) << x << ", " << y;
     EXPECT_NEAR(zy, fy, 1e-7) << x << ", " << y;

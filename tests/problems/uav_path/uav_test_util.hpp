@@ -2,10 +2,9 @@
 // Shared helpers of the uav_path tests: a small scenario to mutate, models built from JSON, and
 // the straight-line decision vector.
 
+#include <nlohmann/json.hpp>
 #include <random>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "bundled_maps.hpp"
 #include "columba/types.hpp"
@@ -49,8 +48,8 @@ inline Vector straight_line(const Model& m, double h) {
 
 // A decision vector drawn uniformly in the bounds (waypoints in any order).
 inline Vector random_point(const Model& m, std::mt19937_64& engine) {
-  std::uniform_real_distribution<double> u(0, m.track_length), v(-m.scenario.half_width,
-                                                                 m.scenario.half_width);
+  std::uniform_real_distribution<double> u(0, m.track_length),
+      v(-m.scenario.half_width, m.scenario.half_width);
   std::uniform_real_distribution<double> h(m.scenario.z_min, m.scenario.z_max);
   Vector x(m.dimension());
   for (int i = 0; i < m.waypoints; ++i) {

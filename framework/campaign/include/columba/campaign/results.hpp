@@ -6,10 +6,9 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace columba::campaign {
 
@@ -28,7 +27,8 @@ ResultsScan scan_results(const std::filesystem::path& file);
 void drop_torn_line(const std::filesystem::path& file, const ResultsScan& scan);
 
 // For readers (table, plot): the records, with a warning on stderr about a torn last line (the
-// file is left alone: a campaign may still be writing it). A missing or empty file is a usage error.
+// file is left alone: a campaign may still be writing it). A missing or empty file is a usage
+// error.
 std::vector<nlohmann::json> read_results(const std::filesystem::path& file);
 
 class ResultsWriter {

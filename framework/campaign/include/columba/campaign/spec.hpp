@@ -7,7 +7,8 @@
 //                  {"label": "AOQPIO+BOBYQA", "solver": "aoqpio -> nlopt:LN_BOBYQA",
 //                   "options": [{"Nc1": 150}, {}]},
 //                  {"label": "PSO+LM", "stages": [{"solver": "pso"},
-//                                                 {"solver": "ceres:lm", "budget": {"evaluations": 5000}}]}],
+//                                                 {"solver": "ceres:lm", "budget": {"evaluations":
+//                                                 5000}}]}],
 //    "budget": {"evaluations": null, "seconds": null, "iterations": null, "target": null}}
 //
 // A pipeline is either "solver" (a pipeline text) with "options" (an object for a one-stage
@@ -17,10 +18,9 @@
 // and non-empty; unknown keys are usage errors.
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "columba/budget.hpp"
 #include "columba/pipeline.hpp"

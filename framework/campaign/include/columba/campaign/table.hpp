@@ -3,11 +3,10 @@
 // Besides the run's own numbers (cost, time, evaluations), a row reads two report keys of
 // report_keys.hpp when every run has them: path_length and feasible.
 
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "columba/campaign/statistics.hpp"
 #include "columba/campaign/text_table.hpp"

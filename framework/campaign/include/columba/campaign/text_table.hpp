@@ -15,7 +15,7 @@ class TextTable {
   bool empty() const { return rows_.empty(); }
 
   void print(std::ostream& out, bool with_header = true) const;  // aligned columns
-  void print_markdown(std::ostream& out) const;  // | a | b |
+  void print_markdown(std::ostream& out) const;                  // | a | b |
   void print_csv(std::ostream& out) const;
 
  private:
