@@ -18,13 +18,14 @@
 namespace columba {
 
 struct Requirements {
-  bool gradient = false;                // Problem::has_gradient()
-  bool least_squares = false;           // Problem::has_least_squares()
+  bool gradient = false;       // Problem::has_gradient()
+  bool least_squares = false;  // Problem::has_least_squares()
+  bool start = false;          // a start point (local methods)
+  // Added in ABI 2, after the first three so that positional initialisers keep their meaning.
   bool constraints = false;             // Problem::has_constraints()
   bool constraint_derivatives = false;  // Problem::has_constraint_derivatives()
   bool path = false;                    // Problem::path_form() not null
   bool path_decomposition = false;      // ... and its cost decomposes into segment terms
-  bool start = false;                   // a start point (local methods)
 };
 
 class COLUMBA_EXPORT Solver {
