@@ -310,8 +310,9 @@ nlopt_result NloptSolver::optimize(nlopt_opt optimizer, const Problem& problem, 
   double value = 0.0;
   if (!constrained) return nlopt_optimize(optimizer, x.data(), &value);
   Evaluator& evaluator = context.evaluator();
-  Vector g(problem.constraint_count());
-  evaluator.evaluate_constrained(x, g);
+  // Without a screen every row goes to NLopt, and the start needs no evaluation of its own.
+  Vector g = Vector::Zero(problem.constraint_count());
+  if (settings_.screen) evaluator.evaluate_constrained(x, g);
   std::vector<int> rows = screened_rows(g, settings_.screen, {});
   for (;;) {
     add_constraints(optimizer, problem, objective, rows);
