@@ -28,6 +28,9 @@ add_library(columba_framework SHARED
   src/version.cpp
   ${commit_cpp})
 add_dependencies(columba_framework columba_commit)
+# The random engine's block conversions and Box-Muller vectorise only when selects may become
+# vector blends; values are unchanged: nothing reads floating-point exception flags.
+set_source_files_properties(src/random.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-ffp-contract=off")
 add_library(Columba::framework ALIAS columba_framework)
 target_include_directories(columba_framework PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

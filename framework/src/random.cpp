@@ -1,23 +1,179 @@
 #include "columba/random.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
-#include <numbers>
+
+#include "columba/vector_math.hpp"
 
 namespace columba {
+
+namespace {
+
+std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+
+// splitmix64's generator step, for expanding a seed into xoshiro's 256-bit state.
+std::uint64_t splitmix64(std::uint64_t& state) {
+  std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+using State = std::array<std::uint64_t, 4>;
+
+// One xoshiro256++ step of a single generator (the reference, for the jump).
+void advance(State& s) {
+  const std::uint64_t t = s[1] << 17;
+  s[2] ^= s[0];
+  s[3] ^= s[1];
+  s[1] ^= s[2];
+  s[0] ^= s[3];
+  s[2] ^= t;
+  s[3] = rotl(s[3], 45);
+}
+
+// The reference jump: advances a generator by 2^128 steps (the authors' polynomial).
+void jump(State& s) {
+  constexpr State polynomial = {0x180ec6d33cfd0abaULL, 0xd5a61266f0c9392cULL,
+                                0xa9582618e03fc9aaULL, 0x39abdc4529b1661cULL};
+  State jumped{};
+  for (const std::uint64_t word : polynomial) {
+    for (int b = 0; b < 64; ++b) {
+      if ((word >> b) & 1U)
+        for (int w = 0; w < 4; ++w) jumped[static_cast<std::size_t>(w)] ^= s[static_cast<std::size_t>(w)];
+      advance(s);
+    }
+  }
+  s = jumped;
+}
+
+}  // namespace
+
+Random::Random(std::uint64_t seed) : seed_(seed) {
+  std::uint64_t expander = seed;
+  State lane;
+  for (auto& word : lane) word = splitmix64(expander);
+  for (int k = 0; k < kLanes; ++k) {
+    for (std::size_t w = 0; w < 4; ++w) state_[w][static_cast<std::size_t>(k)] = lane[w];
+    jump(lane);
+  }
+}
+
+// The lanes' loop has no dependence between lanes, so it compiles to vector instructions; the
+// state is worked on in a local copy, which `out` cannot alias.
+COLUMBA_VECTOR_CLONES void Random::generate(std::uint64_t* __restrict out, std::size_t steps) {
+  alignas(64) auto s = state_;
+  for (std::size_t step = 0; step < steps; ++step, out += kLanes) {
+    for (std::size_t k = 0; k < kLanes; ++k) {
+      out[k] = rotl(s[0][k] + s[3][k], 23) + s[0][k];
+      const std::uint64_t t = s[1][k] << 17;
+      s[2][k] ^= s[0][k];
+      s[3][k] ^= s[1][k];
+      s[1][k] ^= s[2][k];
+      s[0][k] ^= s[3][k];
+      s[2][k] ^= t;
+      s[3][k] = rotl(s[3][k], 45);
+    }
+  }
+  state_ = s;
+}
+
+void Random::refill() {
+  generate(buffer_.data(), kBufferSize / kLanes);
+  next_ = 0;
+}
+
+void Random::words(std::uint64_t* out, std::size_t count) {
+  std::size_t done = 0;
+  while (done < count && next_ < kBufferSize) out[done++] = buffer_[static_cast<std::size_t>(next_++)];
+  const std::size_t whole = (count - done) / kLanes;
+  generate(out + done, whole);
+  done += whole * kLanes;
+  while (done < count) out[done++] = bits();
+}
 
 std::uint64_t Random::index(std::uint64_t n) {
   // Lemire's rejection: uniform without modulo bias.
   const std::uint64_t threshold = (0 - n) % n;
   for (;;) {
-    const std::uint64_t r = engine_();
+    const std::uint64_t r = bits();
     if (r >= threshold) return r % n;
   }
 }
 
+// In chunks through a small buffer on the stack, which stays in L1: converting in place would
+// write doubles over the words, reading one type through another's storage.
+void Random::uniform(std::span<double> out) {
+  constexpr std::size_t kChunk = 256;
+  std::array<std::uint64_t, kChunk> chunk;
+  for (std::size_t from = 0; from < out.size(); from += kChunk) {
+    const std::size_t n = std::min(kChunk, out.size() - from);
+    words(chunk.data(), n);
+    for (std::size_t j = 0; j < n; ++j) out[from + j] = to_unit(chunk[j]);
+  }
+}
+
+void Random::signs(std::span<double> out) {
+  for (std::size_t from = 0; from < out.size(); from += 64) {
+    const std::uint64_t word = bits();
+    const std::size_t n = std::min<std::size_t>(64, out.size() - from);
+    for (std::size_t b = 0; b < n; ++b) out[from + b] = ((word >> b) & 1U) != 0 ? 1.0 : -1.0;
+  }
+}
+
+void Random::uniform_positive(std::span<double> out) {
+  uniform(out);
+  for (double& x : out) x = 1.0 - x;
+}
+
+void Random::uniform(std::span<double> out, double low, double high) {
+  uniform(out);
+  for (double& x : out) x = low + (high - low) * x;
+}
+
+namespace {
+
+// One Box-Muller pair from u1 in (0, 1] and u2 in [0, 1).
+void box_muller(double u1, double u2, double& first, double& second) {
+  const double radius = std::sqrt(-2.0 * math::log_positive(u1));
+  double s = 0, c = 0;
+  math::sin_cos_turn(u2, s, c);
+  first = radius * c;
+  second = radius * s;
+}
+
+}  // namespace
+
 double Random::normal() {
+  if (has_spare_normal_) {
+    has_spare_normal_ = false;
+    return spare_normal_;
+  }
   const double u1 = uniform_positive();
   const double u2 = uniform();
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+  double first = 0;
+  box_muller(u1, u2, first, spare_normal_);
+  has_spare_normal_ = true;
+  return first;
+}
+
+void Random::normal(std::span<double> out) {
+  std::size_t i = 0;
+  if (has_spare_normal_ && !out.empty()) out[i++] = normal();
+  // Pairs: draw 2 uniforms per pair into the output itself, then turn each pair into normals.
+  const std::size_t pairs = (out.size() - i) / 2;
+  const std::span<double> block = out.subspan(i, 2 * pairs);
+  uniform(block);
+  for (std::size_t p = 0; p < pairs; ++p) {
+    const double u1 = 1.0 - block[2 * p], u2 = block[2 * p + 1];
+    box_muller(u1, u2, block[2 * p], block[2 * p + 1]);
+  }
+  if (i + 2 * pairs < out.size()) out.back() = normal();
+}
+
+Random Random::substream(std::uint64_t item) const {
+  return Random(mix64(mix64(seed_) ^ mix64(item + 0x632be59bd9b4e019ULL)));
 }
 
 std::uint64_t mix64(std::uint64_t value) {

@@ -10,3 +10,7 @@ columba_add_plugin(pio SOURCES
   swarm.cpp
   settings.cpp
   formulas.cpp)
+# Lets the vectoriser turn the moves' selects (and those of columba/vector_math.hpp) into vector
+# blends; values are unchanged: nothing here reads floating-point exception flags. No contraction
+# into FMA, so the AVX2 clones (COLUMBA_VECTOR_CLONES) give the baseline's bits.
+target_compile_options(columba_plugin_pio PRIVATE -fno-trapping-math -ffp-contract=off)

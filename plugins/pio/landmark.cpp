@@ -21,9 +21,14 @@ void landmark_move(Swarm& swarm, const Settings& settings, std::int64_t t, Rando
   const Vector center =
       landmark_center(swarm.x, swarm.rule.fitness(swarm.cost, swarm.violation), settings.center);
   const double omega = landmark_compression(settings, t);
-  for (Eigen::Index i = 0; i < swarm.size(); ++i)
+  // One block of D uniforms per pigeon, r in Eq. 15 / 22.
+  const auto r = draw_block(swarm, 0);
+  for (Eigen::Index i = 0; i < swarm.size(); ++i) {
+    random.uniform(r);
+    double* __restrict x = swarm.x.col(i).data();
     for (Eigen::Index d = 0; d < swarm.x.rows(); ++d)
-      swarm.x(d, i) += random.uniform() * omega * (center[d] - swarm.x(d, i));  // Eq. 15, 22
+      x[d] += r[d] * omega * (center[d] - x[d]);  // Eq. 15, 22
+  }
 }
 
 }  // namespace columba::pio

@@ -32,13 +32,18 @@ class Pio final : public PigeonSolver {
     swarm.velocity = Population::Zero(swarm.x.rows(), swarm.x.cols());
   }
 
+  // Draws per pigeon one block of D uniforms, r in Eq. 7.
   void map_compass_move(Swarm& swarm, std::int64_t t, Random& random) const override {
     const double inertia = std::exp(-map_compass_factor(t) * static_cast<double>(t));
+    const auto r = draw_block(swarm, 0);
+    const double* __restrict global = swarm.global_x.data();
     for (Eigen::Index i = 0; i < swarm.size(); ++i) {
+      random.uniform(r);
+      double* __restrict x = swarm.x.col(i).data();
+      double* __restrict v = swarm.velocity.col(i).data();
       for (Eigen::Index d = 0; d < swarm.x.rows(); ++d) {
-        double& v = swarm.velocity(d, i);
-        v = v * inertia + random.uniform() * (swarm.global_x[d] - swarm.x(d, i));  // §1.2, Eq. 7
-        swarm.x(d, i) += v;                                                        // §1.2, Eq. 8
+        v[d] = v[d] * inertia + r[d] * (global[d] - x[d]);  // §1.2, Eq. 7
+        x[d] += v[d];                                       // §1.2, Eq. 8
       }
     }
   }

@@ -62,8 +62,7 @@ void put_starts(Swarm& swarm, const std::vector<Vector>& start, Context& context
 
 Population uniform_population(const Bounds& bounds, Eigen::Index count, Random& random) {
   Population unit(bounds.dimension(), count);
-  for (Eigen::Index i = 0; i < count; ++i)
-    for (Eigen::Index d = 0; d < unit.rows(); ++d) unit(d, i) = random.uniform();
+  random.uniform(std::span(unit.data(), static_cast<std::size_t>(unit.size())));
   return from_unit(bounds, unit);
 }
 
@@ -98,7 +97,19 @@ Swarm initial_swarm(const Settings& settings, const std::vector<Vector>& start, 
 }
 
 void clip(Population& x, const Bounds& bounds) {
-  x = x.cwiseMax(bounds.lower.replicate(1, x.cols())).cwiseMin(bounds.upper.replicate(1, x.cols()));
+  const double* __restrict lower = bounds.lower.data();
+  const double* __restrict upper = bounds.upper.data();
+  for (Eigen::Index i = 0; i < x.cols(); ++i) {
+    double* __restrict column = x.col(i).data();
+    for (Eigen::Index d = 0; d < x.rows(); ++d)
+      column[d] = std::min(std::max(column[d], lower[d]), upper[d]);
+  }
+}
+
+std::span<double> draw_block(Swarm& swarm, Eigen::Index column) {
+  if (swarm.draws.rows() != swarm.x.rows() || swarm.draws.cols() < 3)
+    swarm.draws.resize(swarm.x.rows(), 3);
+  return {swarm.draws.col(column).data(), static_cast<std::size_t>(swarm.x.rows())};
 }
 
 void evaluate(Swarm& swarm, Context& context) {

@@ -4,11 +4,14 @@
 // best bookkeeping, clipping to the bounds and the choice of the landmark survivors.
 //
 // Positions are D x n matrices, one column a pigeon. Every random number comes from the Random
-// passed in, drawn on the calling thread in column-major order (pigeon by pigeon, dimension by
-// dimension), so a seed fixes the run whatever the evaluator's thread count.
+// passed in, drawn on the calling thread pigeon by pigeon, a block of D numbers at a time (each
+// move says which blocks in which order), so a seed fixes the run whatever the evaluator's thread
+// count. The moves' loops run over one pigeon's contiguous column with no calls and no branches,
+// so they vectorise.
 
 #include <cstdint>
 #include <limits>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -33,6 +36,10 @@ struct Swarm {
   double global_violation = 0.0;
   Population velocity;   // V_i, PIO only (Eq. 7); the quantum variants keep none
   FeasibilityRule rule;  // the settings' rule, with its ε level
+  // Scratch kept between iterations so the moves allocate nothing: one pigeon's random draws
+  // (D x 3: a move draws up to three numbers per coordinate) and the mean of the personal bests.
+  Population draws;
+  Vector mean_best;
 
   Eigen::Index size() const { return x.cols(); }
 };
@@ -53,6 +60,9 @@ Swarm initial_swarm(const Settings& settings, const std::vector<Vector>& start, 
 
 // Clips every column of `x` to the bounds.
 void clip(Population& x, const Bounds& bounds);
+
+// Column `column` of swarm.draws as a block to draw into, sized to the swarm's dimension.
+std::span<double> draw_block(Swarm& swarm, Eigen::Index column);
 
 // Evaluates swarm.x in one batch and updates the personal bests and Xg greedily (a strictly
 // lower cost replaces; ties keep the incumbent).

@@ -4,12 +4,14 @@
 //
 // This is the model solver plugin: one class, its declared options, and one solve() that follows
 // the Context loop. Every random number is drawn here, on the calling thread and in a fixed order
-// (particle by particle, dimension by dimension), and the swarm is evaluated as one batch, so a
-// seed gives the same run for any thread count.
+// (particle by particle, a block of D numbers at a time), and the swarm is evaluated as one batch,
+// so a seed gives the same run for any thread count. The move's loop runs over one particle's
+// contiguous column with no calls and no branches, so it vectorises.
 
 #include <algorithm>
 #include <limits>
 #include <optional>
+#include <span>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -17,6 +19,7 @@
 #include "columba/error.hpp"
 #include "columba/feasibility.hpp"
 #include "columba/plugin.hpp"
+#include "columba/vector_math.hpp"
 
 namespace columba {
 namespace {
@@ -91,6 +94,7 @@ class Pso final : public Solver {
     Vector cost, best_cost;            // the objective (penalty: the problem's cost)
     Vector violation, best_violation;  // 0 under penalty
     Eigen::Index leader = 0;           // column of the global best in best_x
+    Vector r1, r2;                     // one particle's draws, kept so moves allocate nothing
   };
 
   // PSO's constant coefficients give it no schedule to finish: unless told a number of
@@ -109,23 +113,32 @@ class Pso final : public Solver {
   }
 
   // The initial swarm is uniform in the bounds. docs/spec.md §1.1 leaves the initial velocity open:
-  // we draw it uniformly in [-vmax, vmax], the common choice, right after each position coordinate.
+  // we draw it uniformly in [-vmax, vmax], the common choice. Per particle: a block of D positions,
+  // then a block of D velocities.
   Swarm initial_swarm(const Bounds& bounds, const Vector& vmax, Random& random) const {
     Swarm s;
-    s.x.resize(bounds.dimension(), population_);
-    s.v.resize(bounds.dimension(), population_);
+    const Eigen::Index dimension = bounds.dimension();
+    s.x.resize(dimension, population_);
+    s.v.resize(dimension, population_);
     for (Eigen::Index j = 0; j < population_; ++j) {
-      for (Eigen::Index i = 0; i < bounds.dimension(); ++i) {
-        s.x(i, j) = random.uniform(bounds.lower(i), bounds.upper(i));
-        s.v(i, j) = random.uniform(-vmax(i), vmax(i));
-      }
+      random.uniform(block(s.x.col(j)));
+      random.uniform(block(s.v.col(j)));
+      s.x.col(j) = bounds.lower + (bounds.upper - bounds.lower).cwiseProduct(s.x.col(j));
+      s.v.col(j) = -vmax + 2.0 * vmax.cwiseProduct(s.v.col(j));
     }
     s.cost.resize(population_);
     s.violation = Vector::Zero(population_);
     s.best_x = s.x;
     s.best_cost = Vector::Constant(population_, std::numeric_limits<double>::infinity());
     s.best_violation = Vector::Constant(population_, std::numeric_limits<double>::infinity());
+    s.r1.resize(dimension);
+    s.r2.resize(dimension);
     return s;
+  }
+
+  template <typename Column>
+  static std::span<double> block(Column&& column) {
+    return {column.data(), static_cast<std::size_t>(column.size())};
   }
 
   // A pipeline's start points take the places of the worst initial particles, so the swarm keeps
@@ -154,20 +167,37 @@ class Pso final : public Solver {
     return worst;
   }
 
+  // Per particle: a block of D draws r1, then a block of D draws r2.
   void move(Swarm& s, const Bounds& bounds, const Vector& vmax, Random& random) const {
+    const Coefficients k{w_, c1_, c2_, vmax.data(), bounds.lower.data(), bounds.upper.data()};
     for (Eigen::Index j = 0; j < population_; ++j) {
-      for (Eigen::Index i = 0; i < s.x.rows(); ++i) {
-        const double r1 = random.uniform();
-        const double r2 = random.uniform();
-        const double v = w_ * s.v(i, j) + c1_ * r1 * (s.best_x(i, j) - s.x(i, j)) +
-                         c2_ * r2 * (s.best_x(i, s.leader) - s.x(i, j));
-        s.v(i, j) = std::clamp(v, -vmax(i), vmax(i));
-        s.x(i, j) += s.v(i, j);
-        if (s.x(i, j) < bounds.lower(i) || s.x(i, j) > bounds.upper(i)) {
-          s.x(i, j) = std::clamp(s.x(i, j), bounds.lower(i), bounds.upper(i));
-          s.v(i, j) = 0.0;
-        }
-      }
+      random.uniform(block(s.r1));
+      random.uniform(block(s.r2));
+      step(s.x.rows(), k, s.x.col(j).data(), s.v.col(j).data(), s.best_x.col(j).data(),
+           s.best_x.col(s.leader).data(), s.r1.data(), s.r2.data());
+    }
+  }
+
+  struct Coefficients {
+    double w, c1, c2;
+    const double *vmax, *lower, *upper;
+  };
+
+  // One particle's move. A coordinate pushed outside the bounds is clipped and its velocity
+  // zeroed; with selects for the branches, the loop vectorises.
+  COLUMBA_VECTOR_CLONES static void step(Eigen::Index dimension, const Coefficients& k, double* __restrict x,
+                   double* __restrict v, const double* __restrict own,
+                   const double* __restrict leader, const double* __restrict r1,
+                   const double* __restrict r2) {
+    const double w = k.w, c1 = k.c1, c2 = k.c2;
+    const double *__restrict vmax = k.vmax, *__restrict lower = k.lower, *__restrict upper = k.upper;
+    for (Eigen::Index i = 0; i < dimension; ++i) {
+      const double pulled = w * v[i] + c1 * r1[i] * (own[i] - x[i]) + c2 * r2[i] * (leader[i] - x[i]);
+      const double velocity = std::min(std::max(pulled, -vmax[i]), vmax[i]);
+      const double moved = x[i] + velocity;
+      const double inside = std::min(std::max(moved, lower[i]), upper[i]);
+      v[i] = inside == moved ? velocity : 0.0;
+      x[i] = inside;
     }
   }
 

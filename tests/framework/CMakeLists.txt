@@ -7,6 +7,7 @@ columba_add_test(framework_test
     options_test.cpp
     budget_test.cpp
     random_test.cpp
+    vector_math_test.cpp
     thread_pool_test.cpp
     evaluator_test.cpp
     constrained_evaluator_test.cpp

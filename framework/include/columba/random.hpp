@@ -2,39 +2,105 @@
 // The random engine of a run, and seed derivation.
 //
 // Every random number a solver uses comes from its run's Random, seeded from one 64-bit seed; the
-// evaluator never draws any. The conversions to floating point are written here rather than taken
-// from <random>'s distributions, whose algorithms differ between standard libraries, so a seed
-// gives the same stream on every platform.
+// evaluator never draws any. A swarm draws a few numbers per coordinate per iteration, so drawing
+// them costs as much as a cheap cost function: the engine is built to be drawn from in blocks.
+//
+// The stream. Random runs kLanes xoshiro256++ generators (Blackman & Vigna 2019) side by side, in
+// structure-of-arrays form so that one step of all lanes compiles to a few vector instructions
+// even with the baseline x86-64 instruction set. Lane 0 starts from the seed expanded by splitmix64
+// (the authors' recommended seeding); lane k is lane 0 advanced by k jumps of 2^128 steps, so the
+// lanes never overlap within 2^128 draws each. The stream of 64-bit words is the lanes' outputs
+// interleaved: step 0 of lanes 0..3, then step 1 of lanes 0..3, and so on. Every draw, one at a
+// time or a block at once, takes the next words of that one stream, so
+//
+//     random.uniform(block)   gives the same numbers as   for (x : block) x = random.uniform();
+//
+// and a solver may switch between the two without changing its results.
+//
+// The conversions to floating point are written here rather than taken from <random>'s
+// distributions, whose algorithms differ between standard libraries; they are plain integer and
+// IEEE arithmetic, so a seed gives the same numbers on every machine. (A run's other arithmetic,
+// through libm's exp or a problem's own functions, may still differ between machines whose libm
+// picks other code paths; on one machine and one build, same seed ⇒ same bits.)
+//
+// Parallel draws. Results must not depend on the thread count, so solvers draw on the calling
+// thread, in a fixed order. Code that must draw inside parallel work takes one substream per work
+// item, `random.substream(item)`, indexed by the item and never by the thread.
 
+#include <array>
+#include <bit>
 #include <cstdint>
 #include <initializer_list>
-#include <random>
+#include <span>
 #include <string_view>
 
 namespace columba {
 
 class Random {
  public:
-  explicit Random(std::uint64_t seed) : seed_(seed), engine_(seed) {}
+  static constexpr int kLanes = 4;
+  // Words generated per refill of the scalar buffer: 16 steps of every lane.
+  static constexpr int kBufferSize = 16 * kLanes;
+
+  explicit Random(std::uint64_t seed);
 
   std::uint64_t seed() const { return seed_; }
-  std::uint64_t bits() { return engine_(); }
 
-  // U[0, 1), 53 random bits.
-  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
-  // U(0, 1]: never 0, so safe under log(1/m).
+  // The next 64-bit word of the stream.
+  std::uint64_t bits() {
+    if (next_ == kBufferSize) refill();
+    return buffer_[next_++];
+  }
+
+  // U[0, 1): the top 52 bits of a word as the mantissa of a number in [1, 2), minus 1. Exact, and
+  // unlike a multiplication of a 64-bit integer it vectorises with baseline SSE2.
+  double uniform() { return to_unit(bits()); }
+  // U(0, 1]: never 0, so safe under log(m).
   double uniform_positive() { return 1.0 - uniform(); }
   double uniform(double low, double high) { return low + (high - low) * uniform(); }
-  // +1 or -1 with equal probability.
-  int sign() { return (engine_() >> 63) != 0 ? 1 : -1; }
+  // +1 or -1 with equal probability: the top bit of a word (so sign() is +1 exactly when the
+  // uniform() of the same word would be >= 0.5).
+  int sign() { return (bits() >> 63) != 0 ? 1 : -1; }
   // Uniform integer in [0, n), by rejection (no modulo bias).
   std::uint64_t index(std::uint64_t n);
-  // Standard normal, Box-Muller (one value per call; the second is discarded for simplicity).
+  // Standard normal, by Box-Muller; both values of a pair are used, one per call.
   double normal();
 
+  // Block draws: the same numbers as one scalar call per element, in order, several times faster.
+  void uniform(std::span<double> out);
+  void uniform_positive(std::span<double> out);
+  void uniform(std::span<double> out, double low, double high);
+  // +1.0 or -1.0 with equal probability, one bit each: bit b of word w gives element 64·w + b
+  // (lowest bit first), so a block of n signs takes ceil(n / 64) words. Unlike the other blocks
+  // this is not n scalar sign() calls, which take a word each.
+  void signs(std::span<double> out);
+  // Standard normals, Box-Muller on pairs of uniforms, with columba's own log, sqrt and sincos
+  // (no libm), so the block form agrees with normal() bit for bit.
+  void normal(std::span<double> out);
+
+  // An independent generator for work item `item`: seeded from this one's seed and the item, not
+  // from its current state, so it does not depend on how much was drawn before.
+  Random substream(std::uint64_t item) const;
+
+  // The word to U[0, 1) conversion, for code that converts words it drew itself.
+  static double to_unit(std::uint64_t word) {
+    return std::bit_cast<double>((word >> 12) | 0x3ff0000000000000ULL) - 1.0;
+  }
+
  private:
+  // Writes `steps` steps of every lane to out[0 .. steps * kLanes), in stream order.
+  void generate(std::uint64_t* out, std::size_t steps);
+  void refill();
+  // Takes `count` words from the buffer first, then generates whole steps straight into `out`.
+  void words(std::uint64_t* out, std::size_t count);
+
   std::uint64_t seed_;
-  std::mt19937_64 engine_;
+  // state_[w][k]: word w of lane k's xoshiro256++ state.
+  alignas(64) std::array<std::array<std::uint64_t, kLanes>, 4> state_{};
+  alignas(64) std::array<std::uint64_t, kBufferSize> buffer_{};
+  int next_ = kBufferSize;
+  double spare_normal_ = 0.0;
+  bool has_spare_normal_ = false;
 };
 
 // A well-mixed 64-bit hash step (splitmix64's finaliser).
