@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 
 #include "columba/vector_math.hpp"
 
@@ -60,23 +61,27 @@ Random::Random(std::uint64_t seed) : seed_(seed) {
   }
 }
 
-// The lanes' loop has no dependence between lanes, so it compiles to vector instructions; the
-// state is worked on in a local copy, which `out` cannot alias.
-COLUMBA_VECTOR_CLONES void Random::generate(std::uint64_t* __restrict out, std::size_t steps) {
-  alignas(64) auto s = state_;
+// All lanes step at once as one GCC vector of kLanes words: two SSE2 registers with the baseline
+// instruction set, one AVX2 register in the AVX2 clone. (Written as a loop over lanes, the
+// compiler unrolls it into scalar code instead.)
+using Lanes = std::uint64_t __attribute__((vector_size(8 * Random::kLanes)));
+
+COLUMBA_VECTOR_CLONES void Random::generate(std::uint64_t* out, std::size_t steps) {
+  Lanes s[4];
+  std::memcpy(s, state_.data(), sizeof s);
   for (std::size_t step = 0; step < steps; ++step, out += kLanes) {
-    for (std::size_t k = 0; k < kLanes; ++k) {
-      out[k] = rotl(s[0][k] + s[3][k], 23) + s[0][k];
-      const std::uint64_t t = s[1][k] << 17;
-      s[2][k] ^= s[0][k];
-      s[3][k] ^= s[1][k];
-      s[1][k] ^= s[2][k];
-      s[0][k] ^= s[3][k];
-      s[2][k] ^= t;
-      s[3][k] = rotl(s[3][k], 45);
-    }
+    const Lanes sum = s[0] + s[3];
+    const Lanes result = ((sum << 23) | (sum >> 41)) + s[0];  // rotl(sum, 23) + s0
+    std::memcpy(out, &result, sizeof result);
+    const Lanes t = s[1] << 17;
+    s[2] ^= s[0];
+    s[3] ^= s[1];
+    s[1] ^= s[2];
+    s[0] ^= s[3];
+    s[2] ^= t;
+    s[3] = (s[3] << 45) | (s[3] >> 19);  // rotl(s3, 45)
   }
-  state_ = s;
+  std::memcpy(state_.data(), s, sizeof s);
 }
 
 void Random::refill() {
@@ -104,7 +109,7 @@ std::uint64_t Random::index(std::uint64_t n) {
 
 // In chunks through a small buffer on the stack, which stays in L1: converting in place would
 // write doubles over the words, reading one type through another's storage.
-void Random::uniform(std::span<double> out) {
+COLUMBA_VECTOR_CLONES void Random::uniform(std::span<double> out) {
   constexpr std::size_t kChunk = 256;
   std::array<std::uint64_t, kChunk> chunk;
   for (std::size_t from = 0; from < out.size(); from += kChunk) {
@@ -114,11 +119,15 @@ void Random::uniform(std::span<double> out) {
   }
 }
 
-void Random::signs(std::span<double> out) {
-  for (std::size_t from = 0; from < out.size(); from += 64) {
-    const std::uint64_t word = bits();
-    const std::size_t n = std::min<std::size_t>(64, out.size() - from);
-    for (std::size_t b = 0; b < n; ++b) out[from + b] = ((word >> b) & 1U) != 0 ? 1.0 : -1.0;
+// The top bit of each word moved into the sign of -1.0: bit operations only, so it vectorises.
+COLUMBA_VECTOR_CLONES void Random::signs(std::span<double> out) {
+  constexpr std::size_t kChunk = 256;
+  std::array<std::uint64_t, kChunk> chunk;
+  for (std::size_t from = 0; from < out.size(); from += kChunk) {
+    const std::size_t n = std::min(kChunk, out.size() - from);
+    words(chunk.data(), n);
+    for (std::size_t j = 0; j < n; ++j)
+      out[from + j] = std::bit_cast<double>(0xbff0000000000000ULL ^ (chunk[j] & (1ULL << 63)));
   }
 }
 

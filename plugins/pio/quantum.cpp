@@ -9,15 +9,15 @@ namespace columba::pio {
 namespace {
 
 // Eq. 9-10 for one pigeon: x = p ± ε·|mbest − x|·ln(1/m)·decay, p = φ·Xp + (1 − φ)·Xg. The sign
-// is drawn (independent) or taken from φ: a choice fixed for the loop, which the compiler takes
-// out of it, so the loop has no branch and vectorises, columba's log included.
-COLUMBA_VECTOR_CLONES
-void quantum_step(bool independent_sign, Eigen::Index dimension, double* __restrict x, const double* __restrict best,
+// is drawn (independent) or taken from φ; the choice is a template argument, so the loop has no
+// branch and vectorises, columba's log included.
+template <bool kIndependentSign>
+COLUMBA_VECTOR_CLONES void quantum_step(Eigen::Index dimension, double* __restrict x, const double* __restrict best,
                   const double* __restrict global, const double* __restrict mbest,
                   const double* __restrict phi, const double* __restrict m,
                   const double* __restrict sign_draw, double epsilon, double decay) {
   for (Eigen::Index d = 0; d < dimension; ++d) {
-    const double sign = independent_sign ? sign_draw[d] : (phi[d] > 0.5 ? 1.0 : -1.0);
+    const double sign = kIndependentSign ? sign_draw[d] : (phi[d] > 0.5 ? 1.0 : -1.0);
     const double p = phi[d] * best[d] + (1.0 - phi[d]) * global[d];              // Eq. 10
     const double spread = std::abs(mbest[d] - x[d]) * -math::log_positive(m[d]);  // ln(1/m)
     x[d] = p + sign * epsilon * spread * decay;                                   // Eq. 9
@@ -27,7 +27,7 @@ void quantum_step(bool independent_sign, Eigen::Index dimension, double* __restr
 }  // namespace
 
 // Draws per pigeon, in blocks of D: φ ~ U(0,1), then m ~ U(0,1], then (independent sign draw only)
-// D fair signs, one bit each. No velocity is kept: the quantum update never reads one.
+// D fair signs. No velocity is kept: the quantum update never reads one.
 void QuantumPio::map_compass_move(Swarm& swarm, std::int64_t t, Random& random) const {
   const Settings& set = settings();
   swarm.mean_best = swarm.best_x.rowwise().mean();                  // §1.3, Eq. 11
@@ -40,7 +40,8 @@ void QuantumPio::map_compass_move(Swarm& swarm, std::int64_t t, Random& random) 
     random.uniform(phi);
     random.uniform_positive(m);
     if (independent) random.signs(sign);
-    quantum_step(independent, dimension, swarm.x.col(i).data(), swarm.best_x.col(i).data(), swarm.global_x.data(),
+    const auto step = independent ? quantum_step<true> : quantum_step<false>;
+    step(dimension, swarm.x.col(i).data(), swarm.best_x.col(i).data(), swarm.global_x.data(),
          swarm.mean_best.data(), phi.data(), m.data(), sign.data(), epsilon, decay);
   }
 }

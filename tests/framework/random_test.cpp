@@ -133,30 +133,12 @@ TEST(Random, BlockDrawsGiveTheScalarDrawsBitForBit) {
     for (const double x : out) ASSERT_EQ(x, scalar.uniform(-3.0, 7.5)) << n;
     block.normal(out);
     for (const double x : out) ASSERT_EQ(x, scalar.normal()) << n;
+    block.signs(out);
+    for (const double x : out) ASSERT_EQ(x, scalar.sign()) << n;
     ASSERT_EQ(block.sign(), scalar.sign());
     ASSERT_EQ(block.index(n + 1), scalar.index(n + 1));
     ASSERT_EQ(block.bits(), scalar.bits());
   }
-}
-
-TEST(Random, SignBlocksTakeOneBitPerSignLowestFirst) {
-  Random block(12), scalar(12);
-  std::vector<double> out(130);  // three words: 64 + 64 + 2
-  block.signs(out);
-  for (std::size_t w = 0; w < 3; ++w) {
-    const std::uint64_t word = scalar.bits();
-    for (std::size_t b = 0; b < 64 && 64 * w + b < out.size(); ++b)
-      ASSERT_EQ(out[64 * w + b], ((word >> b) & 1U) ? 1.0 : -1.0) << w << " " << b;
-  }
-  EXPECT_EQ(block.bits(), scalar.bits());
-  std::vector<double> many(100000);
-  block.signs(many);
-  double sum = 0;
-  for (const double s : many) {
-    ASSERT_TRUE(s == 1.0 || s == -1.0);
-    sum += s;
-  }
-  EXPECT_NEAR(sum / 100000.0, 0.0, 0.0125);  // 4 standard errors
 }
 
 TEST(Random, SubstreamsDependOnTheItemNotOnWhatWasDrawn) {

@@ -70,9 +70,7 @@ class Random {
   void uniform(std::span<double> out);
   void uniform_positive(std::span<double> out);
   void uniform(std::span<double> out, double low, double high);
-  // +1.0 or -1.0 with equal probability, one bit each: bit b of word w gives element 64·w + b
-  // (lowest bit first), so a block of n signs takes ceil(n / 64) words. Unlike the other blocks
-  // this is not n scalar sign() calls, which take a word each.
+  // +1.0 or -1.0 with equal probability: the values of n scalar sign() calls.
   void signs(std::span<double> out);
   // Standard normals, Box-Muller on pairs of uniforms, with columba's own log, sqrt and sincos
   // (no libm), so the block form agrees with normal() bit for bit.
