@@ -1,5 +1,8 @@
 #include "path.hpp"
 
+#include <algorithm>
+#include <utility>
+
 #include "fast_math.hpp"
 
 namespace columba::uav {
@@ -9,6 +12,11 @@ namespace {
 // Up to this many waypoints, ranks by counting beat insertion sort: W² branch-free comparisons
 // vectorise, where insertion sort mispredicts a branch on almost every step of a random vector.
 constexpr int kMaxCountingSort = 64;
+// Beyond, insertion sort is linear on nearly sorted u (a swarm late in a run) but quadratic on
+// random u; it gives up after this many moves per waypoint and leaves the rest to a merge sort.
+constexpr long kInsertionMovesPerWaypoint = 8;
+// The merge sort's first pass sorts runs of this length by insertion.
+constexpr int kMergeRun = 16;
 
 // Stable: waypoint i goes after every j with u_j < u_i, and after equal u_j with j < i.
 COLUMBA_UAV_VECTOR_CLONES
@@ -22,23 +30,63 @@ void sort_by_counting(const double* __restrict u, int count, int* __restrict ord
   }
 }
 
-// Stable too: an element moves only past strictly larger ones.
-void sort_by_insertion(const double* u, int count, int* order) {
-  for (int i = 0; i < count; ++i) {
+// Insertion sort of the indices order[begin..end) by u, moving at most max_moves entries; false
+// (order[begin..end) then a permutation of its input) when that was not enough. Stable: an entry
+// moves only past strictly larger ones.
+bool insert_sorted(const double* u, int* order, int begin, int end, long max_moves) {
+  long moves = 0;
+  for (int i = begin + 1; i < end; ++i) {
+    const int q = order[i];
     int j = i;
-    while (j > 0 && u[order[j - 1]] > u[i]) {
+    while (j > begin && u[order[j - 1]] > u[q]) {
       order[j] = order[j - 1];
       --j;
     }
-    order[j] = i;
+    order[j] = q;
+    moves += i - j;
+    if (moves > max_moves) return false;
   }
+  return true;
 }
 
-void sort_by_along_track(const double* u, int count, int* order) {
-  if (count <= kMaxCountingSort) {
-    sort_by_counting(u, count, order);
-  } else {
-    sort_by_insertion(u, count, order);
+// Merges the sorted runs from[begin..mid) and from[mid..end) into to[begin..end); on equal u the
+// left run's entry comes first, which keeps the sort stable.
+void merge_runs(const double* u, const int* from, int* to, int begin, int mid, int end) {
+  int a = begin, b = mid, out = begin;
+  while (a < mid && b < end) {  // branch-free: which run gives the next entry is a coin toss
+    const int left = from[a], right = from[b];
+    const bool take_right = u[right] < u[left];
+    to[out++] = take_right ? right : left;
+    b += take_right;
+    a += !take_right;
+  }
+  while (a < mid) to[out++] = from[a++];
+  while (b < end) to[out++] = from[b++];
+}
+
+// Bottom-up merge sort of the identity permutation, O(W log W) whatever the input, ping-ponging
+// between order and scratch (W entries each) so that it allocates nothing.
+void sort_by_merging(const double* u, int count, int* order, int* scratch) {
+  for (int i = 0; i < count; ++i) order[i] = i;
+  for (int begin = 0; begin < count; begin += kMergeRun) {
+    insert_sorted(u, order, begin, std::min(begin + kMergeRun, count), kMergeRun * kMergeRun);
+  }
+  int* from = order;
+  int* to = scratch;
+  for (int width = kMergeRun; width < count; width *= 2) {
+    for (int begin = 0; begin < count; begin += 2 * width) {
+      const int mid = std::min(begin + width, count), end = std::min(begin + 2 * width, count);
+      merge_runs(u, from, to, begin, mid, end);
+    }
+    std::swap(from, to);
+  }
+  if (from != order) std::copy_n(from, count, order);
+}
+
+void sort_by_insertion_or_merging(const double* u, int count, int* order, int* scratch) {
+  for (int i = 0; i < count; ++i) order[i] = i;
+  if (!insert_sorted(u, order, 0, count, kInsertionMovesPerWaypoint * count)) {
+    sort_by_merging(u, count, order, scratch);
   }
 }
 
@@ -55,9 +103,28 @@ void world_to_frame(const Model& m, double x, double y, double& u, double& v) {
   v = dx * m.nx + dy * m.ny;
 }
 
+void sort_along_track(const double* u, int count, int* order, int* scratch, SortMethod method) {
+  if (method == SortMethod::automatic) {
+    method = count <= kMaxCountingSort ? SortMethod::counting : SortMethod::insertion_or_merge;
+  }
+  switch (method) {
+    case SortMethod::counting:
+      sort_by_counting(u, count, order);
+      break;
+    case SortMethod::insertion_or_merge:
+      sort_by_insertion_or_merging(u, count, order, scratch);
+      break;
+    case SortMethod::merge:
+      sort_by_merging(u, count, order, scratch);
+      break;
+    case SortMethod::automatic:  // resolved above
+      break;
+  }
+}
+
 void place_vertices(const Model& m, const double* decision, Workspace& ws) {
   const int w = m.waypoints;
-  sort_by_along_track(decision, w, ws.order.data());
+  sort_along_track(decision, w, ws.order.data(), ws.order_scratch.data());
   ws.x[0] = m.start.x;
   ws.y[0] = m.start.y;
   ws.z[0] = m.start.z;

@@ -10,6 +10,17 @@
 
 namespace columba::uav {
 
+// How the waypoints are put in order of u. automatic (what place_vertices uses): counting for
+// W ≤ 64, where its W² comparisons vectorise; beyond, insertion sort, linear on nearly sorted u,
+// which hands over to a merge sort, O(W log W), once it has moved 8W entries. All give the stable
+// order, so the cost is the same whichever runs; the others are there for the tests.
+enum class SortMethod { automatic, counting, insertion_or_merge, merge };
+
+// Writes into order[0..count) the indices 0..count−1 in increasing u, ties in index order.
+// scratch: count ints of working space (not read by counting).
+void sort_along_track(const double* u, int count, int* order, int* scratch,
+                      SortMethod method = SortMethod::automatic);
+
 // Sorts the waypoints into ws.order and writes the vertices P_0..P_{W+1} into ws.x/y/z[0..W+1].
 void place_vertices(const Model& model, const double* decision, Workspace& ws);
 

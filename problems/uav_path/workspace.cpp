@@ -13,6 +13,7 @@ void grow(std::vector<T>& v, int size) {
 
 void Workspace::fit(const Model& m) {
   grow(order, m.waypoints);
+  grow(order_scratch, m.waypoints);
   for (auto* v :
        {&x, &y, &z, &ground, &ground_dx, &ground_dy, &threat_hinge, &adj_x, &adj_y, &adj_z}) {
     grow(*v, m.check_count());

@@ -10,9 +10,10 @@
 namespace columba::uav {
 
 struct Workspace {
-  std::vector<int> order;       // W: the decision index of vertex P_j is order[j − 1]
-  std::vector<double> x, y, z;  // check points, laid out as described in model.hpp
-  std::vector<double> ground;   // z_g at each check point
+  std::vector<int> order;          // W: the decision index of vertex P_j is order[j − 1]
+  std::vector<int> order_scratch;  // W: the merge sort's second buffer
+  std::vector<double> x, y, z;     // check points, laid out as described in model.hpp
+  std::vector<double> ground;      // z_g at each check point
   std::vector<double> ground_dx, ground_dy;             // its gradient (gradient passes only)
   std::vector<double> seg_dx, seg_dy, seg_dz, seg_len;  // segment i at index i − 1
   std::vector<double> sample_len;                       // per sample: the length of its segment

@@ -1,7 +1,11 @@
 // ns per uav_path evaluate / gradient / residuals for W = 30 on each bundled map, one thread.
-// Run: build/tests/bin/uav_bench --benchmark_min_time=0.2
+// Run: build/tests/bin/uav_bench --benchmark_repetitions=5 --benchmark_min_time=0.2
 // The points are 64 uniform draws from the bounds (what a swarm's first iterations evaluate),
 // visited in turn so that no single path's branches are learnt by the predictor.
+// BM_Evaluate/0, /1, /2 are the figure "UAV cost, W = 30, random points, ns/eval" for map1, map2,
+// map3: one cost() per iteration, so the time column is ns per evaluation. BM_EvaluateManyWaypoints
+// times W = 1000, 10 000 and 100 000 on map3, random and already sorted along the track (the
+// merge sort's and the insertion sort's cases).
 
 #include <benchmark/benchmark.h>
 
@@ -33,13 +37,14 @@ const Model& model(int map) {
   return models.at(static_cast<std::size_t>(map));
 }
 
-std::vector<std::vector<double>> points(const Model& m) {
+std::vector<std::vector<double>> points(const Model& m, int count = 64) {
   std::mt19937_64 engine(2024);
   std::uniform_real_distribution<double> u(0, m.track_length),
       v(-m.scenario.half_width, m.scenario.half_width);
   std::uniform_real_distribution<double> h(m.scenario.z_min, m.scenario.z_max);
   std::vector<std::vector<double>> all(
-      64, std::vector<double>(static_cast<std::size_t>(m.dimension())));
+      static_cast<std::size_t>(count),
+      std::vector<double>(static_cast<std::size_t>(m.dimension())));
   for (auto& x : all) {
     for (int i = 0; i < m.waypoints; ++i) {
       x[static_cast<std::size_t>(i)] = u(engine);
@@ -62,6 +67,24 @@ void BM_Evaluate(benchmark::State& state) {
     benchmark::DoNotOptimize(columba::uav::cost(m, xs[i++ % xs.size()].data()));
   }
   label(state, m);
+}
+
+// W from the benchmark's first argument; the second, 1, lists the waypoints in increasing u.
+void BM_EvaluateManyWaypoints(benchmark::State& state) {
+  const Model m = columba::uav::build_model(
+      columba::uav::parse_scenario(columba::uav::bundled_map("map3"), "map3"),
+      static_cast<int>(state.range(0)));
+  auto xs = points(m, 4);
+  if (state.range(1) == 1) {
+    for (auto& x : xs) std::sort(x.begin(), x.begin() + m.waypoints);
+  }
+  columba::uav::cost(m, xs[0].data());  // grows this thread's workspace before the clock runs
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(columba::uav::cost(m, xs[i++ % xs.size()].data()));
+  }
+  state.SetLabel("map3, W = " + std::to_string(m.waypoints) +
+                 (state.range(1) == 1 ? ", sorted u" : ", random u"));
 }
 
 // evaluate() with a workspace allocated for every call, as a straightforward implementation would:
@@ -118,15 +141,19 @@ void BM_TerrainHeights(benchmark::State& state) {
   }
 }
 
-// On a shared machine other processes inflate some repetitions; the fastest repetition ("_min")
-// is the figure that compares across runs.
+// On a shared machine other processes inflate some repetitions: with --benchmark_repetitions,
+// the median and the fastest repetition ("_min") are the figures that compare across runs.
 void fastest_of_repetitions(benchmark::internal::Benchmark* b) {
-  b->Repetitions(7)->ReportAggregatesOnly(true)->ComputeStatistics(
+  b->ComputeStatistics(
       "min", [](const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); });
 }
 
 BENCHMARK(BM_TerrainHeights)->Apply(fastest_of_repetitions);
 BENCHMARK(BM_Evaluate)->DenseRange(0, 2)->Apply(fastest_of_repetitions);
+BENCHMARK(BM_EvaluateManyWaypoints)
+    ->ArgsProduct({{1000, 10000, 100000}, {0, 1}})
+    ->Unit(benchmark::kMicrosecond)
+    ->Apply(fastest_of_repetitions);
 BENCHMARK(BM_EvaluateFreshWorkspace)->DenseRange(0, 2)->Apply(fastest_of_repetitions);
 BENCHMARK(BM_Gradient)->DenseRange(0, 2)->Apply(fastest_of_repetitions);
 BENCHMARK(BM_ResidualsWithJacobian)

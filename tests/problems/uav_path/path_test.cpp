@@ -9,6 +9,7 @@
 #include <numeric>
 #include <random>
 
+#include "bundled_maps.hpp"
 #include "cost.hpp"
 #include "uav_test_util.hpp"
 
@@ -81,6 +82,81 @@ TEST(Path, SortMatchesStableSortAtEverySize) {
     place_vertices(m, x.data(), ws);
     EXPECT_TRUE(std::equal(expected.begin(), expected.end(), ws.order.begin())) << "W = " << w;
   }
+}
+
+// Inputs that send each sort down a different branch: random (insertion hands over to merging),
+// many ties, nearly sorted (insertion finishes alone), reversed.
+std::vector<double> along_track_input(int kind, int w, std::mt19937_64& engine) {
+  std::vector<double> u(static_cast<std::size_t>(w));
+  std::uniform_real_distribution<double> uniform(0, 100);
+  std::uniform_int_distribution<int> coarse(0, 9);
+  for (int i = 0; i < w; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    switch (kind) {
+      case 0:
+        u[k] = uniform(engine);
+        break;
+      case 1:
+        u[k] = coarse(engine);
+        break;
+      case 2:
+        u[k] = i + 3 * uniform(engine) / 100;
+        break;  // each within 3 places of its own
+      default:
+        u[k] = w - i;
+        break;
+    }
+  }
+  return u;
+}
+
+// Every method (counting, insertion handing over to merging, merging alone) gives the order of
+// std::stable_sort, ties included, on each kind of input and at sizes around every threshold.
+TEST(Path, EverySortMethodMatchesStableSort) {
+  std::mt19937_64 engine(29);
+  for (int w : {1, 2, 15, 16, 17, 33, 64, 65, 100, 1000, 4099}) {
+    for (int kind = 0; kind < 4; ++kind) {
+      const std::vector<double> u = along_track_input(kind, w, engine);
+      std::vector<int> expected(u.size());
+      std::iota(expected.begin(), expected.end(), 0);
+      std::stable_sort(expected.begin(), expected.end(),
+                       [&u](int a, int b) { return u[a] < u[b]; });
+      for (SortMethod method : {SortMethod::automatic, SortMethod::counting,
+                                SortMethod::insertion_or_merge, SortMethod::merge}) {
+        if (method == SortMethod::counting && w > 1000) continue;  // W² comparisons
+        std::vector<int> order(u.size(), -1), scratch(u.size(), -1);
+        sort_along_track(u.data(), w, order.data(), scratch.data(), method);
+        EXPECT_EQ(order, expected)
+            << "W = " << w << ", input kind " << kind << ", method " << static_cast<int>(method);
+      }
+    }
+  }
+}
+
+// The cost of a random vector (W = 2000: insertion gives up, merging sorts) equals, bit for bit,
+// the cost of the same waypoints listed in path order (insertion sort alone, no move) and of a
+// vector with a few waypoints out of place (insertion sort alone).
+TEST(Path, CostIsTheSameWhicheverSortRuns) {
+  const Model m = build_model(parse_scenario(bundled_map("map3"), "map3"), 2000);
+  std::mt19937_64 engine(31);
+  const Vector random = test::random_point(m, engine);
+  const int w = m.waypoints;
+  std::vector<int> order(static_cast<std::size_t>(w));
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&random](int a, int b) { return random[a] < random[b]; });
+  Vector sorted(random.size()), nearly(random.size());
+  for (int i = 0; i < w; ++i) {
+    for (int c = 0; c < 3; ++c)
+      sorted[c * w + i] = random[c * w + order[static_cast<std::size_t>(i)]];
+  }
+  nearly = sorted;
+  for (int i = 0; i + 1 < w; i += 50) {  // swap neighbours: the same path, other indices
+    for (int c = 0; c < 3; ++c) std::swap(nearly[c * w + i], nearly[c * w + i + 1]);
+  }
+  const double reference = cost(m, random.data());
+  EXPECT_EQ(cost(m, sorted.data()), reference);
+  EXPECT_EQ(cost(m, nearly.data()), reference);
 }
 
 TEST(Path, CheckPointsAreVerticesThenFiveSamplesPerSegment) {
