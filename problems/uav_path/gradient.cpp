@@ -54,6 +54,15 @@ void penalty_adjoints(const Model& m, double mu, Workspace& ws) {
   threat_penalty_adjoints(m, mu, ws.x.data(), ws.y.data(), ws.adj_x.data(), ws.adj_y.data());
 }
 
+// Per sample, the length of its segment (the forward pass does not need it).
+void sample_lengths(const Model& m, Workspace& ws) {
+  for (int i = 1; i <= m.segment_count(); ++i) {
+    for (int k = 0; k < kSamplesPerSegment; ++k) {
+      ws.sample_len[m.sample_index(i, k) - m.vertex_count()] = ws.seg_len[i - 1];
+    }
+  }
+}
+
 // Adjoints of the samples from c2·(l_i/5)·Σ_k t_k/d⁴: ∂(1/d⁴)/∂p = −4·(p − c)/d⁶.
 COLUMBA_UAV_VECTOR_CLONES
 void threat_cost_adjoints(const Model& m, Workspace& ws) {
@@ -116,6 +125,7 @@ CostTerms terms_and_gradient(const Model& m, const double* decision, double mu, 
                              Workspace& ws) {
   const CostTerms terms = forward(m, decision, ws, true);
   penalty_adjoints(m, mu, ws);
+  sample_lengths(m, ws);
   threat_cost_adjoints(m, ws);
   segment_adjoints(m, ws);
   std::fill_n(gradient, m.dimension(), 0.0);

@@ -13,8 +13,8 @@ void heights_only(AnalyticTerrainSpec s, std::size_t n, const double* __restrict
                   const double* __restrict y, double* __restrict z) {
   for (std::size_t i = 0; i < n; ++i) {
     const double r = std::sqrt(x[i] * x[i] + y[i] * y[i]);
-    const double sum = sin_cos(x[i] / 5 + 1).sin + sin_cos(y[i] / 5).sin +
-                       sin_cos(s.alpha * r).cos + sin_cos(s.beta * r).sin;
+    const double sum =
+        fast_sin(x[i] / 5 + 1) + fast_sin(y[i] / 5) + fast_cos(s.alpha * r) + fast_sin(s.beta * r);
     z[i] = s.amplitude * std::abs(sum);
   }
 }

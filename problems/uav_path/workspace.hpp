@@ -16,7 +16,7 @@ struct Workspace {
   std::vector<double> ground;      // z_g at each check point
   std::vector<double> ground_dx, ground_dy;             // its gradient (gradient passes only)
   std::vector<double> seg_dx, seg_dy, seg_dz, seg_len;  // segment i at index i − 1
-  std::vector<double> sample_len;                       // per sample: the length of its segment
+  std::vector<double> sample_len;  // per sample: the length of its segment (gradient passes only)
   std::vector<double> threat_density;  // per sample: Σ_k t_k / d⁴ (index: check index − W − 2)
   std::vector<double> threat_hinge;    // per check point: Σ_k max(0, r_k − d)
   std::vector<double> adj_x, adj_y, adj_z;  // reverse-mode adjoints ∂J/∂(check point)

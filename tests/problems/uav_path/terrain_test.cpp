@@ -35,6 +35,26 @@ TEST(FastMath, SinCosWithinTwoUlpOfGlibc) {
   EXPECT_EQ(sin_cos(0.0).cos, 1.0);
 }
 
+// The one-polynomial forms give sin_cos's values bit for bit, in every quadrant and at the
+// quadrant boundaries.
+TEST(FastMath, SinAndCosAloneEqualSinCos) {
+  std::mt19937_64 engine(4);
+  std::uniform_real_distribution<double> draw(-1000, 1000);
+  std::vector<double> xs{0.0,
+                         -0.0,
+                         1e-300,
+                         0.7853981633974483,
+                         1.5707963267948966,
+                         3.141592653589793,
+                         -4.71238898038469,
+                         1e6};
+  for (int i = 0; i < 200000; ++i) xs.push_back(draw(engine));
+  for (const double x : xs) {
+    EXPECT_EQ(fast_sin(x), sin_cos(x).sin) << x;
+    EXPECT_EQ(fast_cos(x), sin_cos(x).cos) << x;
+  }
+}
+
 TEST(Terrain, MatchesTheSpecFormula) {
   const AnalyticTerrain terrain(kMapTerrain);
   std::mt19937_64 engine(5);
