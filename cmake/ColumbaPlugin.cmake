@@ -14,6 +14,13 @@
 #                in COLUMBA_PLUGIN_PATH) unless the project sets it first, e.g. to
 #                ${Columba_PLUGIN_DIR} to install beside the bundled plugins.
 # OUTPUT_DIRECTORY overrides where it is written; NO_INSTALL skips the install rule.
+#
+# The plugin index: after each link, `columba plugins index` writes columba_<NAME>.so.index.json
+# beside the plugin (the names it provides, its size and time), and the install rule writes the
+# installed file's entry beside it, so that a command opens only the plugins it uses (a file
+# without a matching entry is opened at every start, as before). The indexer is the tree's own
+# `columba` in the tree, Columba_EXECUTABLE for a third party; without either, no entry is
+# written.
 function(columba_add_plugin name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "NO_INSTALL" "OUTPUT_DIRECTORY" "SOURCES;LIBRARIES")
   if(NOT arg_SOURCES)
@@ -47,4 +54,44 @@ function(columba_add_plugin name)
   if(NOT arg_NO_INSTALL AND DEFINED COLUMBA_PLUGIN_INSTALL_DIR)
     install(TARGETS ${target} LIBRARY DESTINATION ${COLUMBA_PLUGIN_INSTALL_DIR})
   endif()
+  _columba_index_plugin(${target} "${arg_NO_INSTALL}")
+endfunction()
+
+# The index entry of a plugin target: written after each link, rewritten for the installed file.
+function(_columba_index_plugin target no_install)
+  if(DEFINED COLUMBA_PLUGIN_OUTPUT_DIR)
+    # In the tree (apps/ defines the target later; both resolve when the build is generated).
+    set(indexer $<TARGET_FILE:columba>)
+    add_dependencies(${target} columba)
+  elseif(DEFINED Columba_EXECUTABLE)
+    set(indexer ${Columba_EXECUTABLE})
+  else()
+    return()
+  endif()
+  add_custom_command(TARGET ${target} POST_BUILD
+    COMMAND ${indexer} plugins index $<TARGET_FILE:${target}>
+    COMMENT "Indexing plugin ${target}" VERBATIM)
+  if(no_install OR NOT DEFINED COLUMBA_PLUGIN_INSTALL_DIR)
+    return()
+  endif()
+  # At install time the installed copy has its own size and time (and RPATH): the build entry's
+  # components with the installed file's stamp. Read in the install script, so that
+  # `cmake --install --prefix` and DESTDIR are honoured.
+  set(destination ${COLUMBA_PLUGIN_INSTALL_DIR})
+  install(CODE "
+    set(_dir \"${destination}\")
+    if(NOT IS_ABSOLUTE \"\${_dir}\")
+      set(_dir \"\${CMAKE_INSTALL_PREFIX}/\${_dir}\")
+    endif()
+    set(_so \"\$ENV{DESTDIR}\${_dir}/$<TARGET_FILE_NAME:${target}>\")
+    set(_built \"$<TARGET_FILE:${target}>.index.json\")
+    if(EXISTS \"\${_built}\" AND EXISTS \"\${_so}\")
+      file(READ \"\${_built}\" _entry)
+      file(SIZE \"\${_so}\" _size)
+      file(TIMESTAMP \"\${_so}\" _mtime \"%s\" UTC)
+      string(JSON _entry SET \"\${_entry}\" size \"\${_size}\")
+      string(JSON _entry SET \"\${_entry}\" mtime \"\${_mtime}\")
+      file(WRITE \"\${_so}.index.json\" \"\${_entry}\\n\")
+      message(STATUS \"Indexed: \${_so}\")
+    endif()")
 endfunction()

@@ -17,6 +17,7 @@ add_library(columba_framework SHARED
   src/pipeline.cpp
   src/plugin.cpp
   src/plugin_file.cpp
+  src/plugin_index.cpp
   src/problem.cpp
   src/random.cpp
   src/record.cpp

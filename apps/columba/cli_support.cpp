@@ -6,12 +6,13 @@
 
 #include "columba/error.hpp"
 #include "columba/options.hpp"
+#include "columba/thread_pool.hpp"
 
 namespace columba::cli {
 
 Registry open_registry() {
   Registry registry;
-  for (const auto& failure : registry.failures())
+  for (const auto& failure : registry.failures_so_far())
     std::cerr << "columba: warning: skipped plugin " << failure.file.string() << ": "
               << failure.reason << '\n';
   return registry;
@@ -64,6 +65,25 @@ void ProblemArguments::add_to(CLI::App& command) {
 
 std::shared_ptr<Problem> ProblemArguments::make(const Registry& registry) const {
   return registry.make_problem(name, option_json());
+}
+
+CLI::Validator thread_count_check() {
+  const std::string limit = std::to_string(ThreadPool::kMaxThreads);
+  return CLI::Validator(
+      [limit](std::string& text) -> std::string {
+        std::size_t used = 0;
+        long long value = -1;
+        try {
+          value = std::stoll(text, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used != text.size() || value < 0 || value > ThreadPool::kMaxThreads)
+          return "'" + text + "' is not a thread count from 0 (every core) to " + limit +
+                 " (the limit of a thread pool)";
+        return {};
+      },
+      "0.." + limit, "THREAD_COUNT");
 }
 
 }  // namespace columba::cli

@@ -13,8 +13,9 @@
 
 namespace columba::cli {
 
-// The registry over the default search path; every plugin file that failed to load is reported
-// on stderr as a warning (the other plugins stay usable).
+// The registry over the default search path; every plugin file that failed to load while it was
+// scanned (the files without a current index entry) is reported on stderr as a warning (the
+// other plugins stay usable). `columba plugins` opens and reports every file.
 Registry open_registry();
 
 std::string read_text(const std::filesystem::path& path);
@@ -31,5 +32,9 @@ struct ProblemArguments {
   nlohmann::json option_json() const { return parse_key_values(options, "--problem-opt"); }
   std::shared_ptr<Problem> make(const Registry& registry) const;
 };
+
+// The check of a thread-count option: 0 (every core) up to ThreadPool::kMaxThreads; beyond it a
+// usage error naming the option and the limit.
+CLI::Validator thread_count_check();
 
 }  // namespace columba::cli

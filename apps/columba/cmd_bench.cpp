@@ -3,8 +3,10 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <limits>
 #include <set>
@@ -12,11 +14,14 @@
 #include "cli_support.hpp"
 #include "columba/campaign/cluster.hpp"
 #include "columba/campaign/diff.hpp"
+#include "columba/campaign/parallel_runs.hpp"
 #include "columba/campaign/progress.hpp"
 #include "columba/campaign/results.hpp"
 #include "columba/campaign/runner.hpp"
+#include "columba/campaign/schedule.hpp"
 #include "columba/campaign/spec.hpp"
 #include "columba/error.hpp"
+#include "columba/thread_pool.hpp"
 #include "commands.hpp"
 
 namespace columba::cli {
@@ -30,12 +35,14 @@ using campaign::check_resumable;
 using campaign::Cluster;
 using campaign::drop_torn_line;
 using campaign::format_duration;
-using campaign::ProgressObserver;
+using campaign::ParallelRuns;
+using campaign::plan_schedule;
 using campaign::ResultsScan;
 using campaign::ResultsWriter;
 using campaign::run_identity;
 using campaign::RunKey;
 using campaign::scan_results;
+using campaign::Schedule;
 
 namespace {
 
@@ -44,7 +51,8 @@ namespace fs = std::filesystem;
 struct BenchArguments {
   std::string campaign_file;
   std::string out;
-  int threads = 0;
+  int jobs = 0;     // runs at once per process; 0: automatic (schedule.hpp)
+  int threads = 0;  // evaluation threads per run; 0: automatic
   bool fresh = false;
 
   fs::path directory(const Campaign& campaign) const {
@@ -94,12 +102,38 @@ double cost_of(const nlohmann::json& record) {
   return cost.is_number() ? cost.get<double>() : std::numeric_limits<double>::infinity();
 }
 
-// Rank 0's share: its own runs, plus the records the other ranks send, all written here.
-void run_as_root(const Campaign& campaign, const CampaignRunner& runner, Cluster& cluster,
-                 const fs::path& dir, const std::vector<long long>& pending) {
+// This process's runs: every cluster.size()-th pending run, from its rank on.
+std::vector<RunKey> share_of(const Campaign& campaign, const Cluster& cluster,
+                             const std::vector<long long>& pending) {
   const auto keys = campaign.all_runs();
+  std::vector<RunKey> mine;
+  for (std::size_t i = static_cast<std::size_t>(cluster.rank()); i < pending.size();
+       i += static_cast<std::size_t>(cluster.size()))
+    mine.push_back(keys[static_cast<std::size_t>(pending[i])]);
+  return mine;
+}
+
+// How often the writer looks for records from other ranks while its own runs go.
+constexpr std::chrono::milliseconds kPollInterval{50};
+
+// Hands each of this process's records to `sink` on this thread as its run finishes, calling
+// `idle` between them.
+void drain(ParallelRuns& runs, const std::function<void(const nlohmann::json&)>& sink,
+           const std::function<void()>& idle) {
+  while (!runs.done()) {
+    if (const auto record = runs.next(kPollInterval)) sink(*record);
+    idle();
+  }
+}
+
+// Rank 0 (or the one process): its own runs and the records the other ranks send, all written by
+// this thread, the one writer of results.jsonl.
+void run_as_root(const CampaignRunner& runner, Cluster& cluster, const fs::path& dir,
+                 const std::vector<long long>& pending, const Schedule& schedule) {
+  const Campaign& campaign = runner.campaign();
+  const std::size_t total = campaign.all_runs().size();
   ResultsWriter writer(dir / "results.jsonl");
-  CampaignProgress progress(std::cerr, ::isatty(2) != 0, keys.size(), keys.size() - pending.size());
+  CampaignProgress progress(std::cerr, ::isatty(2) != 0, total, total - pending.size());
   std::size_t written = 0;
   auto write = [&](const nlohmann::json& record) {
     writer.append(record);
@@ -108,23 +142,19 @@ void run_as_root(const Campaign& campaign, const CampaignRunner& runner, Cluster
     ++written;
   };
   auto write_remote = [&](const std::string& text) { write(nlohmann::json::parse(text)); };
-  ProgressObserver observer(progress, [&] { cluster.poll(write_remote); });
-  for (std::size_t i = 0; i < pending.size(); i += static_cast<std::size_t>(cluster.size())) {
-    const RunKey& key = keys[static_cast<std::size_t>(pending[i])];
-    progress.started(run_identity(campaign, key));
-    write(runner.run(key, &observer));
-    cluster.poll(write_remote);
+  {
+    ParallelRuns runs(runner, share_of(campaign, cluster, pending), schedule, &progress);
+    drain(runs, write, [&] { cluster.poll(write_remote); });
   }
   cluster.receive(pending.size() - written, write_remote);
   progress.close();
 }
 
-void run_as_worker(const Campaign& campaign, const CampaignRunner& runner, Cluster& cluster,
-                   const std::vector<long long>& pending) {
-  const auto keys = campaign.all_runs();
-  for (std::size_t i = static_cast<std::size_t>(cluster.rank()); i < pending.size();
-       i += static_cast<std::size_t>(cluster.size()))
-    cluster.send_record(runner.run(keys[static_cast<std::size_t>(pending[i])], nullptr).dump());
+void run_as_worker(const CampaignRunner& runner, Cluster& cluster,
+                   const std::vector<long long>& pending, const Schedule& schedule) {
+  ParallelRuns runs(runner, share_of(runner.campaign(), cluster, pending), schedule, nullptr);
+  drain(
+      runs, [&](const nlohmann::json& record) { cluster.send_record(record.dump()); }, [] {});
   cluster.wait_for_sends();
 }
 
@@ -136,19 +166,23 @@ void bench_on(Cluster& cluster, const BenchArguments& args) {
   std::vector<long long> pending;
   if (cluster.is_root()) pending = prepare_directory(campaign, dir, args.fresh);
   pending = cluster.broadcast(std::move(pending));
-  // Several ranks on one machine would oversubscribe it if each took every core.
-  const int threads = args.threads == 0 && cluster.size() > 1 ? 1 : args.threads;
-  const CampaignRunner runner(campaign, registry, threads);
+  // The ranks on one node share its cores.
+  const int cores = std::max(1, ThreadPool::hardware_threads() / cluster.local_size());
+  const std::size_t share = (pending.size() + static_cast<std::size_t>(cluster.size()) - 1) /
+                            static_cast<std::size_t>(cluster.size());
+  const Schedule schedule = plan_schedule(cores, share, args.jobs, args.threads);
+  const CampaignRunner runner(campaign, registry);
   const auto start = std::chrono::steady_clock::now();
-  if (!cluster.is_root()) return run_as_worker(campaign, runner, cluster, pending);
-  run_as_root(campaign, runner, cluster, dir, pending);
+  if (!cluster.is_root()) return run_as_worker(runner, cluster, pending, schedule);
+  run_as_root(runner, cluster, dir, pending, schedule);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << "campaign '" << campaign.name << "': all " << campaign.all_runs().size()
             << " runs in " << (dir / "results.jsonl").string() << " (" << pending.size() << " new, "
             << format_duration(seconds) << " wall, " << cluster.size() << " process"
-            << (cluster.size() > 1 ? "es" : "") << " x " << runner.threads() << " thread"
-            << (runner.threads() > 1 ? "s" : "") << ")\n";
+            << (cluster.size() > 1 ? "es" : "") << " x " << schedule.jobs << " job"
+            << (schedule.jobs > 1 ? "s" : "") << " x " << schedule.threads << " thread"
+            << (schedule.threads > 1 ? "s" : "") << ")\n";
 }
 
 void bench(const BenchArguments& args) {
@@ -176,9 +210,13 @@ void add_bench_command(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", args->out, "Results directory (default: results-NAME)");
+  cmd->add_option("--jobs", args->jobs,
+                  "Runs at once per process (0: one per core, or as many as there are runs)")
+      ->check(thread_count_check())
+      ->capture_default_str();
   cmd->add_option("--threads", args->threads,
-                  "Evaluation threads per process (0: all cores; 1 per rank under MPI)")
-      ->check(CLI::NonNegativeNumber)
+                  "Evaluation threads per run (0: the cores left over by --jobs, at least 1)")
+      ->check(thread_count_check())
       ->capture_default_str();
   cmd->add_flag("--fresh", args->fresh, "Discard the directory's results and start over");
   cmd->callback([args] { bench(*args); });

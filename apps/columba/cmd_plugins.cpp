@@ -82,6 +82,18 @@ void show_plugin(const Registry& registry, const std::string& name) {
   table.print(std::cout);
 }
 
+// Writes each file's index entry; a file that cannot be opened is reported and left without one
+// (the registry then opens it at every start, which also reports why it fails).
+void index_plugins(const std::vector<std::string>& files) {
+  for (const auto& file : files) {
+    try {
+      Registry::write_index_entry(file);
+    } catch (const Error& e) {
+      std::cerr << "columba: warning: not indexed: " << e.what() << '\n';
+    }
+  }
+}
+
 }  // namespace
 
 void add_plugins_command(CLI::App& app) {
@@ -91,6 +103,13 @@ void add_plugins_command(CLI::App& app) {
   auto name = std::make_shared<std::string>();
   show->add_option("name", *name, "Solver or problem name")->required();
   show->callback([name] { show_plugin(open_registry(), *name); });
+  auto* index = plugins->add_subcommand(
+      "index",
+      "Write the plugin index entry (FILE.index.json) of each plugin file, so that commands "
+      "open only the plugins they use (columba_add_plugin does this at build time)");
+  auto files = std::make_shared<std::vector<std::string>>();
+  index->add_option("files", *files, "Plugin files (.so)")->required()->check(CLI::ExistingFile);
+  index->callback([files] { index_plugins(*files); });
   plugins->callback([plugins] {
     if (plugins->get_subcommands().empty()) list_plugins(open_registry());
   });

@@ -135,7 +135,7 @@ void add_run_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--target", args->target, "Stop once a cost <= F is found");
   cmd->add_option("--threads", args->threads, "Evaluation threads (0: all cores)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(thread_count_check())
       ->capture_default_str();
   cmd->add_option("--json", args->json_file, "Write the whole result as JSON");
   cmd->add_option("--trace", args->trace_file, "Write the convergence trace as CSV");

@@ -4,9 +4,11 @@ add_library(columba_campaign SHARED
   src/cluster.cpp
   src/diff.cpp
   src/ompl_log.cpp
+  src/parallel_runs.cpp
   src/progress.cpp
   src/results.cpp
   src/runner.cpp
+  src/schedule.cpp
   src/spec.cpp
   src/statistics.cpp
   src/table.cpp

@@ -1,8 +1,8 @@
 // The batch evaluator's two measured figures (issue 2):
 //   (a) EvaluatorOverhead: the time per evaluation the evaluator adds beyond the function itself,
 //       on sphere-30 with N = 150, for 1 and 2 threads (target <= 50 ns);
-//   (b) TwoThreadSpeedup: batch evaluation with 2 threads against 1 on a function costing about
-//       10 us (target >= 1.8x).
+//   (b) TwoThreadSpeedup: batch evaluation with 2 threads against 1 on a synthetic function of
+//       9 us (calibrated at start; eval_us reports what it cost), N = 150 (target >= 1.8x).
 // Each benchmark times both sides of its comparison in the same iteration, one right after the
 // other, so load from other processes on a shared machine falls on both alike. The figures are
 // the counters; the reported time is the evaluator's (a) or the 2-thread batch's (b). Counters
@@ -57,22 +57,40 @@ Population uniform_population(const Problem& problem) {
   return population;
 }
 
-// A pure function that costs about 10 us: a chain of dependent sin() calls, which the compiler can
-// neither shorten nor vectorise.
+// A pure function of a chosen cost: a chain of dependent sin() calls, which the compiler can
+// neither shorten nor vectorise. The chain length is calibrated once, on the fastest of several
+// timings (the least disturbed by other processes), so that one evaluation costs `micros` on this
+// machine.
 class Busy final : public Problem {
  public:
-  Busy() : bounds_{Vector::Constant(30, -1.0), Vector::Constant(30, 1.0)} {}
+  explicit Busy(double micros)
+      : bounds_{Vector::Constant(30, -1.0), Vector::Constant(30, 1.0)},
+        steps_(calibrated_steps(micros)) {}
   std::string name() const override { return "busy"; }
   const Bounds& bounds() const override { return bounds_; }
-  double evaluate(ConstVectorRef x) const override {
-    double chain = 0.0;
-    for (int k = 0; k < kSteps; ++k) chain = std::sin(chain + x(k % x.size()));
-    return chain + 1.0;
-  }
+  double evaluate(ConstVectorRef x) const override { return chain(x, steps_) + 1.0; }
 
  private:
-  static constexpr int kSteps = 700;
+  static double chain(ConstVectorRef x, int steps) {
+    double value = 0.0;
+    for (int k = 0; k < steps; ++k) value = std::sin(value + x(k % x.size()));
+    return value;
+  }
+
+  static int calibrated_steps(double micros) {
+    constexpr int kProbe = 20000;
+    const Vector x = Vector::Constant(30, 0.5);
+    double best = std::numeric_limits<double>::infinity();
+    for (int trial = 0; trial < 20; ++trial) {
+      const auto start = Clock::now();
+      benchmark::DoNotOptimize(chain(x, kProbe));
+      best = std::min(best, seconds(start, Clock::now()));
+    }
+    return std::max(1, static_cast<int>(micros * 1e-6 / best * kProbe));
+  }
+
   Bounds bounds_;
+  int steps_;
 };
 
 void EvaluatorOverhead(benchmark::State& state) {
@@ -106,7 +124,7 @@ void EvaluatorOverhead(benchmark::State& state) {
 BENCHMARK(EvaluatorOverhead)->ArgName("threads")->Arg(1)->Arg(2)->UseManualTime();
 
 void TwoThreadSpeedup(benchmark::State& state) {
-  const Busy busy;
+  const Busy busy(static_cast<double>(state.range(0)));
   ThreadPool one_thread(1), two_threads(2);
   Evaluator serial(busy, Budget{}, &one_thread), parallel(busy, Budget{}, &two_threads);
   const Population population = uniform_population(busy);
@@ -125,7 +143,7 @@ void TwoThreadSpeedup(benchmark::State& state) {
   state.counters["speedup"] = one.total / two.total;
   state.counters["best_speedup"] = one.best / two.best;
 }
-BENCHMARK(TwoThreadSpeedup)->UseManualTime();
+BENCHMARK(TwoThreadSpeedup)->ArgName("cost_us")->Arg(9)->UseManualTime();
 
 }  // namespace
 }  // namespace columba

@@ -1,7 +1,7 @@
 # The campaign library and commands: statistics, campaign files, results files, tables, figures, and the
 # `columba bench` CLI end to end (resume after SIGKILL, torn lines, refused changes, MPI).
 columba_add_test(campaign_test
-  SOURCES statistics_test.cpp spec_test.cpp results_test.cpp table_test.cpp
+  SOURCES statistics_test.cpp spec_test.cpp results_test.cpp table_test.cpp schedule_test.cpp
           path_output_test.cpp campaign_cli_test.cpp
   LIBRARIES Columba::campaign columba_cli
   DEPENDS columba columba_plugin_pso columba_plugin_benchmarks)

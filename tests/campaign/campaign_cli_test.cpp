@@ -61,7 +61,8 @@ TEST(BenchCli, WritesEveryRunOnceAndSkipsThemOnRerun) {
   write_file(dir / "c.json", campaign(3, 20));
   const auto first = bench(dir / "c.json", dir / "out");
   ASSERT_EQ(first.exit_code, 0) << first.err;
-  EXPECT_NE(first.err.find("[12/12] rastrigin / PSO-small / 2"), std::string::npos) << first.err;
+  // Runs go side by side, so the last to finish may be any of them.
+  EXPECT_NE(first.err.find("[12/12] "), std::string::npos) << first.err;
   const auto records = lines_of(dir / "out" / "results.jsonl");
   ASSERT_EQ(records.size(), 12u);
   EXPECT_EQ(records[0]["campaign"]["name"], "cli");
@@ -109,9 +110,11 @@ TEST(BenchCli, TornLastLineIsDroppedAndTheRunRedone) {
   EXPECT_EQ(costs_by_run(lines_of(file)), complete);  // the same seed gives the same run
 }
 
-pid_t spawn_bench(const std::filesystem::path& campaign_file, const std::filesystem::path& out) {
-  std::vector<std::string> words{
-      cli(), "bench", campaign_file.string(), "--out", out.string(), "--threads", "1"};
+pid_t spawn_bench(const std::filesystem::path& campaign_file, const std::filesystem::path& out,
+                  const std::string& jobs) {
+  std::vector<std::string> words{cli(),   "bench",      campaign_file.string(),
+                                 "--out", out.string(), "--threads",
+                                 "1",     "--jobs",     jobs};
   std::vector<char*> argv;
   for (auto& w : words) argv.push_back(w.data());
   argv.push_back(nullptr);
@@ -124,11 +127,14 @@ pid_t spawn_bench(const std::filesystem::path& campaign_file, const std::filesys
   return pid;
 }
 
-TEST(BenchCli, ResumesAfterSigkillWithoutLosingOrDuplicatingRuns) {
-  TempDir dir("bench_kill");
+// One run at a time and two side by side (one writer thread taking the workers' records).
+class BenchKill : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(BenchKill, ResumesAfterSigkillWithoutLosingOrDuplicatingRuns) {
+  TempDir dir("bench_kill_" + GetParam());
   write_file(dir / "c.json", campaign(6, 2500));
   const auto file = dir / "out" / "results.jsonl";
-  const pid_t pid = spawn_bench(dir / "c.json", dir / "out");
+  const pid_t pid = spawn_bench(dir / "c.json", dir / "out", GetParam());
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   auto finished_runs = [&] {
     const std::string text = read_file(file);
@@ -147,6 +153,80 @@ TEST(BenchCli, ResumesAfterSigkillWithoutLosingOrDuplicatingRuns) {
   // Identical to an uninterrupted campaign.
   ASSERT_EQ(bench(dir / "c.json", dir / "whole").exit_code, 0);
   EXPECT_EQ(costs, costs_by_run(lines_of(dir / "whole" / "results.jsonl")));
+}
+
+INSTANTIATE_TEST_SUITE_P(Jobs, BenchKill, ::testing::Values("1", "2"));
+
+// identity -> record without what depends on the schedule: wall times and the pool size.
+std::map<std::string, nlohmann::json> records_without_times(const std::filesystem::path& file) {
+  std::map<std::string, nlohmann::json> records;
+  for (auto r : lines_of(file)) {
+    r.erase("seconds");
+    r.erase("threads");
+    for (auto& stage : r["stages"]) stage.erase("seconds");
+    const auto id = r["problem_label"].get<std::string>() + "/" +
+                    r["pipeline_label"].get<std::string>() + "/" +
+                    std::to_string(r["run"].get<int>());
+    EXPECT_TRUE(records.emplace(id, r).second) << "duplicated run " << id;
+  }
+  return records;
+}
+
+// `columba table --format csv` without its time column.
+std::string table_without_times(const std::filesystem::path& results) {
+  const auto table =
+      run_command(cli() + " table " + results.string() + " --reference PSO --format csv");
+  EXPECT_EQ(table.exit_code, 0) << table.err;
+  std::istringstream lines(table.out);
+  std::string header;
+  std::getline(lines, header);
+  std::vector<bool> keep;
+  std::string out;
+  auto filtered = [&](const std::string& line, bool is_header) {
+    std::istringstream cells(line);
+    std::string cell, kept;
+    for (std::size_t i = 0; std::getline(cells, cell, ','); ++i) {
+      if (is_header) keep.push_back(cell.find("time") == std::string::npos);
+      if (i < keep.size() && keep[i]) kept += cell + ",";
+    }
+    return kept + "\n";
+  };
+  out += filtered(header, true);
+  for (std::string line; std::getline(lines, line);) out += filtered(line, false);
+  return out;
+}
+
+TEST(BenchCli, RunsSideBySideGiveTheRecordsAndTableOfOneCore) {
+  TempDir dir("bench_jobs");
+  write_file(dir / "c.json", campaign(4, 40));
+  const auto one = run_command(cli() + " bench " + (dir / "c.json").string() + " --out " +
+                               (dir / "one").string() + " --jobs 1 --threads 1");
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_NE(one.out.find("1 process x 1 job x 1 thread)"), std::string::npos) << one.out;
+  for (const std::string jobs : {"2", "3"}) {
+    SCOPED_TRACE("jobs " + jobs);
+    const auto out = dir / ("jobs" + jobs);
+    const auto many = run_command(cli() + " bench " + (dir / "c.json").string() + " --out " +
+                                  out.string() + " --jobs " + jobs);
+    ASSERT_EQ(many.exit_code, 0) << many.err;
+    EXPECT_NE(many.out.find("x " + jobs + " jobs"), std::string::npos) << many.out;
+    EXPECT_EQ(records_without_times(dir / "one" / "results.jsonl"),
+              records_without_times(out / "results.jsonl"));
+    EXPECT_EQ(table_without_times(dir / "one" / "results.jsonl"),
+              table_without_times(out / "results.jsonl"));
+  }
+}
+
+TEST(BenchCli, ThreadAndJobCountsBeyondTheLimitAreUsageErrors) {
+  TempDir dir("bench_limits");
+  write_file(dir / "c.json", campaign(1, 5));
+  for (const std::string option : {"--jobs", "--threads"}) {
+    const auto refused = run_command(cli() + " bench " + (dir / "c.json").string() + " --out " +
+                                     (dir / "out").string() + " " + option + " 100000");
+    EXPECT_EQ(refused.exit_code, 2) << refused.err;
+    EXPECT_NE(refused.err.find(option), std::string::npos) << refused.err;
+    EXPECT_NE(refused.err.find("256"), std::string::npos) << refused.err;
+  }
 }
 
 TEST(TableCli, FormatsAndReference) {

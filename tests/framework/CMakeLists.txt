@@ -4,6 +4,7 @@
 columba_add_test(framework_test
   SOURCES
     registry_test.cpp
+    registry_index_test.cpp
     options_test.cpp
     budget_test.cpp
     random_test.cpp

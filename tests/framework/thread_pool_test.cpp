@@ -1,16 +1,20 @@
 // The thread pool: every index runs exactly once, the lowest index's exception is the one
-// rethrown (after every task has run), the pool stays usable afterwards, and many small jobs in a
-// row neither lose nor repeat work.
+// rethrown (after every task has run), the pool stays usable afterwards, many small jobs in a
+// row neither lose nor repeat work, a worker that wakes late never runs a task of a batch that has
+// returned, the size is capped, and a refused thread start is a clean error.
 
 #include "columba/thread_pool.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
 #include <atomic>
 #include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
+
+#include "columba/error.hpp"
 
 namespace columba {
 namespace {
@@ -104,6 +108,73 @@ TEST(ThreadPool, ManyPoolsCreatedAndDestroyed) {
     ThreadPool pool(3);
     expect_every_index_once(pool, 16);
   }
+}
+
+// A batch returns once its tasks are done, without waiting for every worker to check in; a worker
+// that wakes after that must find nothing left to run. Each task checks that its batch has not
+// returned yet.
+TEST(ThreadPool, LateWorkersNeverRunATaskOfAReturnedBatch) {
+  ThreadPool pool(3);
+  std::atomic<int> returned{-1};
+  std::atomic<int> late{0};
+  for (int batch = 0; batch < 5000; ++batch) {
+    const std::size_t count = 1 + static_cast<std::size_t>(batch % 4);
+    std::vector<std::atomic<int>> hits(count);
+    pool.parallel_for(count, [&, batch](std::size_t i) {
+      if (returned.load() >= batch) late.fetch_add(1);
+      hits[i].fetch_add(1);
+    });
+    returned.store(batch);
+    for (std::size_t i = 0; i < count; ++i) ASSERT_EQ(hits[i].load(), 1) << "batch " << batch;
+  }
+  EXPECT_EQ(late.load(), 0);
+}
+
+TEST(ThreadPool, SizeBeyondTheLimitIsAUsageErrorNamingIt) {
+  for (const int threads : {-1, ThreadPool::kMaxThreads + 1, 999999}) {
+    try {
+      ThreadPool pool(threads);
+      FAIL() << threads << " threads accepted";
+    } catch (const Error& e) {
+      EXPECT_TRUE(e.is_usage());
+      EXPECT_NE(std::string(e.what()).find(std::to_string(ThreadPool::kMaxThreads)),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  EXPECT_EQ(ThreadPool(ThreadPool::kMaxThreads).size(), ThreadPool::kMaxThreads);
+}
+
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define COLUMBA_SANITIZED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define COLUMBA_SANITIZED 1
+#endif
+#endif
+
+// With the address space capped, the system refuses a thread stack part-way through a large pool:
+// the constructor must join the threads it started and throw an Error, never std::terminate().
+TEST(ThreadPoolDeathTest, RefusedThreadStartIsACleanError) {
+#ifdef COLUMBA_SANITIZED
+  GTEST_SKIP() << "a sanitizer reserves more address space than the cap allows";
+#else
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  EXPECT_EXIT(
+      {
+        const rlim_t cap = rlim_t{512} << 20;  // 512 MiB: about 60 default 8 MiB stacks
+        const rlimit limit{cap, cap};
+        setrlimit(RLIMIT_AS, &limit);
+        try {
+          ThreadPool pool(ThreadPool::kMaxThreads);
+          std::_Exit(3);  // every thread started: the cap did not bite
+        } catch (const Error& e) {
+          const bool named = std::string(e.what()).find("cannot start thread") != std::string::npos;
+          std::_Exit(!e.is_usage() && named ? 0 : 4);
+        }
+      },
+      ::testing::ExitedWithCode(0), "");
+#endif
 }
 
 }  // namespace

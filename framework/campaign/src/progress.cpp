@@ -45,26 +45,32 @@ void CampaignProgress::draw_bar() {
   const int filled = total_ == 0 ? kBarWidth : static_cast<int>(kBarWidth * done_ / total_);
   out_ << "\r\033[K[" << std::string(filled, '#') << std::string(kBarWidth - filled, '-') << "] "
        << done_ << '/' << total_;
-  if (!current_.empty()) out_ << "  " << current_ << " (iteration " << iteration_ << ')';
+  if (!running_.empty()) {
+    out_ << "  " << running_.front().first << " (iteration " << running_.front().second << ')';
+    if (running_.size() > 1) out_ << " +" << running_.size() - 1 << " going";
+  }
   out_ << "  " << timing() << std::flush;
   last_draw_ = std::chrono::steady_clock::now();
 }
 
 void CampaignProgress::started(const std::string& identity) {
-  current_ = identity;
-  iteration_ = 0;
+  const std::lock_guard lock(mutex_);
+  running_.emplace_back(identity, 0);
   if (terminal_) draw_bar();
 }
 
-void CampaignProgress::iteration(std::int64_t iteration) {
-  iteration_ = iteration;
+void CampaignProgress::iteration(const std::string& identity, std::int64_t iteration) {
+  const std::lock_guard lock(mutex_);
+  for (auto& run : running_)
+    if (run.first == identity) run.second = iteration;
   if (terminal_ && std::chrono::steady_clock::now() - last_draw_ >= kRedrawInterval) draw_bar();
 }
 
 void CampaignProgress::finished(const std::string& identity, double cost, double seconds) {
+  const std::lock_guard lock(mutex_);
   ++done_;
   ++done_here_;
-  if (identity == current_) current_.clear();
+  std::erase_if(running_, [&](const auto& run) { return run.first == identity; });
   if (terminal_) {
     draw_bar();
     return;
@@ -75,13 +81,8 @@ void CampaignProgress::finished(const std::string& identity, double cost, double
 }
 
 void CampaignProgress::close() {
+  const std::lock_guard lock(mutex_);
   if (terminal_) out_ << '\n' << std::flush;
-}
-
-bool ProgressObserver::on_iteration(const TraceRow& row) {
-  progress_.iteration(row.iteration);
-  if (tick_) tick_();
-  return true;
 }
 
 }  // namespace columba::campaign

@@ -14,18 +14,19 @@ std::string identity(const std::string& problem, const std::string& pipeline, st
 
 }  // namespace
 
-CampaignRunner::CampaignRunner(const Campaign& campaign, const Registry& registry, int threads)
-    : campaign_(campaign), registry_(registry), pool_(threads) {
+CampaignRunner::CampaignRunner(const Campaign& campaign, const Registry& registry)
+    : campaign_(campaign), registry_(registry) {
   for (const auto& problem : campaign.problems)
     problems_.push_back(registry.make_problem(problem.problem, problem.options));
 }
 
-nlohmann::json CampaignRunner::run(const RunKey& key, Observer* observer) const {
+nlohmann::json CampaignRunner::run(const RunKey& key, ThreadPool* pool, Observer* observer) const {
   const CampaignProblem& problem = campaign_.problems.at(key.problem);
   const CampaignPipeline& pipeline = campaign_.pipelines.at(key.pipeline);
-  const RunDescription description{problem.problem,        problem.options,  pipeline.spec,
-                                   campaign_.seed_of(key), campaign_.budget, pool_.size()};
-  RunSettings settings{description.seed, description.budget, &pool_, {}};
+  const RunDescription description{problem.problem,  problem.options,
+                                   pipeline.spec,    campaign_.seed_of(key),
+                                   campaign_.budget, pool != nullptr ? pool->size() : 1};
+  RunSettings settings{description.seed, description.budget, pool, {}};
   if (observer != nullptr) settings.observers.push_back(observer);
   const PipelineResult result =
       run_pipeline(registry_, *problems_[key.problem], description.pipeline, settings);

@@ -5,7 +5,9 @@
 // an MPI launcher (mpirun sets OMPI_COMM_WORLD_SIZE, PMI_SIZE or PMIX_RANK); a plain
 // `columba bench` never touches MPI. Rank 0 owns the results directory: it decides which runs are
 // pending, every rank runs its share, and the other ranks send each finished record to rank 0,
-// which writes it. The sends do not block, so a rank never waits for rank 0 to finish a run.
+// which writes it. The sends do not block, so a rank never waits for rank 0 to finish a run. Only
+// the thread that made the Cluster calls MPI (MPI_THREAD_FUNNELED): a rank's local workers hand
+// their records to it (parallel_runs.hpp).
 
 #include <functional>
 #include <memory>
@@ -24,6 +26,8 @@ class Cluster {
   int rank() const { return rank_; }
   int size() const { return size_; }
   bool is_root() const { return rank_ == 0; }
+  // The ranks on this rank's node (MPI_COMM_TYPE_SHARED), which share its cores; 1 without MPI.
+  int local_size() const { return local_size_; }
 
   // Rank 0's values, on every rank.
   std::vector<long long> broadcast(std::vector<long long> values) const;
@@ -48,6 +52,7 @@ class Cluster {
 
   int rank_ = 0;
   int size_ = 1;
+  int local_size_ = 1;
   bool initialised_ = false;
   std::unique_ptr<Sends> sends_;
 };
