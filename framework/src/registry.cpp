@@ -113,7 +113,8 @@ struct Registry::Impl {
   }
 
   // Opens the file; its components replace the index's (those it no longer provides are gone).
-  void load(const fs::path& file) {
+  // By value: the caller's path may be the `unopened` element erased here.
+  void load(fs::path file) {
     infos_current = false;
     std::erase(unopened, file);
     std::vector<Entry> described;

@@ -155,25 +155,26 @@ TEST(ThreadPool, SizeBeyondTheLimitIsAUsageErrorNamingIt) {
 
 // With the address space capped, the system refuses a thread stack part-way through a large pool:
 // the constructor must join the threads it started and throw an Error, never std::terminate().
+// Runs in a child process (the death test); its exit code says what happened.
+[[noreturn]] void start_a_pool_under_a_capped_address_space() {
+  const rlim_t cap = rlim_t{512} << 20;  // 512 MiB: about 60 default 8 MiB stacks
+  const rlimit limit{cap, cap};
+  setrlimit(RLIMIT_AS, &limit);
+  try {
+    ThreadPool pool(ThreadPool::kMaxThreads);
+    std::_Exit(3);  // every thread started: the cap did not bite
+  } catch (const Error& e) {
+    const bool named = std::string(e.what()).find("cannot start thread") != std::string::npos;
+    std::_Exit(!e.is_usage() && named ? 0 : 4);
+  }
+}
+
 TEST(ThreadPoolDeathTest, RefusedThreadStartIsACleanError) {
 #ifdef COLUMBA_SANITIZED
   GTEST_SKIP() << "a sanitizer reserves more address space than the cap allows";
 #else
   GTEST_FLAG_SET(death_test_style, "threadsafe");
-  EXPECT_EXIT(
-      {
-        const rlim_t cap = rlim_t{512} << 20;  // 512 MiB: about 60 default 8 MiB stacks
-        const rlimit limit{cap, cap};
-        setrlimit(RLIMIT_AS, &limit);
-        try {
-          ThreadPool pool(ThreadPool::kMaxThreads);
-          std::_Exit(3);  // every thread started: the cap did not bite
-        } catch (const Error& e) {
-          const bool named = std::string(e.what()).find("cannot start thread") != std::string::npos;
-          std::_Exit(!e.is_usage() && named ? 0 : 4);
-        }
-      },
-      ::testing::ExitedWithCode(0), "");
+  EXPECT_EXIT(start_a_pool_under_a_capped_address_space(), ::testing::ExitedWithCode(0), "");
 #endif
 }
 
