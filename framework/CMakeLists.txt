@@ -11,6 +11,7 @@ add_library(columba_framework SHARED
   src/error.cpp
   src/evaluator.cpp
   src/gradient_check.cpp
+  src/json_text.cpp
   src/feasibility.cpp
   src/options.cpp
   src/path.cpp

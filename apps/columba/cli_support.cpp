@@ -1,13 +1,21 @@
 #include "cli_support.hpp"
 
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 #include "columba/error.hpp"
+#include "columba/json_text.hpp"
 #include "columba/options.hpp"
 
 namespace columba::cli {
+
+std::string reason_of(int error) { return error != 0 ? std::strerror(error) : "unknown reason"; }
 
 Registry open_registry() {
   Registry registry;
@@ -18,42 +26,75 @@ Registry open_registry() {
 }
 
 std::string read_text(const std::filesystem::path& path) {
+  std::error_code ignored;
+  if (std::filesystem::is_directory(path, ignored))
+    throw usage_error("cannot read file '" + path.string() + "': it is a directory");
+  errno = 0;
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw usage_error("cannot read file '" + path.string() + "'");
+  if (!in) throw usage_error("cannot read file '" + path.string() + "': " + reason_of(errno));
   std::ostringstream text;
   text << in.rdbuf();
+  if (in.bad()) throw usage_error("cannot read file '" + path.string() + "': " + reason_of(errno));
   return text.str();
 }
 
 nlohmann::json read_json(const std::filesystem::path& path) {
-  const std::string text = read_text(path);
-  try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    const std::size_t offset = std::min(e.byte == 0 ? 0 : e.byte - 1, text.size());
-    std::size_t line = 1, column = 1;
-    for (std::size_t i = 0; i < offset; ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        column = 1;
-      } else {
-        ++column;
-      }
-    }
-    throw usage_error(path.string() + ":" + std::to_string(line) + ":" + std::to_string(column) +
-                      ": JSON syntax error: " + e.what());
-  }
+  return parse_json(read_text(path), path.string());
 }
 
 void write_text(const std::filesystem::path& path, const std::string& text) {
   const std::filesystem::path temporary = path.string() + ".tmp";
+  const auto fail = [&](const std::filesystem::path& file, int error) {
+    return Error("cannot write file '" + file.string() + "': " + reason_of(error));
+  };
   {
+    errno = 0;
     std::ofstream out(temporary, std::ios::binary);
-    if (!out) throw Error("cannot write file '" + path.string() + "'");
+    if (!out) throw fail(temporary, errno);
     out << text;
-    if (!out.flush()) throw Error("error while writing file '" + path.string() + "'");
+    if (!out.flush()) throw fail(temporary, errno);
   }
-  std::filesystem::rename(temporary, path);
+  std::error_code error;
+  std::filesystem::rename(temporary, path, error);
+  if (error) throw Error("cannot write file '" + path.string() + "': " + error.message());
+}
+
+CLI::Validator integer_at_least(std::int64_t min) {
+  return CLI::Validator(
+      [min](std::string& text) -> std::string {
+        std::int64_t value = 0;
+        const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (text.empty() || error != std::errc() || end != text.data() + text.size() || value < min)
+          return "must be an integer >= " + std::to_string(min) + " (at most " +
+                 std::to_string(std::numeric_limits<std::int64_t>::max()) + "), got '" + text + "'";
+        return {};
+      },
+      "INT>=" + std::to_string(min));
+}
+
+namespace {
+
+CLI::Validator real_check(bool (*accept)(double), std::string words) {
+  return CLI::Validator(
+      [accept, words](std::string& text) -> std::string {
+        double value = 0.0;
+        const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (text.empty() || error != std::errc() || end != text.data() + text.size() ||
+            !accept(value))
+          return "must be " + words + ", got '" + text + "'";
+        return {};
+      },
+      "NUMBER");
+}
+
+}  // namespace
+
+CLI::Validator positive_finite() {
+  return real_check([](double v) { return std::isfinite(v) && v > 0.0; }, "a finite number > 0");
+}
+
+CLI::Validator finite() {
+  return real_check([](double v) { return std::isfinite(v); }, "a finite number");
 }
 
 void ProblemArguments::add_to(CLI::App& command) {

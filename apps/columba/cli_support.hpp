@@ -17,11 +17,22 @@ namespace columba::cli {
 // on stderr as a warning (the other plugins stay usable).
 Registry open_registry();
 
+// The reason for a failed system call, from its errno ("unknown reason" when it set none).
+std::string reason_of(int error);
+
+// A file's whole content; a missing, unreadable or directory path is a usage error naming it.
 std::string read_text(const std::filesystem::path& path);
-// Parses a JSON file; a syntax error names the file, line and column.
+// Parses a JSON file strictly (columba/json_text.hpp); a failure names the file, line and column.
 nlohmann::json read_json(const std::filesystem::path& path);
 // Writes text atomically enough for results: to path.tmp, then renamed over path.
 void write_text(const std::filesystem::path& path, const std::string& text);
+
+// Checks for numeric flags, in words ("--budget-evals: must be an integer >= 1, got '0'"). CLI11's
+// own PositiveNumber prints its range with 309 digits, lets NaN through (a NaN time budget never
+// stops a run) and saturates integers beyond 64 bits.
+CLI::Validator integer_at_least(std::int64_t min);  // an integer in [min, 2^63 - 1]
+CLI::Validator positive_finite();                   // a finite number > 0
+CLI::Validator finite();                            // a finite number
 
 struct ProblemArguments {
   std::string name;

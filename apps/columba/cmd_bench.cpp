@@ -7,11 +7,13 @@
 #include <filesystem>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <set>
 
 #include "cli_support.hpp"
 #include "columba/campaign/cluster.hpp"
 #include "columba/campaign/diff.hpp"
+#include "columba/campaign/folder_lock.hpp"
 #include "columba/campaign/progress.hpp"
 #include "columba/campaign/results.hpp"
 #include "columba/campaign/runner.hpp"
@@ -29,6 +31,7 @@ using campaign::check_against_registry;
 using campaign::check_resumable;
 using campaign::Cluster;
 using campaign::drop_torn_line;
+using campaign::FolderLock;
 using campaign::format_duration;
 using campaign::ProgressObserver;
 using campaign::ResultsScan;
@@ -134,7 +137,11 @@ void bench_on(Cluster& cluster, const BenchArguments& args) {
   check_against_registry(campaign, registry);
   const fs::path dir = args.directory(campaign);
   std::vector<long long> pending;
-  if (cluster.is_root()) pending = prepare_directory(campaign, dir, args.fresh);
+  std::optional<FolderLock> lock;  // rank 0 is the folder's one writer
+  if (cluster.is_root()) {
+    lock.emplace(dir);
+    pending = prepare_directory(campaign, dir, args.fresh);
+  }
   pending = cluster.broadcast(std::move(pending));
   // Several ranks on one machine would oversubscribe it if each took every core.
   const int threads = args.threads == 0 && cluster.size() > 1 ? 1 : args.threads;

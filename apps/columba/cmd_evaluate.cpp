@@ -1,6 +1,7 @@
 // `columba evaluate`: the report of one point, given as the decision vector or as a path.
 
 #include <charconv>
+#include <cmath>
 #include <iostream>
 #include <sstream>
 
@@ -29,6 +30,9 @@ Vector read_decision_vector(const std::filesystem::path& file) {
     const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), v);
     if (error != std::errc() || end != token.data() + token.size())
       throw usage_error(file.string() + ": '" + token + "' is not a number (entry " +
+                        std::to_string(values.size() + 1) + ")");
+    if (!std::isfinite(v))
+      throw usage_error(file.string() + ": '" + token + "' is not a finite number (entry " +
                         std::to_string(values.size() + 1) + ")");
     values.push_back(v);
   }

@@ -87,6 +87,11 @@ void print_summary(const Problem& problem, const RunDescription& run, const Pipe
       {"stage", "solver", "cost in", "cost out", "evaluations", "time (s)", "stop reason"});
   for (std::size_t k = 0; k < out.stages.size(); ++k) {
     const StageResult& s = out.stages[k];
+    if (!s.not_run.empty()) {
+      stages.add_row({std::to_string(k + 1), s.solver, format_number(s.cost_in, 10), "-", "0", "-",
+                      "not run: " + s.not_run});
+      continue;
+    }
     stages.add_row({std::to_string(k + 1), s.solver, format_number(s.cost_in, 10),
                     format_number(s.cost_out, 10), std::to_string(s.evaluations),
                     format_number(s.seconds, 4), to_string(s.stop_reason)});
@@ -104,6 +109,10 @@ void run(const RunArguments& args) {
   description.threads = pool.size();
   RunSettings settings{description.seed, description.budget, &pool, {}};
   const PipelineResult out = run_pipeline(registry, *problem, description.pipeline, settings);
+  for (std::size_t k = 0; k < out.stages.size(); ++k)
+    if (!out.stages[k].not_run.empty())
+      std::cerr << "columba: warning: stage " << k + 1 << " (" << out.stages[k].solver
+                << ") did not run: " << out.stages[k].not_run << '\n';
   const nlohmann::json record = make_run_record(registry, *problem, description, out);
   print_summary(*problem, description, out, record["report"]);
   if (!args.json_file.empty()) write_text(args.json_file, record.dump(2) + "\n");
@@ -128,12 +137,12 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--seed", args->seed, "Seed of the run's random engine")->capture_default_str();
   cmd->add_option("--budget-evals", args->budget_evaluations,
                   "Stop after N evaluations (the pipeline's total)")
-      ->check(CLI::PositiveNumber);
+      ->check(integer_at_least(1));
   cmd->add_option("--budget-iters", args->budget_iterations, "Stop each stage after N iterations")
-      ->check(CLI::PositiveNumber);
+      ->check(integer_at_least(1));
   cmd->add_option("--budget-seconds", args->budget_seconds, "Stop after T seconds of wall time")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--target", args->target, "Stop once a cost <= F is found");
+      ->check(positive_finite());
+  cmd->add_option("--target", args->target, "Stop once a cost <= F is found")->check(finite());
   cmd->add_option("--threads", args->threads, "Evaluation threads (0: all cores)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();

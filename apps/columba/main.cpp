@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
+#include <new>
 
 #include "columba/error.hpp"
 #include "commands.hpp"
@@ -29,6 +30,12 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return 2;
+  } catch (const std::bad_alloc&) {
+    // Sizes the inputs give are bounded (README, "Size limits"), but their products (population x
+    // dimension, waypoints x threats) can still exceed this machine's memory.
+    std::cerr << "columba: error: out of memory: the run needs more memory than this machine can "
+                 "give; lower a size (population, dim, waypoints, runs) or use a larger machine\n";
+    return 1;
   } catch (const columba::Error& e) {
     std::cerr << "columba: error: " << e.what() << '\n';
     return e.is_usage() ? 2 : 1;

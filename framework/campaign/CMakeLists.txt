@@ -3,8 +3,10 @@
 add_library(columba_campaign SHARED
   src/cluster.cpp
   src/diff.cpp
+  src/folder_lock.cpp
   src/ompl_log.cpp
   src/progress.cpp
+  src/record_check.cpp
   src/results.cpp
   src/runner.cpp
   src/spec.cpp

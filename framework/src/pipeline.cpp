@@ -4,6 +4,7 @@
 #include <chrono>
 #include <limits>
 #include <numeric>
+#include <optional>
 
 #include "columba/error.hpp"
 #include "columba/random.hpp"
@@ -183,9 +184,11 @@ void append_trace(std::vector<TraceRow>& all, const Result& stage, const std::st
 // Runs a stage once from its first start point, or (starts > 1) once from each of its first
 // `starts` start points with an equal share of what is left of its budget, keeping the best; the
 // other answers become the candidates, best first.
-Result run_stage(const Problem& problem, Solver& solver, const std::vector<Vector>& start,
-                 const std::vector<double>& start_costs, int starts, const RunSettings& settings,
-                 std::vector<StartResult>& records) {
+// Nothing when not even the first start has any budget left.
+std::optional<Result> run_stage(const Problem& problem, Solver& solver,
+                                const std::vector<Vector>& start,
+                                const std::vector<double>& start_costs, int starts,
+                                const RunSettings& settings, std::vector<StartResult>& records) {
   const std::size_t count =
       start.empty() ? 1 : std::min(start.size(), static_cast<std::size_t>(starts));
   const auto clock_start = std::chrono::steady_clock::now();
@@ -211,6 +214,7 @@ Result run_stage(const Problem& problem, Solver& solver, const std::vector<Vecto
     records.push_back({cost_in, results.back().best_cost, results.back().evaluations,
                        results.back().stop_reason});
   }
+  if (results.empty()) return std::nullopt;
   std::size_t best = 0;
   for (std::size_t i = 1; i < results.size(); ++i)
     if (results[i].best_cost < results[best].best_cost) best = i;
@@ -235,6 +239,41 @@ Result run_stage(const Problem& problem, Solver& solver, const std::vector<Vecto
   return out;
 }
 
+// A stage's row before it runs: who it is, and cost_out = cost_in until it improves on it.
+StageResult describe_stage(const Registry& registry, const StageSpec& spec, const Solver& solver,
+                           double cost_in) {
+  StageResult record;
+  record.solver = spec.solver;
+  record.version = registry.find(ComponentKind::solver, record.solver).version;
+  record.summary = solver.extra_info();
+  record.options =
+      registry.resolve_options(ComponentKind::solver, spec.solver, spec.options).json();
+  record.cost_in = cost_in;
+  record.cost_out = cost_in;
+  return record;
+}
+
+// Why stage k cannot start with what is left of the pipeline's budget (and the stop reason it
+// gets); "" when it can.
+std::string why_not_run(const Budget& left, const Budget& total, double best_cost, std::size_t k,
+                        StopReason& reason) {
+  if (left.evaluations && *left.evaluations <= 0) {
+    reason = StopReason::evaluations;
+    return "no evaluations left: the stages before it spent all " +
+           std::to_string(*total.evaluations) + " of the budget";
+  }
+  if (left.seconds && *left.seconds <= 0) {
+    reason = StopReason::seconds;
+    return "no time left: the stages before it spent the " + nlohmann::json(*total.seconds).dump() +
+           " s of the budget";
+  }
+  if (k > 0 && total.target && best_cost <= *total.target) {
+    reason = StopReason::target;
+    return "the target cost was reached before it";
+  }
+  return {};
+}
+
 }  // namespace
 
 PipelineResult run_pipeline(const Registry& registry, const Problem& problem,
@@ -254,8 +293,12 @@ PipelineResult run_pipeline(const Registry& registry, const Problem& problem,
     const double used =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
     const Budget left = remaining_of(total, result.evaluations, used);
-    if ((left.evaluations && *left.evaluations <= 0) || (left.seconds && *left.seconds <= 0)) break;
-    if (k > 0 && total.target && result.best_cost <= *total.target) break;
+    StageResult record = describe_stage(registry, spec.stages[k], *solvers[k], result.best_cost);
+    record.not_run = why_not_run(left, total, result.best_cost, k, record.stop_reason);
+    if (!record.not_run.empty()) {
+      out.stages.push_back(std::move(record));
+      continue;
+    }
     RunSettings stage_settings = settings;
     stage_settings.seed = k == 0 ? settings.seed : derive_seed(settings.seed, {"stage"}, k);
     stage_settings.budget = spec.stages[k].budget.tightened_by(left);
@@ -271,16 +314,16 @@ PipelineResult run_pipeline(const Registry& registry, const Problem& problem,
       }
     }
     std::vector<StartResult> starts;
-    const Result stage = run_stage(problem, *solvers[k], start, start_costs, spec.stages[k].starts,
-                                   stage_settings, starts);
-    StageResult record;
-    record.solver = spec.stages[k].solver;
-    record.version = registry.find(ComponentKind::solver, record.solver).version;
-    record.summary = solvers[k]->extra_info();
-    record.options =
-        registry.resolve_options(ComponentKind::solver, record.solver, spec.stages[k].options)
-            .json();
-    record.cost_in = result.best_cost;
+    const auto ran = run_stage(problem, *solvers[k], start, start_costs, spec.stages[k].starts,
+                               stage_settings, starts);
+    if (!ran) {
+      record.not_run = "its " + std::to_string(spec.stages[k].starts) +
+                       " starts would get less than one evaluation each";
+      record.stop_reason = StopReason::evaluations;
+      out.stages.push_back(std::move(record));
+      continue;
+    }
+    const Result& stage = *ran;
     record.cost_out = stage.best_cost;
     record.evaluations = stage.evaluations;
     record.iterations = stage.iterations;
@@ -325,17 +368,19 @@ nlohmann::json starts_json(const std::vector<StartResult>& starts) {
 }  // namespace
 
 nlohmann::json to_json(const StageResult& stage) {
-  return {{"solver", stage.solver},
-          {"version", stage.version},
-          {"summary", stage.summary},
-          {"options", stage.options},
-          {"cost_in", finite_or_null(stage.cost_in)},
-          {"cost_out", finite_or_null(stage.cost_out)},
-          {"evaluations", stage.evaluations},
-          {"iterations", stage.iterations},
-          {"seconds", stage.seconds},
-          {"stop_reason", to_string(stage.stop_reason)},
-          {"starts", starts_json(stage.starts)}};
+  nlohmann::json json = {{"solver", stage.solver},
+                         {"version", stage.version},
+                         {"summary", stage.summary},
+                         {"options", stage.options},
+                         {"cost_in", finite_or_null(stage.cost_in)},
+                         {"cost_out", finite_or_null(stage.cost_out)},
+                         {"evaluations", stage.evaluations},
+                         {"iterations", stage.iterations},
+                         {"seconds", stage.seconds},
+                         {"stop_reason", to_string(stage.stop_reason)},
+                         {"starts", starts_json(stage.starts)}};
+  if (!stage.not_run.empty()) json["not_run"] = stage.not_run;
+  return json;
 }
 
 }  // namespace columba

@@ -38,6 +38,18 @@ std::string owner_text(ComponentKind kind, const std::string& name) {
   return std::string(to_string(kind)) + " '" + name + "'";
 }
 
+// Boost.DLL's message is "...load() failed (dlerror system message: REASON): ERRNO-TEXT", where
+// the errno text is stale (whatever the last failed call left, often "Bad file descriptor"); the
+// loader's own reason is the part that says what is wrong with the file.
+std::string loader_reason(const std::string& what) {
+  const std::string marker = "dlerror system message: ";
+  const auto begin = what.find(marker);
+  if (begin == std::string::npos) return what;
+  const auto from = begin + marker.size();
+  const auto end = what.rfind("): ");
+  return what.substr(from, end == std::string::npos || end < from ? std::string::npos : end - from);
+}
+
 }  // namespace
 
 struct Registry::Impl {
@@ -64,7 +76,7 @@ struct Registry::Impl {
     try {
       library = std::make_shared<boost::dll::shared_library>(file.string());
     } catch (const std::exception& e) {
-      failures.push_back({file, std::string("cannot be loaded: ") + e.what()});
+      failures.push_back({file, "cannot be loaded: " + loader_reason(e.what())});
       return;
     }
     if (!library->has("columba_abi_version") || !library->has("columba_plugin")) {
@@ -186,7 +198,10 @@ auto make_guarded(const std::string& owner, Make&& make) {
   try {
     return make();
   } catch (const Error& e) {
-    throw Error(owner + ": " + e.what(), e.kind());
+    // A plugin that names itself (through Options::owner()) already carries the prefix.
+    const std::string what = e.what();
+    if (what.rfind(owner + ": ", 0) == 0) throw;
+    throw Error(owner + ": " + what, e.kind());
   } catch (const std::exception& e) {
     throw Error(owner + " could not be created: " + e.what());
   }

@@ -23,7 +23,7 @@ bool is_least_squares(Method method) { return method == Method::lm || method == 
 OptionSet options(Method method) {
   const Settings defaults;
   OptionSet set;
-  set.integer("max_iterations", defaults.max_iterations, 1, std::nullopt,
+  set.integer("max_iterations", defaults.max_iterations, 1, 1e7,
               "at most this many Ceres iterations")
       .real("function_tolerance", defaults.function_tolerance, 0.0, std::nullopt,
             "stop when an iteration changes the cost by less than this fraction of it")

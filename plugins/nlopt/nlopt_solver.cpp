@@ -59,7 +59,7 @@ OptionSet NloptSolver::options(const Algorithm& algorithm) {
             "stop when a step changes the cost by less than this fraction of it (0: off)")
       .real("ftol_abs", 0.0, 0.0, std::nullopt,
             "stop when a step changes the cost by less than this (0: off)")
-      .optional_integer("maxeval", 1, std::nullopt,
+      .optional_integer("maxeval", 1, 1e9,
                         "at most this many objective calls (unset: only the run's budget)");
   if (algorithm.uses_gradient()) {
     set.choice("gradient", GradientChoice::automatic,

@@ -26,7 +26,7 @@ class Pso final : public Solver {
   static OptionSet options() {
     OptionSet set;
     set.integer("population", 150, 2, 1e6, "swarm size N")
-        .optional_integer("iterations", 1, std::nullopt,
+        .optional_integer("iterations", 1, 1e7,
                           "moves after the initial swarm (N x (iterations + 1) evaluations); "
                           "unset: 200, or until the run's evaluation or time budget if it has one")
         .real("w", 0.7298, 0.0, 1.0, "inertia weight (Clerc's constriction factor)")

@@ -42,7 +42,9 @@ template <class F>
 class BenchmarkProblem final : public Problem {
  public:
   static OptionSet options() {
-    return OptionSet().integer("dim", 30, static_cast<double>(F::min_dimension), std::nullopt,
+    // 100000: a swarm of 150 in D = 1e5 already holds ~0.5 GB; beyond it a typo (1e9) would only
+    // exhaust the memory.
+    return OptionSet().integer("dim", 30, static_cast<double>(F::min_dimension), 1e5,
                                "number of decision variables D");
   }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "columba/error.hpp"
+#include "columba/json_text.hpp"
 
 namespace columba::uav {
 
@@ -15,30 +16,7 @@ const char* type_name(const nlohmann::json& value) {
   return value.type_name();
 }
 
-// nlohmann's message starts "[json.exception.parse_error.101] parse error at line L, column C: ";
-// keep only the reason after it, since the position is reported separately.
-std::string parse_reason(const std::string& what) {
-  const auto column = what.find("column ");
-  if (column == std::string::npos) return what;
-  const auto colon = what.find(": ", column);
-  return colon == std::string::npos ? what : what.substr(colon + 2);
-}
-
 }  // namespace
-
-TextPosition position_of_byte(std::string_view text, std::size_t byte) {
-  TextPosition position;
-  const std::size_t end = std::min(byte > 0 ? byte - 1 : 0, text.size());
-  for (std::size_t i = 0; i < end; ++i) {
-    if (text[i] == '\n') {
-      ++position.line;
-      position.column = 1;
-    } else {
-      ++position.column;
-    }
-  }
-  return position;
-}
 
 std::string format_number(double value) {
   char buffer[32];
@@ -47,26 +25,12 @@ std::string format_number(double value) {
 }
 
 nlohmann::json JsonReader::parse(std::string_view text) const {
-  const auto fail_at = [&](std::size_t byte, const std::string& what) {
-    const TextPosition at = position_of_byte(text, byte);
-    return usage_error("scenario '" + source_ + "': JSON syntax error at line " +
-                       std::to_string(at.line) + ", column " + std::to_string(at.column) + ": " +
-                       what);
-  };
-  try {
-    return nlohmann::json::parse(text.begin(), text.end());
-  } catch (const nlohmann::json::parse_error& e) {
-    throw fail_at(e.byte, parse_reason(e.what()));
-  } catch (const nlohmann::json::out_of_range& e) {
-    // A number too large for a double (1e999), which would be infinite. nlohmann names the token
-    // but not its position; the token's first occurrence is where the parser met it.
-    const std::string what = e.what();
-    const auto open = what.find('\''), close = what.rfind('\'');
-    const std::string token = open < close ? what.substr(open + 1, close - open - 1) : "";
-    const auto at = token.empty() ? std::string_view::npos : text.find(token);
-    if (at == std::string_view::npos) throw usage_error("scenario '" + source_ + "': " + what);
-    throw fail_at(at + 1, "non-finite number " + token);
-  }
+  JsonTextFailure failure;
+  auto root = try_parse_json(text, failure);
+  if (!root)
+    throw usage_error("scenario '" + source_ + "': line " + std::to_string(failure.line) +
+                      ", column " + std::to_string(failure.column) + ": " + failure.reason);
+  return std::move(*root);
 }
 
 void JsonReader::fail(const std::string& key, const std::string& message) const {
@@ -142,6 +106,12 @@ void JsonReader::require_positive(double value, const std::string& key) const {
 
 void JsonReader::require_non_negative(double value, const std::string& key) const {
   if (!(value >= 0)) fail(key, "must be >= 0 (got " + format_number(value) + ")");
+}
+
+void JsonReader::require_magnitude(double value, const std::string& key, double limit) const {
+  if (!(std::abs(value) <= limit))
+    fail(key, "must be at most " + format_number(limit) + " in magnitude (got " +
+                  format_number(value) + "), or the cost could overflow to infinity");
 }
 
 std::string JsonReader::child(const std::string& parent, const char* name) {

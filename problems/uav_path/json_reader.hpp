@@ -20,7 +20,8 @@ class JsonReader {
 
   const std::string& source() const { return source_; }
 
-  // Parses text; a syntax error is reported with its line and column.
+  // Parses text strictly (columba/json_text.hpp): a syntax error, a number out of range or a
+  // duplicate key is reported with its line and column.
   nlohmann::json parse(std::string_view text) const;
 
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
@@ -42,6 +43,8 @@ class JsonReader {
   // Range checks on a value already read.
   void require_positive(double value, const std::string& key) const;
   void require_non_negative(double value, const std::string& key) const;
+  // |value| <= limit; the message says why the limit exists.
+  void require_magnitude(double value, const std::string& key, double limit) const;
 
   static std::string child(const std::string& parent, const char* name);
   static std::string element(const std::string& parent, std::size_t index);
@@ -49,13 +52,6 @@ class JsonReader {
  private:
   std::string source_;
 };
-
-// The 1-based line and column of a 1-based byte position in text (nlohmann's parse_error::byte).
-struct TextPosition {
-  std::size_t line = 1;
-  std::size_t column = 1;
-};
-TextPosition position_of_byte(std::string_view text, std::size_t byte);
 
 // A number formatted for a message: shortest round-trip form.
 std::string format_number(double value);

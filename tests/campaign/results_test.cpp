@@ -48,13 +48,51 @@ TEST(ResultsFile, InvalidLastLineIsTornButInvalidEarlierLineIsCorruption) {
   test::write_file(file, "{\"run\":0}\n{\"run\":\n");
   const ResultsScan scan = scan_results(file);
   EXPECT_EQ(scan.records.size(), 1u);
-  EXPECT_NE(scan.torn.find("line 2 is not a JSON object"), std::string::npos);
+  EXPECT_NE(scan.torn.find("line 2 is not a complete record (column 8: JSON syntax error: "),
+            std::string::npos)
+      << scan.torn;
   test::write_file(file, "{\"run\":0}\n{\"run\":\n{\"run\":2}\n");
   try {
     scan_results(file);
     FAIL() << "a corrupt middle line was accepted";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("results.jsonl:2: not a JSON record"), std::string::npos);
+    EXPECT_TRUE(e.is_usage());
+    EXPECT_NE(std::string(e.what()).find("results.jsonl:2: not a results record (column 8: JSON"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(ResultsFile, ARunFoundTwiceIsKeptOnceAtItsFirstLine) {
+  test::TempDir dir("results_duplicates");
+  const auto file = dir / "results.jsonl";
+  const std::string a =
+      R"({"problem_label": "p", "pipeline_label": "s", "run": 0, "best_cost": 1})";
+  const std::string b =
+      R"({"problem_label": "p", "pipeline_label": "s", "run": 1, "best_cost": 2})";
+  const std::string a_again =
+      R"({"problem_label": "p", "pipeline_label": "s", "run": 0, "best_cost": 3})";
+  test::write_file(file, a + "\n" + b + "\n" + a_again + "\n");
+  const ResultsScan scan = scan_results(file);
+  ASSERT_EQ(scan.records.size(), 2u);
+  EXPECT_EQ(scan.records[0]["best_cost"], 1);
+  EXPECT_EQ(scan.records[1]["best_cost"], 2);
+  EXPECT_TRUE(scan.torn.empty());
+}
+
+TEST(ResultsFile, AMalformedRecordIsAUsageErrorNamingFileLineAndKey) {
+  test::TempDir dir("results_malformed");
+  const auto file = dir / "results.jsonl";
+  test::write_file(file, "{\"run\": 0, \"best_cost\": \"abc\"}\n");
+  try {
+    scan_results(file);
+    FAIL() << "a text cost was accepted";
+  } catch (const Error& e) {
+    EXPECT_TRUE(e.is_usage());
+    EXPECT_NE(std::string(e.what()).find(
+                  "results.jsonl:1: \"best_cost\" must be a number or null, got \"abc\""),
+              std::string::npos)
+        << e.what();
   }
 }
 

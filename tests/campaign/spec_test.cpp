@@ -88,7 +88,23 @@ TEST(CampaignSpec, BadFilesAreUsageErrorsNamingTheKey) {
   EXPECT_NE(usage_message(json).find("unknown key \"problem\""), std::string::npos);
   json = campaign_json();
   json["runs"] = 0;
-  EXPECT_NE(usage_message(json).find("\"runs\" must be an integer >= 1"), std::string::npos);
+  EXPECT_NE(usage_message(json).find("\"runs\" must be an integer in [1, 100000], got 0"),
+            std::string::npos);
+  json["runs"] = 1000000000;
+  EXPECT_NE(usage_message(json).find("\"runs\" must be an integer in [1, 100000]"),
+            std::string::npos);
+  json["runs"] = 100000;  // within the per-cell limit, but the cells multiply it
+  json["problems"].push_back(json["problems"][0]);
+  json["problems"].back()["label"] = "second";
+  json["pipelines"].push_back(json["pipelines"][0]);
+  json["pipelines"].back()["label"] = "third";
+  for (int i = 0; i < 8; ++i) {
+    json["pipelines"].push_back(json["pipelines"][0]);
+    json["pipelines"].back()["label"] = "extra" + std::to_string(i);
+  }
+  EXPECT_NE(usage_message(json).find("runs, more than the limit of 1000000 per campaign"),
+            std::string::npos)
+      << usage_message(json);
   json = campaign_json();
   json["pipelines"][0]["stages"] = nlohmann::json::array({"pso"});
   EXPECT_NE(usage_message(json).find("exactly one of \"solver\""), std::string::npos);

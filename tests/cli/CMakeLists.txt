@@ -11,3 +11,19 @@ columba_add_test(cli_test
 target_include_directories(cli_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/test_plugins)
 target_compile_definitions(cli_test PRIVATE
   COLUMBA_TEST_PLUGINS_ROOT="${PROJECT_BINARY_DIR}/tests/plugins")
+
+# The bad-input suite (issue 15): a table of bad inputs across every command and file the CLI
+# reads. Cases on uav_path, pio or nlopt are skipped when that plugin is not built.
+set(bad_input_plugins columba columba_plugin_pso columba_plugin_benchmarks columba_test_plugins)
+foreach(plugin pio uav_path nlopt)
+  if(TARGET columba_plugin_${plugin})
+    list(APPEND bad_input_plugins columba_plugin_${plugin})
+  endif()
+endforeach()
+columba_add_test(cli_bad_input_test
+  SOURCES cli_bad_input_test.cpp
+  LIBRARIES GTest::gmock
+  DEPENDS ${bad_input_plugins})
+target_include_directories(cli_bad_input_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/test_plugins)
+target_compile_definitions(cli_bad_input_test PRIVATE
+  COLUMBA_TEST_PLUGINS_ROOT="${PROJECT_BINARY_DIR}/tests/plugins")

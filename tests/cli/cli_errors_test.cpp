@@ -39,7 +39,7 @@ TEST(CliErrors, BadOptionValuesExit2NamingKeyAndValue) {
   expect_usage_error(columba(kSphere + "--solver pso --solver-opt w=fast"),
                      {"option 'w' must be a finite number, got 'fast'"});
   expect_usage_error(columba("run --problem sphere --problem-opt dim=0 --solver pso"),
-                     {"problem 'sphere': option 'dim' must be in [1, inf), got '0'"});
+                     {"problem 'sphere': option 'dim' must be in [1, 100000], got '0'"});
 }
 
 TEST(CliErrors, MalformedKeyValueExits2) {

@@ -53,7 +53,7 @@ TEST(CliPlugins, ShowAProblemGivesItsDimOption) {
   const auto r = columba("plugins show rastrigin");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("rastrigin (problem, version "));
-  EXPECT_THAT(row_of(r.out, "dim"), MatchesRegex("dim +integer +30 +\\[1, inf\\) +.+"));
+  EXPECT_THAT(row_of(r.out, "dim"), MatchesRegex("dim +integer +30 +\\[1, 100000\\] +.+"));
 }
 
 TEST(CliPlugins, ShowShowsBooleanAndOptionlessPlugins) {

@@ -14,6 +14,7 @@ columba_add_test(framework_test
     pipeline_spec_test.cpp
     pipeline_run_test.cpp
     record_test.cpp
+    json_text_test.cpp
   LIBRARIES GTest::gmock
   DEPENDS columba_plugin_pso columba_plugin_benchmarks columba_test_plugins)
 target_include_directories(framework_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/test_plugins)

@@ -162,9 +162,28 @@ TEST(RunPipeline, ReachingTheTargetEndsThePipeline) {
   Budget budget;
   budget.target = 30.0;  // random points in [-5.12, 5.12]^3 reach this in a batch or two
   const PipelineResult out = run(spec_of("random_search -> far_corner", 10, 100), budget);
-  EXPECT_EQ(out.stages.size(), 1u);
+  ASSERT_EQ(out.stages.size(), 2u);  // the second is listed, marked not run
+  EXPECT_TRUE(out.stages[0].not_run.empty());
+  EXPECT_EQ(out.stages[1].not_run, "the target cost was reached before it");
+  EXPECT_EQ(out.stages[1].evaluations, 0);
+  EXPECT_EQ(out.stages[1].cost_out, out.stages[1].cost_in);
+  EXPECT_EQ(to_json(out.stages[1])["not_run"], "the target cost was reached before it");
+  EXPECT_FALSE(to_json(out.stages[0]).contains("not_run"));
   EXPECT_EQ(out.result.stop_reason, StopReason::target);
   EXPECT_LE(out.result.best_cost, 30.0);
+}
+
+TEST(RunPipeline, AStageWithNoBudgetLeftIsListedAsNotRun) {
+  Budget budget;
+  budget.evaluations = 30;  // the first stage's 100 iterations of 10 spend all of it
+  const PipelineResult out = run(spec_of("random_search -> far_corner", 10, 100), budget);
+  ASSERT_EQ(out.stages.size(), 2u);
+  EXPECT_EQ(out.stages[0].evaluations, 30);
+  EXPECT_EQ(out.stages[1].not_run,
+            "no evaluations left: the stages before it spent all 30 of the budget");
+  EXPECT_EQ(out.stages[1].stop_reason, StopReason::evaluations);
+  EXPECT_EQ(out.stages[1].evaluations, 0);
+  EXPECT_EQ(out.result.evaluations, 30);
 }
 
 class StartRecorder final : public Observer {

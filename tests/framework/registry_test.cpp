@@ -111,7 +111,7 @@ TEST(Registry, OptionErrorsNameThePluginAndTheValidOptions) {
     test::bundled_registry().make_problem("sphere", {{"dim", 0}});
   });
   EXPECT_TRUE(range.is_usage());
-  EXPECT_THAT(range.what(), HasSubstr("problem 'sphere': option 'dim' must be in [1, inf)"));
+  EXPECT_THAT(range.what(), HasSubstr("problem 'sphere': option 'dim' must be in [1, 100000]"));
 }
 
 TEST(Registry, RefusesAPluginBuiltAgainstAnotherAbiNamingTheFileAndBothVersions) {

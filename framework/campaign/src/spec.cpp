@@ -86,6 +86,19 @@ CampaignPipeline pipeline_from_json_entry(const nlohmann::json& json, const std:
   return pipeline;
 }
 
+// Every run's key is built before the first starts (resume needs them all), so the total is
+// bounded here, before anything is allocated for it.
+void check_run_count(const Campaign& campaign, const std::string& where) {
+  const auto cells =
+      static_cast<std::int64_t>(campaign.problems.size() * campaign.pipelines.size());
+  if (cells * campaign.runs > kMaxRuns)
+    throw usage_error(where + ": " + std::to_string(campaign.problems.size()) + " problems x " +
+                      std::to_string(campaign.pipelines.size()) + " pipelines x " +
+                      std::to_string(campaign.runs) + " runs is " +
+                      std::to_string(cells * campaign.runs) + " runs, more than the limit of " +
+                      std::to_string(kMaxRuns) + " per campaign; split it into several campaigns");
+}
+
 template <typename Entry, typename Parse>
 std::vector<Entry> labelled_list(const nlohmann::json& json, const std::string& key,
                                  const std::string& where, Parse parse) {
@@ -133,8 +146,10 @@ Campaign campaign_from_json(const nlohmann::json& json, const std::string& where
   campaign.source = json;
   campaign.name = required_string(json, "name", where);
   const auto& runs = required(json, "runs", where);
-  if (!runs.is_number_integer() || runs.get<std::int64_t>() < 1)
-    throw usage_error(where + ": \"runs\" must be an integer >= 1");
+  if (!runs.is_number_integer() || runs.get<std::int64_t>() < 1 ||
+      runs.get<std::int64_t>() > kMaxRunsPerCell)
+    throw usage_error(where + ": \"runs\" must be an integer in [1, " +
+                      std::to_string(kMaxRunsPerCell) + "], got " + runs.dump());
   campaign.runs = runs.get<std::int64_t>();
   const auto& seed = required(json, "seed", where);
   if (!seed.is_number_unsigned() && !(seed.is_number_integer() && seed.get<std::int64_t>() >= 0))
@@ -145,6 +160,7 @@ Campaign campaign_from_json(const nlohmann::json& json, const std::string& where
       labelled_list<CampaignPipeline>(json, "pipelines", where, pipeline_from_json_entry);
   if (json.contains("budget"))
     campaign.budget = budget_from_json(json["budget"], where + ": budget");
+  check_run_count(campaign, where);
   return campaign;
 }
 

@@ -79,6 +79,10 @@ struct StageResult {
   double seconds = 0.0;
   StopReason stop_reason = StopReason::finished;
   std::vector<StartResult> starts;  // one per start refined (a single entry for a plain stage)
+  // Why the stage never ran ("no evaluations left in the pipeline's budget", "the target was
+  // reached"); empty when it ran. A stage that does not run still has its row, with no
+  // evaluations and cost_out = cost_in, so that nothing the user asked for vanishes silently.
+  std::string not_run;
 };
 
 struct PipelineResult {
@@ -86,6 +90,7 @@ struct PipelineResult {
   std::vector<StageResult> stages;
 };
 
+// Every stage has its StageResult, in order, including those that did not run (see not_run).
 // Stage k runs with seed derive_seed(settings.seed, {"stage"}, k) for k > 0 and settings.seed for
 // the first, so a one-stage pipeline is exactly a plain run. Every solver is made, and its
 // requirements checked, before the first stage starts.

@@ -118,7 +118,7 @@ TEST(Scenario, SyntaxErrorGivesLineAndColumn) {
   } catch (const Error& e) {
     const std::string message = e.what();
     EXPECT_TRUE(e.is_usage());
-    EXPECT_NE(message.find("scenario 'broken.json': JSON syntax error at line 3, column 18"),
+    EXPECT_NE(message.find("scenario 'broken.json': line 3, column 18: JSON syntax error"),
               std::string::npos)
         << message;
   }
@@ -131,19 +131,11 @@ TEST(Scenario, NonFiniteNumberGivesItsPosition) {
     FAIL() << "no error";
   } catch (const Error& e) {
     EXPECT_TRUE(e.is_usage());
-    EXPECT_NE(std::string(e.what()).find("scenario 'huge.json': JSON syntax error at line 2, "
-                                         "column 15: non-finite number -1e999"),
+    EXPECT_NE(std::string(e.what()).find("scenario 'huge.json': line 2, column 15: "
+                                         "number out of range: -1e999"),
               std::string::npos)
         << e.what();
   }
-}
-
-TEST(Scenario, PositionOfByteCountsLinesFromOne) {
-  const std::string text = "ab\ncd\n";
-  EXPECT_EQ(position_of_byte(text, 1).line, 1u);
-  EXPECT_EQ(position_of_byte(text, 1).column, 1u);
-  EXPECT_EQ(position_of_byte(text, 5).line, 2u);
-  EXPECT_EQ(position_of_byte(text, 5).column, 2u);
 }
 
 TEST(Scenario, UnreadableFileIsNamed) {

@@ -20,7 +20,9 @@ struct ResultsScan {
 
 // Reads every line. A malformed last line is reported in `torn`, never parsed into a record; a
 // malformed line before the last is a failure naming the file and line (that is corruption, not
-// an interrupted write). A missing file reads as empty.
+// an interrupted write). Each record is checked (record_check.hpp): a malformed one is a usage
+// error naming the file and line. A run found twice (two writers, a file appended twice) is kept
+// once, at its first line, with a warning naming both lines. A missing file reads as empty.
 ResultsScan scan_results(const std::filesystem::path& file);
 
 // Truncates the file to its good lines when the scan found a torn one, saying so on stderr.

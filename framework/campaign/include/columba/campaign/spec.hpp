@@ -16,6 +16,9 @@
 // form of pipeline.hpp (each stage with its own options and budget). Either may carry a "budget"
 // for the pipeline's total. The campaign's "budget" applies to every run. Labels must be unique
 // and non-empty; unknown keys are usage errors.
+//
+// Sizes: "runs" is at most kMaxRunsPerCell, and problems x pipelines x runs at most kMaxRuns (each
+// run's key is held in memory from the start; a million runs of even 0.1 s is more than a day).
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
@@ -27,6 +30,9 @@
 #include "columba/registry.hpp"
 
 namespace columba::campaign {
+
+inline constexpr std::int64_t kMaxRunsPerCell = 100000;
+inline constexpr std::int64_t kMaxRuns = 1000000;
 
 struct CampaignProblem {
   std::string label;
