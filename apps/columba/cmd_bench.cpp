@@ -9,11 +9,13 @@
 #include <functional>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <set>
 
 #include "cli_support.hpp"
 #include "columba/campaign/cluster.hpp"
 #include "columba/campaign/diff.hpp"
+#include "columba/campaign/folder_lock.hpp"
 #include "columba/campaign/parallel_runs.hpp"
 #include "columba/campaign/progress.hpp"
 #include "columba/campaign/results.hpp"
@@ -34,6 +36,7 @@ using campaign::check_against_registry;
 using campaign::check_resumable;
 using campaign::Cluster;
 using campaign::drop_torn_line;
+using campaign::FolderLock;
 using campaign::format_duration;
 using campaign::ParallelRuns;
 using campaign::plan_schedule;
@@ -164,7 +167,11 @@ void bench_on(Cluster& cluster, const BenchArguments& args) {
   check_against_registry(campaign, registry);
   const fs::path dir = args.directory(campaign);
   std::vector<long long> pending;
-  if (cluster.is_root()) pending = prepare_directory(campaign, dir, args.fresh);
+  std::optional<FolderLock> lock;  // rank 0 is the folder's one writer
+  if (cluster.is_root()) {
+    lock.emplace(dir);
+    pending = prepare_directory(campaign, dir, args.fresh);
+  }
   pending = cluster.broadcast(std::move(pending));
   // The ranks on one node share its cores.
   const int cores = std::max(1, ThreadPool::hardware_threads() / cluster.local_size());

@@ -3,9 +3,11 @@
 add_library(columba_campaign SHARED
   src/cluster.cpp
   src/diff.cpp
+  src/folder_lock.cpp
   src/ompl_log.cpp
   src/parallel_runs.cpp
   src/progress.cpp
+  src/record_check.cpp
   src/results.cpp
   src/runner.cpp
   src/schedule.cpp
