@@ -21,6 +21,7 @@ option(COLUMBA_WITH_NLOPT "Build the NLopt refiners (plugins/nlopt)" ON)
 option(COLUMBA_WITH_GDAL "Build the raster terrain library (problems/raster) and the problems that use it (uav_path, spso_uav)" ON)
 option(COLUMBA_WITH_MPI "Spread campaigns over MPI ranks (framework/campaign)" ON)
 option(COLUMBA_WITH_OMPL "Build the OMPL planners (plugins/ompl)" ON)
+option(COLUMBA_WITH_PAGMO "Build the pagmo 2 algorithms (plugins/pagmo)" ON)
 
 # Our warnings, linked PRIVATE to every target of this tree (see the end of this file), so that
 # neither a third party building against the SDK nor Eigen's headers inherit them.
@@ -68,6 +69,7 @@ columba_optional_dependency(CERES Ceres)
 columba_optional_dependency(NLOPT NLopt)
 columba_optional_dependency(GDAL GDAL)
 columba_optional_dependency(OMPL ompl)
+columba_optional_dependency(PAGMO pagmo)
 # Only MPI's C interface is used (the project enables no C compiler, hence the CXX component
 # without the deprecated C++ bindings).
 set(MPI_CXX_SKIP_MPICXX ON CACHE BOOL "Skip the MPI C++ bindings")
@@ -84,6 +86,7 @@ add_subdirectory(framework/campaign)
 set(columba_needs_plugins/ceres CERES)
 set(columba_needs_plugins/nlopt NLOPT)
 set(columba_needs_plugins/ompl OMPL)
+set(columba_needs_plugins/pagmo PAGMO)
 set(columba_needs_problems/raster GDAL)
 set(columba_needs_problems/spso_uav GDAL)
 set(columba_needs_problems/uav_path GDAL)

@@ -31,15 +31,28 @@ double max_climb_deg(const Model& m, const Workspace& ws) {
   return steepest * kDegrees;
 }
 
-double max_turn_deg(const Model& m, const Workspace& ws) {
-  double sharpest = 0;
+// The turns at P_1..P_W: the angle between the horizontal directions of the segments before and
+// after each vertex, skipping a vertex next to a segment of zero horizontal length.
+struct Turns {
+  double sharpest = 0;  // degrees
+  double mean = 0;      // degrees, over the vertices not skipped; 0 when all are
+};
+
+Turns turns(const Model& m, const Workspace& ws) {
+  Turns t;
+  double sum = 0;
+  int counted = 0;
   for (int i = 1; i < m.segment_count(); ++i) {  // the turn at P_i, between segments i and i+1
     const double ax = ws.seg_dx[i - 1], ay = ws.seg_dy[i - 1];
     const double bx = ws.seg_dx[i], by = ws.seg_dy[i];
     if ((ax == 0 && ay == 0) || (bx == 0 && by == 0)) continue;
-    sharpest = std::max(sharpest, std::atan2(std::abs(ax * by - ay * bx), ax * bx + ay * by));
+    const double angle = std::atan2(std::abs(ax * by - ay * bx), ax * bx + ay * by);
+    t.sharpest = std::max(t.sharpest, angle * kDegrees);
+    sum += angle;
+    ++counted;
   }
-  return sharpest * kDegrees;
+  if (counted > 0) t.mean = sum / counted * kDegrees;
+  return t;
 }
 
 }  // namespace
@@ -50,6 +63,7 @@ nlohmann::json report(const Model& m, const double* decision) {
   nlohmann::json waypoints = nlohmann::json::array();
   for (int j = 1; j <= m.waypoints; ++j) waypoints.push_back(vertex(ws, j));
   double path_length = 0;
+  const Turns turn = turns(m, ws);
   for (int i = 0; i < m.segment_count(); ++i) path_length += ws.seg_len[i];
   return {
       {"start", vertex(ws, 0)},
@@ -64,7 +78,8 @@ nlohmann::json report(const Model& m, const double* decision) {
       {"path_length", path_length},
       {"min_clearance", min_clearance(m, ws)},
       {"max_climb_deg", max_climb_deg(m, ws)},
-      {"max_turn_deg", max_turn_deg(m, ws)},
+      {"max_turn_deg", turn.sharpest},
+      {"mean_turn_deg", turn.mean},
   };
 }
 

@@ -12,6 +12,9 @@
 //   max_turn_deg            max over P_1..P_W of the angle between the horizontal directions of
 //                           the segments before and after; vertices next to a segment of zero
 //                           horizontal length are skipped (0 when all are)
+//   mean_turn_deg           the mean of those turn angles over the vertices not skipped (0 when
+//                           all are): the smoothness of the whole path, where max_turn_deg is
+//                           its sharpest corner
 
 #include <nlohmann/json.hpp>
 

@@ -67,6 +67,7 @@ TEST(Cost, OneWaypointWithTerrainAndThreatViolations) {
   EXPECT_NEAR(r["min_clearance"].get<double>(), 1, 1e-12);
   EXPECT_NEAR(r["max_climb_deg"].get<double>(), std::atan2(1, 5) * 180 / std::numbers::pi, 1e-12);
   EXPECT_NEAR(r["max_turn_deg"].get<double>(), 0, 1e-12);
+  EXPECT_NEAR(r["mean_turn_deg"].get<double>(), 0, 1e-12);
 }
 
 TEST(Cost, ThreatDistanceIsFlooredAtOneMicrometre) {
@@ -91,6 +92,18 @@ TEST(Cost, ReportGivesTurnAnglesAndThePath) {
   EXPECT_NEAR(r["waypoints"][0][0].get<double>(), 5, 1e-15);
   EXPECT_NEAR(r["waypoints"][0][1].get<double>(), 5, 1e-15);
   EXPECT_EQ(r["waypoints"][0][2].get<double>(), 4);
+}
+
+// Two waypoints, worked by hand: (0,0) -> (5,0) -> (5,5) -> (10,0) turns 90 degrees at (5,0),
+// from east to north, and 135 degrees at (5,5), from north to south-east: mean 112.5, max 135.
+TEST(Cost, ReportGivesTheMeanTurnOverTheWaypoints) {
+  auto s = test::small_scenario();
+  s["waypoints"] = 2;
+  const Model m = test::model_of(s);
+  const double x[6] = {5, 5, 0, 5, 2, 2};  // track positions, lateral offsets, altitudes
+  const nlohmann::json r = report(m, x);
+  EXPECT_NEAR(r["max_turn_deg"].get<double>(), 135, 1e-12);
+  EXPECT_NEAR(r["mean_turn_deg"].get<double>(), 112.5, 1e-12);
 }
 
 TEST(Cost, StraightLineIsInfeasibleOnEveryBundledMap) {

@@ -1,0 +1,177 @@
+#include "pagmo_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <pagmo/algorithms/cstrs_self_adaptive.hpp>
+#include <pagmo/population.hpp>
+#include <sstream>
+
+#include "columba/context.hpp"
+#include "columba/error.hpp"
+#include "link.hpp"
+
+namespace columba::pagmo_plugin {
+
+namespace {
+
+namespace pg = ::pagmo;
+
+// Without an evaluation budget a run is planned as the paper's: 150 x 200 = 30 000 evaluations.
+constexpr std::int64_t kPlannedEvaluations = 30000;
+constexpr double kMaxLength = std::numeric_limits<unsigned>::max();
+
+std::string length_doc(const Algorithm& algorithm) {
+  switch (algorithm.schedule) {
+    case Schedule::annealing:
+      return "evaluations per range adjustment, over D (pagmo's default 20); unset: sized to the "
+             "run's evaluation budget (30 000 evaluations without one)";
+    case Schedule::compass:
+      return "most evaluations; unset: the run's evaluation budget less the initial population "
+             "(30 000 in all without one)";
+    default:
+      return "generations; unset: as many as the run's evaluation budget pays for (30 000 "
+             "evaluations without one)";
+  }
+}
+
+// pagmo's messages carry the throwing function and file before "what: "; the user needs the what.
+std::string pagmo_message(const std::exception& e) {
+  const std::string text = e.what();
+  const auto what = text.rfind("what: ");
+  return what == std::string::npos ? text : text.substr(what + 6);
+}
+
+}  // namespace
+
+OptionSet PagmoSolver::options(const Algorithm& algorithm) {
+  OptionSet set;
+  set.integer("population", algorithm.default_population, algorithm.min_population, 1e6,
+              algorithm.default_population == 1
+                  ? "population size N (the method improves the best individual)"
+                  : "population size N")
+      .optional_integer(algorithm.length_option(), 1, kMaxLength, length_doc(algorithm));
+  algorithm.declare(set);
+  return set.choice(
+      "constraints", Constraints::penalty,
+      {{"penalty", Constraints::penalty},
+       {"native", Constraints::native},
+       {"self_adaptive", Constraints::self_adaptive}},
+      "penalty: minimise the problem's cost; native: pagmo's constrained problem (gaco, ihs); "
+      "self_adaptive: pagmo's cstrs_self_adaptive around the algorithm, on the constrained "
+      "problem");
+}
+
+PagmoSolver::PagmoSolver(const Algorithm& algorithm, const Options& options)
+    : algorithm_(algorithm),
+      options_(options),
+      population_(options.integer("population")),
+      length_(options.has(algorithm.length_option())
+                  ? std::optional(options.integer(algorithm.length_option()))
+                  : std::nullopt),
+      constraints_(options.choice<Constraints>("constraints")) {
+  if (constraints_ == Constraints::native && !algorithm.constrained)
+    throw usage_error(name() +
+                      ": constraints = native needs an algorithm that handles constraints "
+                      "itself (pagmo:gaco, pagmo:ihs); use constraints = self_adaptive or penalty");
+  if (algorithm.name == "gaco" && options.integer("ker") > population_)
+    throw usage_error(name() + ": option 'ker' = " + std::to_string(options.integer("ker")) +
+                      " exceeds 'population' = " + std::to_string(population_) +
+                      " (gaco's archive is part of the population)");
+  try {  // pagmo's constructors check relations between parameters (Tf < Ts, stop_range, ...)
+    make(static_cast<unsigned>(length_.value_or(static_cast<std::int64_t>(kMaxLength))), 0,
+         nullptr);
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw usage_error(name() + ": pagmo refused the options: " + pagmo_message(e));
+  }
+}
+
+std::string PagmoSolver::extra_info() const {
+  std::ostringstream out;
+  out << "pagmo 2 " << algorithm_.name << ", N = " << population_ << ", "
+      << algorithm_.length_option() << " = "
+      << (length_ ? std::to_string(*length_) : std::string("sized to the budget"));
+  // Only what differs from pagmo's defaults, as the OMPL planners do.
+  const OptionSet declared = options(algorithm_);
+  for (const OptionSpec& spec : declared.specs()) {
+    if (spec.name == "population" || spec.name == algorithm_.length_option()) continue;
+    const nlohmann::json& value = options_.json().at(spec.name);
+    if (value != spec.default_value) out << ", " << spec.name << " = " << value.dump();
+  }
+  return out.str();
+}
+
+Requirements PagmoSolver::requirements() const {
+  Requirements needs;
+  needs.constraints = constraints_ != Constraints::penalty;
+  return needs;
+}
+
+pg::algorithm PagmoSolver::make(unsigned length, unsigned seed, const pg::bfe* bfe) const {
+  if (constraints_ != Constraints::self_adaptive)
+    return algorithm_.make(options_, {length, seed, bfe});
+  // pagmo's own usage: one generation of the inner algorithm per iteration of the wrapper.
+  return pg::algorithm(
+      pg::cstrs_self_adaptive(length, algorithm_.make(options_, {1, seed, bfe}), seed));
+}
+
+unsigned PagmoSolver::planned_length(const Problem& problem, Context& context) const {
+  const std::int64_t left =
+      context.budget().evaluations
+          ? context.evaluator().remaining()
+          : kPlannedEvaluations - static_cast<std::int64_t>(context.evaluator().evaluations());
+  const std::int64_t per_unit =
+      algorithm_.evaluations_per_unit(population_, problem.dimension(), options_);
+  const double units = std::ceil(static_cast<double>(std::max<std::int64_t>(left, 1)) /
+                                 static_cast<double>(per_unit));
+  return static_cast<unsigned>(std::clamp(units, 1.0, kMaxLength));
+}
+
+Result PagmoSolver::solve(const Problem& problem, const std::vector<Vector>& start,
+                          Context& context) {
+  Link link(problem, context, constraints_ != Constraints::penalty);
+  pg::problem udp{Udp(&link)};
+  if (link.constrained()) udp.set_c_tol(problem.constraint_tolerance());
+  const pg::bfe bfe{Bfe{}};
+  // The upper 32 bits of each draw: pagmo's seeds are unsigned.
+  const auto population_seed = static_cast<unsigned>(context.random().bits() >> 32);
+  const auto algorithm_seed = static_cast<unsigned>(context.random().bits() >> 32);
+  StopReason reason = StopReason::finished;
+  try {
+    pg::population population(udp, bfe, static_cast<pg::population::size_type>(population_),
+                              population_seed);
+    // A pipeline's start points take the places of the worst individuals, as in our swarms.
+    for (std::size_t k = 0; k < std::min(start.size(), population.size()); ++k) {
+      const Vector x = problem.bounds().clamp(start[k]);
+      population.set_x(population.worst_idx(), pg::vector_double(x.data(), x.data() + x.size()));
+    }
+    const unsigned length =
+        length_ ? static_cast<unsigned>(*length_) : planned_length(problem, context);
+    const pg::algorithm algorithm = make(length, algorithm_seed, &bfe);
+    link.start_rows(algorithm_.evaluations_per_row(population_, problem.dimension(), length),
+                    population_);
+    algorithm.evolve(population);
+    link.close_rows();
+    // pagmo's own stopping criteria (ftol, xtol, stop_range, ...) end a run before its length;
+    // behind the self-adaptive wrapper's fitness cache the count says nothing, so it is left out.
+    const auto planned =
+        static_cast<std::int64_t>(length) *
+        algorithm_.evaluations_per_unit(population_, problem.dimension(), options_);
+    if (constraints_ != Constraints::self_adaptive && link.evaluations_since_rows() < planned)
+      reason = StopReason::converged;
+  } catch (const Interrupt&) {
+    if (link.fault()) std::rethrow_exception(link.fault());
+    link.close_rows();  // a budget or an observer; finish() names it
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw usage_error(name() + ": pagmo refused the run on problem '" + problem.name() +
+                      "': " + pagmo_message(e));
+  }
+  return context.finish(reason);
+}
+
+}  // namespace columba::pagmo_plugin
