@@ -94,6 +94,45 @@ TEST(CampaignTable, PaperLayoutIsTable2) {
             "B,65,38,6.5,3.8,100,100\n");
 }
 
+// map1's runs report a max turn equal to their cost (A = {1, 2, 3, 4}, B = {5, 6, 7, 8}: the
+// p-value 0.0303828 above); map2's report none, so map2 gets no turn statistics and no test.
+std::vector<nlohmann::json> records_with_turns() {
+  auto all = records();
+  for (auto& r : all)
+    if (r["problem_label"] == "map1") r["report"]["max_turn_deg"] = r["best_cost"];
+  return all;
+}
+
+TEST(CampaignTable, SmoothnessKeysGetTheirOwnTestsWhenReported) {
+  const CampaignTable table = build_table(records_with_turns(), "A");
+  ASSERT_EQ(tested_report_metrics()[0].key, std::string("max_turn_deg"));
+  const TableRow& a1 = table.rows[0];
+  const TableRow& b1 = table.rows[1];
+  ASSERT_TRUE(a1.metrics[0].has_value());
+  EXPECT_DOUBLE_EQ(a1.metrics[0]->summary.mean, 2.5);
+  EXPECT_FALSE(a1.metrics[0]->test.has_value());  // the reference itself
+  ASSERT_TRUE(b1.metrics[0].has_value());
+  EXPECT_DOUBLE_EQ(b1.metrics[0]->summary.mean, 6.5);
+  EXPECT_NEAR(b1.metrics[0]->test->p, 0.03038282197657751, 1e-12);
+  EXPECT_NEAR(*b1.metrics[0]->p_holm, 0.03038282197657751, 1e-12);  // its family has one test
+  EXPECT_NEAR(*b1.p_holm, 2 * 0.03038282197657751, 1e-12);  // the cost's family is unchanged
+  EXPECT_FALSE(b1.metrics[1].has_value());                  // no mean turn reported
+  EXPECT_FALSE(table.rows[3].metrics[0].has_value());       // map2 reports no turn
+
+  std::ostringstream csv;
+  long_layout(table).print_csv(csv);
+  std::istringstream lines(csv.str());
+  std::string header, first, second;
+  std::getline(lines, header);
+  std::getline(lines, first);
+  std::getline(lines, second);
+  EXPECT_EQ(header,
+            "problem,pipeline,runs,mean path length,mean cost,mean time (ms),std cost,median cost,"
+            "best cost,worst cost,mean J/J_best,feasible,mean evaluations,p vs A,p (Holm),"
+            "max turn (deg),p max turn (Holm)");
+  EXPECT_EQ(second, "map1,B,4,65,6.5,100,1.291,6.5,5,8,3.25,75%,1001.5,0.0304,0.0608,6.5,0.0304");
+}
+
 TEST(CampaignTable, RecordsWithoutLabelsAreRefused) {
   EXPECT_THROW(build_table({nlohmann::json{{"best_cost", 1.0}}}, ""), Error);
 }

@@ -42,14 +42,20 @@ std::vector<double> values(const Records& runs, const char* key) {
   return out;
 }
 
-std::optional<Summary> path_lengths(const Records& runs) {
+// A numeric report key of every run, or nothing when a run lacks it.
+std::optional<std::vector<double>> report_numbers(const Records& runs, const char* key) {
   std::vector<double> out;
   for (const Json* r : runs) {
-    const Json* v = report_value(*r, report_keys::path_length);
+    const Json* v = report_value(*r, key);
     if (v == nullptr || !v->is_number()) return std::nullopt;
     out.push_back(v->get<double>());
   }
-  return summarise(out);
+  return out;
+}
+
+std::optional<Summary> report_summary(const Records& runs, const char* key) {
+  const auto numbers = report_numbers(runs, key);
+  return numbers ? std::optional(summarise(*numbers)) : std::nullopt;
 }
 
 std::optional<double> feasible_share(const Records& runs) {
@@ -79,9 +85,14 @@ TableRow make_row(const std::string& problem, const std::string& pipeline, const
   row.cost = summarise(values(runs, "best_cost"));
   row.seconds = summarise(values(runs, "seconds"));
   row.evaluations = summarise(values(runs, "evaluations"));
-  row.path_length = path_lengths(runs);
+  row.path_length = report_summary(runs, report_keys::path_length);
   row.ratio_to_best = ratio_to_best(runs);
   row.feasible_share = feasible_share(runs);
+  for (const ReportMetric& metric : tested_report_metrics()) {
+    const auto summary = report_summary(runs, metric.key);
+    row.metrics.push_back(summary ? std::optional(MetricStatistics{*summary, {}, {}})
+                                  : std::nullopt);
+  }
   return row;
 }
 
@@ -98,20 +109,44 @@ std::string choose_reference(const std::vector<std::string>& pipelines, const st
                     ": no such pipeline label in the results; known: " + known);
 }
 
-void add_tests(CampaignTable& table,
-               const std::map<std::pair<std::string, std::string>, Records>& groups) {
+using Groups = std::map<std::pair<std::string, std::string>, Records>;
+
+// The rank-sum test of every row's sample against the reference's on the same problem, with the
+// p-values Holm-corrected over the family. sample() gives a group's values, or nothing; store()
+// writes a row's test and corrected p.
+template <class Sample, class Store>
+void test_family(CampaignTable& table, const Groups& groups, Sample sample, Store store) {
   std::vector<double> p;
-  std::vector<TableRow*> tested;
+  std::vector<std::pair<TableRow*, RankSumTest>> tested;
   for (auto& row : table.rows) {
     const auto reference = groups.find({row.problem, table.reference});
     if (row.pipeline == table.reference || reference == groups.end()) continue;
-    row.test = wilcoxon_rank_sum(values(groups.at({row.problem, row.pipeline}), "best_cost"),
-                                 values(reference->second, "best_cost"));
-    p.push_back(row.test->p);
-    tested.push_back(&row);
+    const auto x = sample(groups.at({row.problem, row.pipeline}));
+    const auto y = sample(reference->second);
+    if (!x || !y) continue;
+    tested.emplace_back(&row, wilcoxon_rank_sum(*x, *y));
+    p.push_back(tested.back().second.p);
   }
   const auto adjusted = holm(p);
-  for (std::size_t i = 0; i < tested.size(); ++i) tested[i]->p_holm = adjusted[i];
+  for (std::size_t i = 0; i < tested.size(); ++i)
+    store(*tested[i].first, tested[i].second, adjusted[i]);
+}
+
+void add_tests(CampaignTable& table, const Groups& groups) {
+  test_family(
+      table, groups, [](const Records& runs) { return std::optional(values(runs, "best_cost")); },
+      [](TableRow& row, const RankSumTest& test, double p_holm) {
+        row.test = test;
+        row.p_holm = p_holm;
+      });
+  const auto& metrics = tested_report_metrics();
+  for (std::size_t m = 0; m < metrics.size(); ++m)
+    test_family(
+        table, groups, [&](const Records& runs) { return report_numbers(runs, metrics[m].key); },
+        [m](TableRow& row, const RankSumTest& test, double p_holm) {
+          row.metrics[m]->test = test;
+          row.metrics[m]->p_holm = p_holm;
+        });
 }
 
 std::string cell(const std::optional<double>& value, int digits = 6) {
@@ -129,11 +164,24 @@ const TableRow* find_row(const CampaignTable& table, const std::string& problem,
   return nullptr;
 }
 
+bool any_row_has(const CampaignTable& table, std::size_t metric) {
+  return std::any_of(table.rows.begin(), table.rows.end(),
+                     [&](const TableRow& row) { return row.metrics[metric].has_value(); });
+}
+
 }  // namespace
+
+const std::vector<ReportMetric>& tested_report_metrics() {
+  static const std::vector<ReportMetric> metrics = {
+      {report_keys::max_turn_deg, "max turn", "deg"},
+      {report_keys::mean_turn_deg, "mean turn", "deg"},
+      {report_keys::max_climb_deg, "max climb", "deg"}};
+  return metrics;
+}
 
 CampaignTable build_table(const std::vector<Json>& records, const std::string& reference) {
   CampaignTable table;
-  std::map<std::pair<std::string, std::string>, Records> groups;
+  Groups groups;
   for (const auto& record : records) {
     const auto problem = label(record, "problem_label"), pipeline = label(record, "pipeline_label");
     add_first_seen(table.problems, problem);
@@ -151,19 +199,54 @@ CampaignTable build_table(const std::vector<Json>& records, const std::string& r
 }
 
 TextTable long_layout(const CampaignTable& table) {
-  TextTable out({"problem", "pipeline", "runs", "mean path length", "mean cost", "mean time (ms)",
-                 "std cost", "median cost", "best cost", "worst cost", "mean J/J_best", "feasible",
-                 "mean evaluations", "p vs " + table.reference, "p (Holm)"});
+  std::vector<std::string> header{"problem",
+                                  "pipeline",
+                                  "runs",
+                                  "mean path length",
+                                  "mean cost",
+                                  "mean time (ms)",
+                                  "std cost",
+                                  "median cost",
+                                  "best cost",
+                                  "worst cost",
+                                  "mean J/J_best",
+                                  "feasible",
+                                  "mean evaluations",
+                                  "p vs " + table.reference,
+                                  "p (Holm)"};
+  const auto& metrics = tested_report_metrics();
+  std::vector<std::size_t> shown;
+  for (std::size_t m = 0; m < metrics.size(); ++m) {
+    if (!any_row_has(table, m)) continue;
+    shown.push_back(m);
+    header.push_back(std::string(metrics[m].name) + " (" + metrics[m].unit + ")");
+    header.push_back(std::string("p ") + metrics[m].name + " (Holm)");
+  }
+  TextTable out(header);
   for (const auto& row : table.rows) {
     const auto mean_path =
         row.path_length ? std::optional<double>(row.path_length->mean) : std::nullopt;
-    out.add_row({row.problem, row.pipeline, std::to_string(row.cost.count), cell(mean_path),
-                 format_number(row.cost.mean), format_number(1e3 * row.seconds.mean, 4),
-                 format_number(row.cost.std, 4), format_number(row.cost.median),
-                 format_number(row.cost.best), format_number(row.cost.worst),
-                 cell(row.ratio_to_best, 5), percent(row.feasible_share),
-                 format_number(row.evaluations.mean, 7),
-                 row.test ? format_number(row.test->p, 3) : "-", cell(row.p_holm, 3)});
+    std::vector<std::string> cells{row.problem,
+                                   row.pipeline,
+                                   std::to_string(row.cost.count),
+                                   cell(mean_path),
+                                   format_number(row.cost.mean),
+                                   format_number(1e3 * row.seconds.mean, 4),
+                                   format_number(row.cost.std, 4),
+                                   format_number(row.cost.median),
+                                   format_number(row.cost.best),
+                                   format_number(row.cost.worst),
+                                   cell(row.ratio_to_best, 5),
+                                   percent(row.feasible_share),
+                                   format_number(row.evaluations.mean, 7),
+                                   row.test ? format_number(row.test->p, 3) : "-",
+                                   cell(row.p_holm, 3)};
+    for (const std::size_t m : shown) {
+      const auto& statistics = row.metrics[m];
+      cells.push_back(statistics ? format_number(statistics->summary.mean, 4) : "-");
+      cells.push_back(statistics ? cell(statistics->p_holm, 3) : "-");
+    }
+    out.add_row(cells);
   }
   return out;
 }

@@ -16,6 +16,12 @@ inline constexpr const char* goal = "goal";
 inline constexpr const char* path_length = "path_length";
 // A boolean: whether the point meets every constraint, tabulated as the share of feasible runs.
 inline constexpr const char* feasible = "feasible";
+// Numbers, in degrees: the smoothness of a path (its sharpest horizontal turn, the mean of its
+// turns, its steepest climb), tabulated beside the cost with the same rank-sum test against the
+// reference (lower is smoother).
+inline constexpr const char* max_turn_deg = "max_turn_deg";
+inline constexpr const char* mean_turn_deg = "mean_turn_deg";
+inline constexpr const char* max_climb_deg = "max_climb_deg";
 // An object: what a figure draws under the path ("terrain_grid", "threats", "start", "goal").
 inline constexpr const char* world = "world";
 

@@ -1,7 +1,7 @@
 #pragma once
 // The statistics of a campaign's results, one row per problem x pipeline, for `columba table`.
-// Besides the run's own numbers (cost, time, evaluations), a row reads two report keys of
-// report_keys.hpp when every run has them: path_length and feasible.
+// Besides the run's own numbers (cost, time, evaluations), a row reads report keys of
+// report_keys.hpp when every run has them: path_length, feasible, and the metrics below.
 
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -12,6 +12,23 @@
 #include "columba/campaign/text_table.hpp"
 
 namespace columba::campaign {
+
+// Report keys tabulated like the cost: a summary per row and a rank-sum test against the
+// reference, Holm-corrected over the table's tests of that key (a family of its own, so that adding
+// a metric never changes the cost's p-values). Today the smoothness of a path.
+struct ReportMetric {
+  const char* key;   // report_keys.hpp
+  const char* name;  // in the columns' names: "max turn" gives "max turn (deg)", its mean over
+                     // the runs, and "p max turn (Holm)"
+  const char* unit;
+};
+const std::vector<ReportMetric>& tested_report_metrics();
+
+struct MetricStatistics {
+  Summary summary;
+  std::optional<RankSumTest> test;  // against the reference, when it reports the key too
+  std::optional<double> p_holm;
+};
 
 struct TableRow {
   std::string problem;   // label
@@ -24,6 +41,8 @@ struct TableRow {
   std::optional<double> feasible_share;  // from report.feasible, when every run has one
   std::optional<RankSumTest> test;       // against the reference pipeline on the same problem
   std::optional<double> p_holm;          // test.p, Holm-corrected across the whole table
+  // One per tested_report_metrics(), in that order; empty where a run lacks the key.
+  std::vector<std::optional<MetricStatistics>> metrics;
 };
 
 struct CampaignTable {
@@ -37,7 +56,8 @@ struct CampaignTable {
 // for the first pipeline in the results; an unknown label is a usage error listing the known ones.
 CampaignTable build_table(const std::vector<nlohmann::json>& records, const std::string& reference);
 
-// One row per problem x pipeline with every statistic.
+// One row per problem x pipeline with every statistic; a tested report metric adds its mean and its
+// Holm-corrected p when some row has it.
 TextTable long_layout(const CampaignTable& table);
 // The paper's Table 2: one row per pipeline; mean path length, mean cost and mean time (ms) with
 // one column per problem under each.
