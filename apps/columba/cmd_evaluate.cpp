@@ -8,6 +8,7 @@
 #include "columba/error.hpp"
 #include "columba/record.hpp"
 #include "commands.hpp"
+#include "import.hpp"
 #include "path_output.hpp"
 
 namespace columba::cli {
@@ -18,6 +19,9 @@ struct EvaluateArguments {
   ProblemArguments problem;
   std::string x_file;
   std::string waypoints_file;
+  std::string mission_file;
+  std::string mission_format;
+  mission::ImportSettings import;
 };
 
 Vector read_decision_vector(const std::filesystem::path& file) {
@@ -36,8 +40,16 @@ Vector read_decision_vector(const std::filesystem::path& file) {
 }
 
 Vector point_of(const EvaluateArguments& args, const Problem& problem) {
-  if (args.x_file.empty() == args.waypoints_file.empty())
-    throw usage_error("give exactly one of --x FILE and --waypoints FILE.csv");
+  const int given =
+      !args.x_file.empty() + !args.waypoints_file.empty() + !args.mission_file.empty();
+  if (given != 1)
+    throw usage_error("give exactly one of --x FILE and --waypoints FILE.csv (or --mission FILE)");
+  if (!args.mission_file.empty()) {
+    const auto format = args.mission_format.empty()
+                            ? mission::format_of(args.mission_file)
+                            : mission::parse_format(args.mission_format, "--format");
+    return mission::import_mission(problem, args.mission_file, format, args.import);
+  }
   if (!args.waypoints_file.empty()) {
     if (!problem.can_import())
       throw usage_error("problem '" + problem.name() + "' does not take --waypoints; use --x");
@@ -71,6 +83,20 @@ void add_evaluate_command(CLI::App& app) {
   cmd->add_option("--waypoints", args->waypoints_file,
                   "CSV of x,y,z waypoints in world coordinates (start and goal excluded)")
       ->check(CLI::ExistingFile);
+  cmd->add_option("--mission", args->mission_file,
+                  "Mission file (.plan, .waypoints, .kml, .geojson, .gpx) to score: its first and "
+                  "last vertex must be the problem's start and goal")
+      ->check(CLI::ExistingFile);
+  cmd->add_option(
+      "--format", args->mission_format,
+      "Format of --mission: plan, wpl, kml, geojson, gpx (default: from the extension)");
+  cmd->add_flag("--resample", args->import.resample,
+                "When the mission's waypoint count is not the problem's W, lay W waypoints at "
+                "equal arc length along it (default: refuse)");
+  cmd->add_option("--endpoint-tolerance", args->import.endpoint_tolerance_m,
+                  "How far (m) the mission's first and last vertex may be from start and goal")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->callback([args] { evaluate(*args); });
 }
 

@@ -10,6 +10,7 @@ namespace columba::cli {
 void add_plugins_command(CLI::App& app);
 void add_run_command(CLI::App& app);
 void add_evaluate_command(CLI::App& app);
+void add_export_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 void add_table_command(CLI::App& app);
 void add_plot_command(CLI::App& app);

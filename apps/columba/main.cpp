@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   columba::cli::add_plugins_command(app);
   columba::cli::add_run_command(app);
   columba::cli::add_evaluate_command(app);
+  columba::cli::add_export_command(app);
   columba::cli::add_bench_command(app);
   columba::cli::add_table_command(app);
   columba::cli::add_plot_command(app);

@@ -5,7 +5,8 @@ find_package(GDAL REQUIRED)
 
 add_library(columba_raster STATIC
   src/elevation_grid.cpp
-  src/read_elevation_grid.cpp)
+  src/read_elevation_grid.cpp
+  src/read_georeference.cpp)
 target_include_directories(columba_raster PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(columba_raster PUBLIC Columba::framework PRIVATE GDAL::GDAL)
 set_target_properties(columba_raster PROPERTIES

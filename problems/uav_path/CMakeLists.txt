@@ -31,6 +31,7 @@ add_library(columba_uav_path_core STATIC
   path_form.cpp
   report.cpp
   world.cpp
+  geo.cpp
   uav_problem.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/bundled_maps.cpp)
 target_include_directories(columba_uav_path_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -49,12 +49,15 @@ nlohmann::json report(const Model& m, const double* decision) {
   const CostTerms terms = forward(m, decision, ws, false);
   nlohmann::json waypoints = nlohmann::json::array();
   for (int j = 1; j <= m.waypoints; ++j) waypoints.push_back(vertex(ws, j));
+  nlohmann::json ground = nlohmann::json::array();
+  for (int j = 0; j < m.vertex_count(); ++j) ground.push_back(m.terrain->height(ws.x[j], ws.y[j]));
   double path_length = 0;
   for (int i = 0; i < m.segment_count(); ++i) path_length += ws.seg_len[i];
   return {
       {"start", vertex(ws, 0)},
       {"goal", vertex(ws, m.waypoints + 1)},
       {"waypoints", std::move(waypoints)},
+      {"ground", std::move(ground)},
       {"cost", terms.total},
       {"length_cost", terms.length},
       {"threat_cost", terms.threat},

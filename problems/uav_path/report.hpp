@@ -3,6 +3,8 @@
 // of docs/spec.md §2.4. Keys:
 //   start, goal             [x, y, z] of P_0 and P_{W+1}
 //   waypoints               the W interior vertices P_1..P_W in visiting order, each [x, y, z]
+//   ground                  the terrain height z_g under each vertex P_0..P_{W+1} (km), exactly
+//                           as the cost sees it
 //   cost                    J = c1·length_cost + c2·threat_cost + c3·altitude_cost + μ·violation
 //   length_cost, threat_cost, altitude_cost   J_l, J_t, J_a (unweighted)
 //   violation, feasible     the penalty sum before μ, and violation == 0

@@ -134,6 +134,55 @@ int read_waypoints(const JsonReader& reader, const json& root) {
   return static_cast<int>(w);
 }
 
+// "geo": {"origin": [latitude_deg, longitude_deg, altitude_m]} or {"crs": "raster"[,
+// "altitude_m": A]}; docs/spec.md §2.6.
+GeoSpec read_geo_origin(const JsonReader& reader, const json& geo) {
+  const json& origin = reader.array(geo, "geo", "origin");
+  if (origin.size() != 3)
+    reader.fail("geo.origin", "must be [latitude_deg, longitude_deg, altitude_m] (got " +
+                                  std::to_string(origin.size()) + " entries)");
+  static constexpr const char* kNames[] = {"latitude_deg", "longitude_deg", "altitude_m"};
+  static constexpr double kLimits[] = {90, 180, INFINITY};
+  double values[3];
+  for (std::size_t i = 0; i < 3; ++i) {
+    const std::string key = JsonReader::element("geo.origin", i);
+    if (!origin[i].is_number()) reader.fail(key, std::string(kNames[i]) + " must be a number");
+    values[i] = origin[i].get<double>();
+    if (!std::isfinite(values[i])) reader.fail(key, std::string(kNames[i]) + " must be finite");
+    if (std::abs(values[i]) > kLimits[i])
+      reader.fail(key, std::string(kNames[i]) + " must be in [-" + format_number(kLimits[i]) +
+                           ", " + format_number(kLimits[i]) + "] (got " + format_number(values[i]) +
+                           ")");
+  }
+  return {false, values[0], values[1], values[2]};
+}
+
+GeoSpec read_geo_raster(const JsonReader& reader, const json& geo, const Scenario& s) {
+  if (reader.text(geo, "geo", "crs") != "raster")
+    reader.fail("geo.crs",
+                "the only CRS a scenario may name is \"raster\" (the terrain "
+                "raster's own); otherwise give geo.origin");
+  if (!std::holds_alternative<RasterTerrainSpec>(s.terrain))
+    reader.fail("geo.crs", "\"raster\" needs a raster terrain (terrain.raster)");
+  GeoSpec spec;
+  spec.raster_crs = true;
+  if (geo.contains("altitude_m")) spec.altitude_m = reader.number(geo, "geo", "altitude_m");
+  return spec;
+}
+
+GeoSpec read_geo(const JsonReader& reader, const json& root, const Scenario& s) {
+  const json& geo = root.at("geo");
+  reader.expect_object(geo, "geo", {}, {"origin", "crs", "altitude_m"});
+  if (geo.contains("origin") == geo.contains("crs"))
+    reader.fail("geo",
+                "give exactly one of origin [latitude_deg, longitude_deg, altitude_m] "
+                "and crs \"raster\"");
+  if (geo.contains("crs")) return read_geo_raster(reader, geo, s);
+  if (geo.contains("altitude_m"))
+    reader.fail("geo.altitude_m", "with geo.origin the altitude is origin[2]");
+  return read_geo_origin(reader, geo);
+}
+
 void read_optional(const JsonReader& reader, const json& root, Scenario& s) {
   if (root.contains("description")) s.description = reader.text(root, "", "description");
   if (root.contains("penalty")) {
@@ -143,6 +192,7 @@ void read_optional(const JsonReader& reader, const json& root, Scenario& s) {
   if (root.contains("best_known_cost")) {
     s.best_known_cost = reader.number(root, "", "best_known_cost");
   }
+  if (root.contains("geo")) s.geo = read_geo(reader, root, s);
 }
 
 void check_endpoints_apart(const JsonReader& reader, const Scenario& s) {
@@ -162,7 +212,7 @@ Scenario parse_scenario(std::string_view text, const std::string& source,
   reader.expect_object(root, "",
                        {"name", "start", "goal", "terrain", "threats", "weights", "waypoints",
                         "bounds", "clearance"},
-                       {"description", "penalty", "best_known_cost"});
+                       {"description", "penalty", "best_known_cost", "geo"});
   Scenario s;
   s.source = source;
   s.name = reader.text(root, "", "name");

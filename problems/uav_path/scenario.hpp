@@ -39,6 +39,19 @@ struct RasterTerrainSpec {
 
 using TerrainSpec = std::variant<AnalyticTerrainSpec, RasterTerrainSpec>;
 
+// Where the local frame lies on the Earth (the optional key "geo"). Heights: local z (km) is
+// height above altitude_m, so altitude above mean sea level = altitude_m + 1000·z.
+struct GeoSpec {
+  // false ("geo": {"origin": [latitude, longitude, altitude_m]}): local x, y are east and north
+  // in km of the azimuthal equidistant projection of WGS 84 centred on (latitude, longitude).
+  // true ("geo": {"crs": "raster"}): local x, y map to the terrain raster's own CRS through its
+  // cells — the point of a cell under terrain.origin / cell_size is the CRS point of the same
+  // cell under the file's geotransform.
+  bool raster_crs = false;
+  double latitude_deg = 0, longitude_deg = 0;
+  double altitude_m = 0;
+};
+
 struct Scenario {
   std::string source;  // where it came from, for messages: a path or "bundled map 'map1'"
   std::string name;
@@ -52,6 +65,7 @@ struct Scenario {
   double clearance = 0;
   double penalty = 1e4;  // μ
   std::optional<double> best_known_cost;
+  std::optional<GeoSpec> geo;
 };
 
 // Parses and validates a scenario; every error is a usage error naming `source` and the key.

@@ -6,6 +6,7 @@
 #include "columba/error.hpp"
 #include "constraints.hpp"
 #include "cost.hpp"
+#include "geo.hpp"
 #include "gradient.hpp"
 #include "least_squares.hpp"
 #include "path.hpp"
@@ -58,7 +59,8 @@ UavPathProblem::UavPathProblem(Model model, bool order_constraints)
       order_constraints_(order_constraints),
       bounds_(bounds_of(model_)),
       path_form_(std::make_unique<UavPathForm>(model_)),
-      world_(describe_world(model_)) {}
+      world_(describe_world(model_)),
+      geo_(describe_geo(model_)) {}
 
 std::string UavPathProblem::extra_info() const {
   return name() + ", " + model_.scenario.name + ", W = " + std::to_string(model_.waypoints) + ", " +
@@ -101,6 +103,7 @@ void UavPathProblem::residuals(ConstVectorRef x, VectorRef r, double* jacobian) 
 nlohmann::json UavPathProblem::report(ConstVectorRef x) const {
   nlohmann::json metrics = uav::report(model_, x.data());
   metrics["world"] = world_;
+  if (!geo_.is_null()) metrics["geo"] = geo_;
   return metrics;
 }
 

@@ -66,6 +66,7 @@ class UavPathProblem final : public Problem {
   Bounds bounds_;
   std::unique_ptr<UavPathForm> path_form_;  // refers to model_
   nlohmann::json world_;                    // describe_world(model_), added to every report
+  nlohmann::json geo_;                      // describe_geo(model_), added when not null
 };
 
 // The model the options describe: the scenario file when given, else the bundled map.

@@ -17,6 +17,15 @@ inline constexpr const char* path_length = "path_length";
 // A boolean: whether the point meets every constraint, tabulated as the share of feasible runs.
 inline constexpr const char* feasible = "feasible";
 // An object: what a figure draws under the path ("terrain_grid", "threats", "start", "goal").
+// Missions read its "threats" ([{"x", "y", "radius"}, ...]) as no-fly circles.
 inline constexpr const char* world = "world";
+// For missions (`--mission-out`, `columba export`, `evaluate --mission`):
+// An array: the terrain height under each path vertex, start to goal, in the path's z unit.
+inline constexpr const char* ground = "ground";
+// An object: where the local frame lies on the Earth, {"crs": a PROJ string or WKT,
+// "local_to_crs": [t0..t5] with X = t0 + t1·x + t2·y, Y = t3 + t4·x + t5·y (east, north axes),
+// "altitude_m": A} — a vertex (x, y, z) in km is at A + 1000·z metres above mean sea level.
+// Absent when the problem is not placed on the Earth.
+inline constexpr const char* geo = "geo";
 
 }  // namespace columba::campaign::report_keys

@@ -1,0 +1,105 @@
+// `columba export`: the best path of a run record (`run --json`) or of a campaign's results as
+// mission files a ground station loads (mission/formats.hpp).
+
+#include <cmath>
+#include <iostream>
+#include <map>
+
+#include "cli_support.hpp"
+#include "columba/campaign/results.hpp"
+#include "columba/error.hpp"
+#include "commands.hpp"
+#include "mission_arguments.hpp"
+
+namespace columba::cli {
+
+namespace {
+
+struct ExportArguments {
+  std::string input;
+  std::string out;
+  bool best_per_pipeline = false;
+  MissionArguments mission;
+};
+
+// A campaign folder or .jsonl: every record; anything else: one record (`run --json`).
+std::vector<nlohmann::json> read_records(const std::filesystem::path& input) {
+  if (std::filesystem::is_directory(input)) return campaign::read_results(input / "results.jsonl");
+  if (input.extension() == ".jsonl") return campaign::read_results(input);
+  return {read_json(input)};
+}
+
+std::string text_of(const nlohmann::json& record, const char* key, const char* fallback) {
+  if (record.contains(key) && record[key].is_string()) return record[key].get<std::string>();
+  return record.value(fallback, std::string("unknown"));
+}
+
+// Letters, digits, '.', '-' and '_' kept; anything else (spaces, "->", ':') becomes '_'.
+std::string file_stem(const std::string& text) {
+  std::string stem;
+  for (const char c : text)
+    stem +=
+        std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '_' ? c : '_';
+  return stem;
+}
+
+bool better(const nlohmann::json& a, const nlohmann::json* b) {
+  if (!a.contains("best_cost") || !a["best_cost"].is_number()) return false;
+  return b == nullptr || a["best_cost"].get<double>() < (*b)["best_cost"].get<double>();
+}
+
+// The lowest-cost run of each (problem, pipeline), one set of files each in the folder --out.
+void export_best(const ExportArguments& args, const std::vector<nlohmann::json>& records) {
+  std::map<std::pair<std::string, std::string>, const nlohmann::json*> best;
+  for (const auto& r : records) {
+    const auto key = std::make_pair(text_of(r, "problem_label", "problem"),
+                                    text_of(r, "pipeline_label", "solver"));
+    auto [at, fresh] = best.try_emplace(key, nullptr);
+    if (better(r, at->second)) at->second = &r;
+  }
+  const std::filesystem::path dir = args.out;
+  std::filesystem::create_directories(dir);
+  MissionArguments mission = args.mission;
+  if (mission.format.empty()) mission.format = "all";
+  for (const auto& [key, record] : best) {
+    if (record == nullptr) continue;
+    const std::string stem = file_stem(key.first + "__" + key.second);
+    const std::string where = args.input + ": " + key.first + " / " + key.second + " (run " +
+                              record->value("run", nlohmann::json(0)).dump() + ")";
+    for (const auto f : mission.formats_for(dir))
+      mission.write((*record)["report"], where, f, dir / (stem + mission::extension(f)));
+  }
+}
+
+void run_export(const ExportArguments& args) {
+  const std::vector<nlohmann::json> records = read_records(args.input);
+  if (args.best_per_pipeline) return export_best(args, records);
+  if (records.size() != 1)
+    throw usage_error(args.input + " holds " + std::to_string(records.size()) +
+                      " runs; give --best-per-pipeline to export the best of each pipeline");
+  args.mission.write_to(records.front().value("report", nlohmann::json()), args.input, args.out);
+}
+
+}  // namespace
+
+void add_export_command(CLI::App& app) {
+  auto args = std::make_shared<ExportArguments>();
+  auto* cmd = app.add_subcommand(
+      "export",
+      "Write a result's best path as a mission: QGC .plan, .waypoints, KML, GeoJSON, GPX");
+  cmd->add_option("result", args->input,
+                  "A run's JSON (run --json), or a campaign's results.jsonl or folder")
+      ->required()
+      ->check(CLI::ExistingPath);
+  cmd->add_option("--out", args->out,
+                  "Mission file (format from its extension), or a folder with --format all or "
+                  "--best-per-pipeline")
+      ->required();
+  cmd->add_flag("--best-per-pipeline", args->best_per_pipeline,
+                "Export the lowest-cost run of each problem and pipeline into the folder --out, "
+                "as PROBLEM__PIPELINE.EXT (every format unless --format)");
+  args->mission.add_to(*cmd);
+  cmd->callback([args] { run_export(*args); });
+}
+
+}  // namespace columba::cli

@@ -1,0 +1,61 @@
+#pragma once
+// Mission files: which formats, how each is written and read back.
+//
+//   format   extension   path                               altitudes
+//   plan     .plan       QGroundControl Plan (JSON): take-off MAV_FRAME of --altitude
+//                        + one MAV_CMD_NAV_WAYPOINT each    (0 AMSL, 3 home, 10 terrain)
+//   wpl      .waypoints  MAVLink "QGC WPL 110" text         the same frames
+//            .txt
+//   kml      .kml        a LineString, threats as polygons  altitudeMode absolute (AMSL) or
+//                                                           relativeToGround (terrain)
+//   geojson  .geojson    RFC 7946 LineString [lon, lat, h]  h above the WGS 84 ellipsoid
+//            .json
+//   gpx      .gpx        GPX 1.1 route (rte/rtept)           ele: AMSL
+//
+// Every file also says its reference in words (a description, a property or a comment).
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "mission.hpp"
+
+namespace columba::mission {
+
+enum class Format { kPlan, kWpl, kKml, kGeoJson, kGpx };
+
+// "plan", "wpl", "kml", "geojson", "gpx"; a usage error naming `option` otherwise.
+Format parse_format(const std::string& name, const std::string& option);
+// From the extension of file; a usage error listing the known ones when it is none of them.
+Format format_of(const std::filesystem::path& file);
+const char* to_string(Format format);
+const char* extension(Format format);
+
+// What the writers need beyond the mission. Names and numbers are QGroundControl's.
+struct ExportOptions {
+  // MAV_TYPE of the plan's vehicleType: "multirotor" 2 (MAV_TYPE_QUADROTOR), "fixed_wing" 1,
+  // "vtol" 22 (MAV_TYPE_VTOL_FIXEDROTOR).
+  std::string vehicle = "multirotor";
+  // MAV_AUTOPILOT of firmwareType: "px4" 12, "ardupilot" 3, "generic" 0.
+  std::string firmware = "px4";
+  double cruise_speed = 15;  // m/s, forward speed of fixed-wing and VTOL vehicles (QGC's default)
+  double hover_speed = 5;    // m/s, forward speed of multirotors (QGC's default)
+  // Waypoint acceptance radius, param2 of MAV_CMD_NAV_WAYPOINT; 0 leaves it to the firmware.
+  double acceptance_radius_m = 0;
+  // Unset: each format's own default (plan, wpl, kml: AMSL). GeoJSON and GPX fix their reference
+  // by their standards and refuse another.
+  std::optional<AltitudeReference> altitude;
+
+  // Throws a usage error naming the option (with its --flag) when a value is out of range.
+  void validate() const;
+};
+
+// Writes the mission in the given format.
+void write_mission(const Mission& mission, Format format, const ExportOptions& options,
+                   const std::filesystem::path& file);
+
+// Reads the path of a mission file of any format; a usage error naming the file on anything
+// malformed.
+ImportedPath read_mission(const std::filesystem::path& file, Format format);
+
+}  // namespace columba::mission

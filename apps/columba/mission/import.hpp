@@ -1,0 +1,45 @@
+#pragma once
+// From a mission file back to a problem's decision vector, so `columba evaluate --mission`
+// scores someone else's mission on our cost.
+//
+//   1. the file's vertices (take-off first) go to the local frame through the report's "geo";
+//      heights above home use the file's home altitude, heights above terrain the problem's
+//      own terrain (its report's "ground" under each point);
+//   2. the first and last vertex must be the problem's start and goal, within a tolerance;
+//   3. the vertices between are the waypoints. When their count is not the problem's W the
+//      import is refused, unless resampling is asked for: then W points are laid at equal
+//      3-D arc length along the mission's polyline (which cuts its corners: the path changes);
+//   4. the path form's waypoints_to_decision() gives the decision vector.
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <functional>
+#include <vector>
+
+#include "columba/problem.hpp"
+#include "formats.hpp"
+
+namespace columba::mission {
+
+struct ImportSettings {
+  bool resample = false;
+  // How far (metres, 3-D) the mission's first and last vertex may lie from start and goal.
+  double endpoint_tolerance_m = 1.0;
+};
+
+// The terrain height (local km) under each of the given local points.
+using GroundFunction = std::function<std::vector<double>(const std::vector<Eigen::Vector3d>&)>;
+
+// The file's vertices in local km. `ground` is called only for heights above terrain.
+std::vector<Eigen::Vector3d> local_vertices(const ImportedPath& path, const LocalFrame& frame,
+                                            const GroundFunction& ground, const std::string& file);
+
+// W points at equal 3-D arc length strictly between the polyline's ends.
+std::vector<Eigen::Vector3d> resample_interior(const std::vector<Eigen::Vector3d>& polyline,
+                                               int count);
+
+// The whole import (steps 1–4). A usage error naming the file or the problem on any refusal.
+Vector import_mission(const Problem& problem, const std::filesystem::path& file, Format format,
+                      const ImportSettings& settings);
+
+}  // namespace columba::mission

@@ -1,0 +1,59 @@
+// KML 2.2 (OGC 07-147r2): the path as a LineString whose altitudeMode is written out — absolute
+// (metres above mean sea level) or relativeToGround (metres above the terrain) — and each threat
+// as a Polygon clamped to the ground.
+
+#include <sstream>
+
+#include "columba/error.hpp"
+#include "format_io.hpp"
+
+namespace columba::mission {
+
+namespace {
+
+const char* altitude_mode(const ExportOptions& options) {
+  switch (options.altitude.value_or(AltitudeReference::kAmsl)) {
+    case AltitudeReference::kAmsl:
+      return "absolute";
+    case AltitudeReference::kTerrain:
+      return "relativeToGround";
+    case AltitudeReference::kHome:
+      break;
+  }
+  throw usage_error(
+      "--altitude home: KML has no altitude mode relative to home; use amsl or terrain");
+}
+
+void threat(std::ostringstream& out, const NoFlyZone& z, std::size_t k) {
+  out << "    <Placemark>\n      <name>threat " << k + 1 << "</name>\n"
+      << "      <description>no-fly circle, radius " << exact(z.radius_m) << " m</description>\n"
+      << "      <Polygon><altitudeMode>clampToGround</altitudeMode><outerBoundaryIs><LinearRing>"
+         "<coordinates>";
+  for (const auto& p : z.ring) out << exact(p[1]) << ',' << exact(p[0]) << ' ';
+  out << "</coordinates></LinearRing></outerBoundaryIs></Polygon>\n    </Placemark>\n";
+}
+
+}  // namespace
+
+std::string write_kml(const Mission& m, const ExportOptions& options) {
+  const char* mode = altitude_mode(options);
+  const AltitudeReference ref = options.altitude.value_or(AltitudeReference::kAmsl);
+  std::ostringstream out;
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      << "<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n  <Document>\n"
+      << "    <name>Columba mission</name>\n"
+      << "    <Placemark>\n      <name>path</name>\n"
+      << "      <description>altitudes in metres "
+      << (ref == AltitudeReference::kAmsl ? "above mean sea level (EGM96)" : "above the terrain")
+      << "</description>\n      <LineString>\n        <altitudeMode>" << mode
+      << "</altitudeMode>\n        <coordinates>";
+  for (const Vertex& v : m.path)
+    out << exact(v.position.longitude_deg) << ',' << exact(v.position.latitude_deg) << ','
+        << exact(m.height(v, ref)) << ' ';
+  out << "</coordinates>\n      </LineString>\n    </Placemark>\n";
+  for (std::size_t k = 0; k < m.threats.size(); ++k) threat(out, m.threats[k], k);
+  out << "  </Document>\n</kml>\n";
+  return out.str();
+}
+
+}  // namespace columba::mission

@@ -1,0 +1,38 @@
+#pragma once
+// The options `run --mission-out` and `export` share: the format and what the writers need
+// (mission/formats.hpp, ExportOptions), and the write of one report as a mission file.
+
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "formats.hpp"
+
+namespace columba::cli {
+
+struct MissionArguments {
+  std::string format;    // empty: from the file's extension
+  std::string altitude;  // empty: the format's default
+  mission::ExportOptions options;
+
+  // Adds --format, --altitude, --vehicle, --firmware, --cruise-speed, --hover-speed,
+  // --acceptance-radius.
+  void add_to(CLI::App& command);
+
+  // Fails (a usage error naming the option) on a bad format, extension, altitude or option, so a
+  // run stops before it starts rather than after.
+  void check(const std::filesystem::path& out) const;
+  // The formats to write: --format's (all five for "all"), else the one of file's extension.
+  std::vector<mission::Format> formats_for(const std::filesystem::path& file) const;
+  // Writes the report's mission to out: one file in its format, or, for --format all, the
+  // folder out with mission.plan, mission.waypoints, mission.kml, mission.geojson, mission.gpx.
+  void write_to(const nlohmann::json& report, const std::string& where,
+                const std::filesystem::path& out) const;
+  // Writes the report's mission to file in format; prints one line saying what was written.
+  void write(const nlohmann::json& report, const std::string& where, mission::Format format,
+             const std::filesystem::path& file) const;
+};
+
+}  // namespace columba::cli

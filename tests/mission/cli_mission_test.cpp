@@ -1,0 +1,105 @@
+// The mission commands end to end through the built binary: run --mission-out, export (one run,
+// every format, a campaign's best per pipeline) and evaluate --mission scoring what was written.
+
+#include <gmock/gmock.h>
+
+#include "mission_test_support.hpp"
+
+namespace columba::mission {
+namespace {
+
+using columba::test::read_file;
+using columba::test::run_command;
+using columba::test::TempDir;
+using ::testing::HasSubstr;
+
+columba::test::CommandResult columba_cli(const std::string& arguments) {
+  return run_command("COLUMBA_PLUGIN_PATH= " + columba::test::cli() + " " + arguments);
+}
+
+std::string scenario(const std::string& name) {
+  return (columba::test::source_dir() / "examples/missions" / (name + ".json")).string();
+}
+
+std::string run_line(const std::string& name) {
+  return "run --problem uav_path --problem-opt scenario=" + scenario(name) +
+         " --solver pso --budget-evals 400 --seed 3 --threads 1";
+}
+
+TEST(CliMission, RunWritesAMissionThatEvaluateScoresAtTheRunsCost) {
+  const TempDir dir("cli_mission_run");
+  const auto record = dir / "run.json", plan = dir / "best.plan";
+  const auto r = columba_cli(run_line("map1_geo") + " --json " + record.string() +
+                             " --mission-out " + plan.string() + " --altitude terrain");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out,
+              HasSubstr("wrote " + plan.string() + " (plan, 32 vertices, 3 no-fly circles)"));
+  const double cost = nlohmann::json::parse(read_file(record))["best_cost"].get<double>();
+  const auto e =
+      columba_cli("evaluate --problem uav_path --problem-opt scenario=" + scenario("map1_geo") +
+                  " --mission " + plan.string());
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  EXPECT_NEAR(nlohmann::json::parse(e.out)["cost"].get<double>(), cost, 1e-6 * cost);
+}
+
+TEST(CliMission, ExportWritesEveryFormatOfARasterScenario) {
+  const TempDir dir("cli_mission_export");
+  const auto record = dir / "run.json";
+  ASSERT_EQ(columba_cli(run_line("christmas_geo") + " --json " + record.string()).exit_code, 0);
+  const auto out = dir / "missions";
+  const auto r =
+      columba_cli("export " + record.string() + " --out " + out.string() + " --format all");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* ext : {".plan", ".waypoints", ".kml", ".geojson", ".gpx"}) {
+    const auto file = out / (std::string("mission") + ext);
+    ASSERT_TRUE(std::filesystem::exists(file)) << file;
+    const auto e = columba_cli("evaluate --problem uav_path --problem-opt scenario=" +
+                               scenario("christmas_geo") + " --mission " + file.string());
+    EXPECT_EQ(e.exit_code, 0) << ext << ": " << e.err;
+  }
+}
+
+TEST(CliMission, ExportTakesTheBestRunOfEachPipeline) {
+  const TempDir dir("cli_mission_best");
+  std::string lines;
+  for (const auto& [seed, label] :
+       {std::pair{"1", "pso"}, std::pair{"2", "pso"}, std::pair{"3", "other"}}) {
+    const auto record = dir / (std::string("r") + seed + ".json");
+    ASSERT_EQ(columba_cli("run --problem uav_path --problem-opt scenario=" + scenario("map1_geo") +
+                          " --solver pso --budget-evals 300 --threads 1 --seed " + seed +
+                          " --json " + record.string())
+                  .exit_code,
+              0);
+    nlohmann::json r = nlohmann::json::parse(read_file(record));
+    r["problem_label"] = "map1_geo";
+    r["pipeline_label"] = label;
+    lines += r.dump() + "\n";
+  }
+  columba::test::write_file(dir / "results.jsonl", lines);
+  const auto out = dir / "best";
+  const auto r = columba_cli("export " + (dir / "results.jsonl").string() +
+                             " --best-per-pipeline --format plan --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(out / "map1_geo__pso.plan"));
+  EXPECT_TRUE(std::filesystem::exists(out / "map1_geo__other.plan"));
+  const auto many = columba_cli("export " + (dir / "results.jsonl").string() + " --out x.plan");
+  EXPECT_EQ(many.exit_code, 2);
+  EXPECT_THAT(many.err, HasSubstr("holds 3 runs; give --best-per-pipeline"));
+}
+
+TEST(CliMission, AScenarioWithoutGeoIsRefusedNamingTheKey) {
+  const TempDir dir("cli_mission_nogeo");
+  const auto r = columba_cli(
+      "run --problem uav_path --problem-opt map=map1 --solver pso --budget-evals 100 --threads 1 "
+      "--mission-out " +
+      (dir / "m.plan").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("add to the scenario \"geo\": {\"origin\""));
+  const auto bad =
+      columba_cli(run_line("map1_geo") + " --mission-out " + (dir / "m.docx").string());
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.err, HasSubstr("cannot tell the format from the extension '.docx'"));
+}
+
+}  // namespace
+}  // namespace columba::mission
