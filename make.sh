@@ -13,7 +13,7 @@ readonly PACKAGES=(
   g++ cmake make git pkg-config clang-format
   libeigen3-dev libnlopt-cxx-dev libceres-dev libboost-dev libboost-filesystem-dev
   nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
-  libgdal-dev gnuplot-nox libopenmpi-dev openmpi-bin libompl-dev ompl-demos
+  libgdal-dev gdal-bin proj-bin gnuplot-nox libopenmpi-dev openmpi-bin libompl-dev ompl-demos
 )
 readonly BUILD_DIR=build
 JOBS=$(nproc)

@@ -106,10 +106,10 @@ TEST(ScenarioGeo, TheReportCarriesTheFrameAndTheGroundUnderEachVertex) {
 }
 
 TEST(ScenarioGeo, ARasterFrameMapsTheScenarioCellsToTheFilesGeotransform) {
-  nlohmann::json s = nlohmann::json::parse(
-      test::read_file(test::source_dir() / "examples/missions/christmas_geo.json"));
-  const auto scenario =
-      parse_scenario(s.dump(), "christmas_geo.json", test::source_dir() / "examples/missions");
+  nlohmann::json s = nlohmann::json::parse(columba::test::read_file(
+      columba::test::source_dir() / "examples/missions/christmas_geo.json"));
+  const auto scenario = parse_scenario(s.dump(), "christmas_geo.json",
+                                       columba::test::source_dir() / "examples/missions");
   const Model m = build_model(scenario, std::nullopt);
   const nlohmann::json geo = describe_geo(m);
   EXPECT_THAT(geo["crs"].get<std::string>(), HasSubstr("MGA zone 48"));
