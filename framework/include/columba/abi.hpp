@@ -2,9 +2,10 @@
 // The plugin ABI version: the one number a plugin records at build time and the registry compares
 // with its own before it calls anything in the plugin. Bump it whenever a public header changes
 // the layout or the virtual interface of a type that crosses the plugin boundary (Problem, Solver,
-// Context, Evaluator, Options, Component, PluginDescriptor).
+// Context, Evaluator, Random, Options, Component, PluginDescriptor). Version 3: Random became
+// block-drawn xoshiro256++ lanes (its layout is inlined into every plugin that draws).
 
-#define COLUMBA_ABI_VERSION 2
+#define COLUMBA_ABI_VERSION 3
 
 namespace columba {
 inline constexpr int kAbiVersion = COLUMBA_ABI_VERSION;
