@@ -118,7 +118,10 @@ void expect_identical(const Result& a, const Result& b) {
     EXPECT_EQ(a.trace[i].best_cost, b.trace[i].best_cost) << "iteration " << i + 1;
 }
 
-// --- Quality: each threshold is ~1.5x the cost this seed reached when measured (README), far
+// --- Quality: each threshold is ~1.5x the cost this seed reached when measured (README; the five
+// that the ABI 3 random engine moved were re-measured with it: pio rosenbrock 2.56e5 (seeds 1-8
+// of the old engine ranged 3.0e4-2.5e5), rastrigin 212, styblinski_tang -776, aoqpio
+// shifted_sphere 0.097, styblinski_tang early landmark -565; the negative ones get ~5%), far
 // below what the initial population alone gives, so that a wrong sign in an update fails. The
 // "early landmark" runs start the landmark at t = 2, while the swarm is still spread: at the
 // paper's settings the map-and-compass phase has collapsed the swarm by t = Nc1 and the landmark
@@ -144,8 +147,8 @@ TEST_P(PioQuality, ReachesTheMeasuredCost) {
 INSTANTIATE_TEST_SUITE_P(
     Benchmarks30D, PioQuality,
     testing::Values(
-        Quality{"pio", "sphere", 100}, Quality{"pio", "rosenbrock", 1.15e5},
-        Quality{"pio", "rastrigin", 210}, Quality{"pio", "ackley", 19},
+        Quality{"pio", "sphere", 100}, Quality{"pio", "rosenbrock", 3.8e5},
+        Quality{"pio", "rastrigin", 320}, Quality{"pio", "ackley", 19},
         Quality{"qpio", "sphere", 15}, Quality{"qpio", "rosenbrock", 42000},
         Quality{"qpio", "rastrigin", 200}, Quality{"qpio", "ackley", 15},
         Quality{"aoqpio", "sphere", 0.25}, Quality{"aoqpio", "rosenbrock", 375},
@@ -156,12 +159,12 @@ INSTANTIATE_TEST_SUITE_P(
         Quality{"aoqpio", "sphere", 3e-9, R"({"Nc1": 1, "Nc2": 40, "landmark_center": "paper"})",
                 "_early_paper_center"},
         Quality{"pio", "shifted_sphere", 135}, Quality{"qpio", "shifted_sphere", 60},
-        Quality{"aoqpio", "shifted_sphere", 0.06},
+        Quality{"aoqpio", "shifted_sphere", 0.15},
         Quality{"pio", "shifted_sphere", 245, R"({"Nc1": 1, "Nc2": 40})", "_early_landmark"},
         Quality{"aoqpio", "shifted_sphere", 280, R"({"Nc1": 1, "Nc2": 40})", "_early_landmark"},
-        Quality{"pio", "styblinski_tang", -800}, Quality{"qpio", "styblinski_tang", -680},
+        Quality{"pio", "styblinski_tang", -740}, Quality{"qpio", "styblinski_tang", -680},
         Quality{"aoqpio", "styblinski_tang", -880},
-        Quality{"aoqpio", "styblinski_tang", -570, R"({"Nc1": 1, "Nc2": 40})", "_early_landmark"}),
+        Quality{"aoqpio", "styblinski_tang", -540, R"({"Nc1": 1, "Nc2": 40})", "_early_landmark"}),
     [](const testing::TestParamInfo<Quality>& info) {
       return std::string(info.param.solver) + "_" + info.param.problem + info.param.label;
     });

@@ -124,7 +124,7 @@ TEST(Pso, StopsAtTheIterationBudget) {
 
 TEST(Pso, StopsAtTheTimeBudget) {
   PsoRun setup;
-  setup.solver_options = {{"iterations", 1000000000}};
+  setup.solver_options = {{"iterations", 10000000}};  // the most it accepts
   setup.budget.seconds = 0.2;
   const Result result = run(setup);
   EXPECT_EQ(result.stop_reason, StopReason::seconds);

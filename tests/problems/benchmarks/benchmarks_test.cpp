@@ -187,7 +187,7 @@ TEST(Rosenbrock, RejectsDimensionOne) {
   } catch (const Error& e) {
     EXPECT_TRUE(e.is_usage());
     EXPECT_NE(std::string(e.what()).find("'dim'"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("[2, inf)"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("[2, 100000]"), std::string::npos) << e.what();
   }
   EXPECT_EQ(make("rosenbrock", 2)->dimension(), 2);
 }

@@ -76,7 +76,7 @@ TEST(ScenarioGeo, NonFiniteOriginIsRefused) {
     parse_scenario(text, "geo.json");
     FAIL() << "accepted 1e999";
   } catch (const Error& e) {
-    EXPECT_THAT(e.what(), HasSubstr("non-finite number 1e999"));
+    EXPECT_THAT(e.what(), HasSubstr("number out of range: 1e999"));
   }
 }
 
