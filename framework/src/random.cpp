@@ -36,13 +36,14 @@ void advance(State& s) {
 
 // The reference jump: advances a generator by 2^128 steps (the authors' polynomial).
 void jump(State& s) {
-  constexpr State polynomial = {0x180ec6d33cfd0abaULL, 0xd5a61266f0c9392cULL,
-                                0xa9582618e03fc9aaULL, 0x39abdc4529b1661cULL};
+  constexpr State polynomial = {0x180ec6d33cfd0abaULL, 0xd5a61266f0c9392cULL, 0xa9582618e03fc9aaULL,
+                                0x39abdc4529b1661cULL};
   State jumped{};
   for (const std::uint64_t word : polynomial) {
     for (int b = 0; b < 64; ++b) {
       if ((word >> b) & 1U)
-        for (int w = 0; w < 4; ++w) jumped[static_cast<std::size_t>(w)] ^= s[static_cast<std::size_t>(w)];
+        for (int w = 0; w < 4; ++w)
+          jumped[static_cast<std::size_t>(w)] ^= s[static_cast<std::size_t>(w)];
       advance(s);
     }
   }
@@ -91,7 +92,8 @@ void Random::refill() {
 
 void Random::words(std::uint64_t* out, std::size_t count) {
   std::size_t done = 0;
-  while (done < count && next_ < kBufferSize) out[done++] = buffer_[static_cast<std::size_t>(next_++)];
+  while (done < count && next_ < kBufferSize)
+    out[done++] = buffer_[static_cast<std::size_t>(next_++)];
   const std::size_t whole = (count - done) / kLanes;
   generate(out + done, whole);
   done += whole * kLanes;

@@ -12,13 +12,13 @@ namespace {
 // is drawn (independent) or taken from φ; the choice is a template argument, so the loop has no
 // branch and vectorises, columba's log included.
 template <bool kIndependentSign>
-COLUMBA_VECTOR_CLONES void quantum_step(Eigen::Index dimension, double* __restrict x, const double* __restrict best,
-                  const double* __restrict global, const double* __restrict mbest,
-                  const double* __restrict phi, const double* __restrict m,
-                  const double* __restrict sign_draw, double epsilon, double decay) {
+COLUMBA_VECTOR_CLONES void quantum_step(
+    Eigen::Index dimension, double* __restrict x, const double* __restrict best,
+    const double* __restrict global, const double* __restrict mbest, const double* __restrict phi,
+    const double* __restrict m, const double* __restrict sign_draw, double epsilon, double decay) {
   for (Eigen::Index d = 0; d < dimension; ++d) {
     const double sign = kIndependentSign ? sign_draw[d] : (phi[d] > 0.5 ? 1.0 : -1.0);
-    const double p = phi[d] * best[d] + (1.0 - phi[d]) * global[d];              // Eq. 10
+    const double p = phi[d] * best[d] + (1.0 - phi[d]) * global[d];               // Eq. 10
     const double spread = std::abs(mbest[d] - x[d]) * -math::log_positive(m[d]);  // ln(1/m)
     x[d] = p + sign * epsilon * spread * decay;                                   // Eq. 9
   }

@@ -185,14 +185,16 @@ class Pso final : public Solver {
 
   // One particle's move. A coordinate pushed outside the bounds is clipped and its velocity
   // zeroed; with selects for the branches, the loop vectorises.
-  COLUMBA_VECTOR_CLONES static void step(Eigen::Index dimension, const Coefficients& k, double* __restrict x,
-                   double* __restrict v, const double* __restrict own,
-                   const double* __restrict leader, const double* __restrict r1,
-                   const double* __restrict r2) {
+  COLUMBA_VECTOR_CLONES static void step(Eigen::Index dimension, const Coefficients& k,
+                                         double* __restrict x, double* __restrict v,
+                                         const double* __restrict own,
+                                         const double* __restrict leader,
+                                         const double* __restrict r1, const double* __restrict r2) {
     const double w = k.w, c1 = k.c1, c2 = k.c2;
-    const double *__restrict vmax = k.vmax, *__restrict lower = k.lower, *__restrict upper = k.upper;
+    const double* __restrict vmax = k.vmax, * __restrict lower = k.lower, * __restrict upper = k.upper;
     for (Eigen::Index i = 0; i < dimension; ++i) {
-      const double pulled = w * v[i] + c1 * r1[i] * (own[i] - x[i]) + c2 * r2[i] * (leader[i] - x[i]);
+      const double pulled =
+          w * v[i] + c1 * r1[i] * (own[i] - x[i]) + c2 * r2[i] * (leader[i] - x[i]);
       const double velocity = std::min(std::max(pulled, -vmax[i]), vmax[i]);
       const double moved = x[i] + velocity;
       const double inside = std::min(std::max(moved, lower[i]), upper[i]);

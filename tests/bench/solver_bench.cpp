@@ -7,20 +7,20 @@
 // The cost's own time is measured on exactly the points the run evaluated, in the same order: a
 // first run records them through a recording problem, then each benchmark iteration times a
 // replay of the points and the run itself, one right after the other, so load from other
-// processes falls on both alike; both sides are timed in the thread's CPU time. Counters come from totals ("mean") and from the fastest
-// iteration of each side ("best").
+// processes falls on both alike; both sides are timed in the thread's CPU time. Counters come from
+// totals ("mean") and from the fastest iteration of each side ("best").
 //
-// Run: build/tests/bin/solver_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// Run: build/tests/bin/solver_bench --benchmark_repetitions=5
+// --benchmark_report_aggregates_only=true
 
 #include <benchmark/benchmark.h>
 
 #include <ctime>
 #include <limits>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "columba/registry.hpp"
 #include "columba/run.hpp"
@@ -72,7 +72,8 @@ struct Case {
 Case make_case(const std::string& problem, const nlohmann::json& problem_options,
                const std::string& solver, const nlohmann::json& solver_options) {
   Case c{registry().make_problem(problem, problem_options),
-         registry().make_solver(solver, solver_options), {}};
+         registry().make_solver(solver, solver_options),
+         {}};
   RecordingProblem recording(*c.problem);
   run_solver(recording, *c.solver, {}, RunSettings{});
   c.points = recording.points();

@@ -50,10 +50,10 @@ TEST(LogPositive, EdgesOfTheReduction) {
   EXPECT_EQ(log_positive(1.0), 0.0);
   EXPECT_EQ(log_positive(2.0), std::numbers::ln2);
   EXPECT_EQ(log_positive(0.5), -std::numbers::ln2);
-  for (const double x : {std::numbers::sqrt2, std::nextafter(std::numbers::sqrt2, 0.0),
-                         std::nextafter(std::numbers::sqrt2, 2.0), std::nextafter(1.0, 0.0),
-                         std::nextafter(1.0, 2.0), DBL_MIN, DBL_MAX, 0x1.0p-52, 1e-300, 1e300,
-                         std::numbers::e})
+  for (const double x :
+       {std::numbers::sqrt2, std::nextafter(std::numbers::sqrt2, 0.0),
+        std::nextafter(std::numbers::sqrt2, 2.0), std::nextafter(1.0, 0.0),
+        std::nextafter(1.0, 2.0), DBL_MIN, DBL_MAX, 0x1.0p-52, 1e-300, 1e300, std::numbers::e})
     EXPECT_LE(ulps(log_positive(x), std::log(x)), 1) << x;
 }
 

@@ -43,8 +43,8 @@ inline double log_positive(double x) {
   // The exponent field as a double, by the 2^52 trick (no integer-to-double conversion).
   const double field =
       std::bit_cast<double>((bits >> 52) | 0x4330000000000000ULL) - 4503599627370496.0;
-  const double mantissa = std::bit_cast<double>((bits & 0x000fffffffffffffULL) |
-                                                0x3ff0000000000000ULL);  // in [1, 2)
+  const double mantissa =
+      std::bit_cast<double>((bits & 0x000fffffffffffffULL) | 0x3ff0000000000000ULL);  // in [1, 2)
   const bool above = mantissa > 1.4142135623730951;
   const double m = above ? 0.5 * mantissa : mantissa;
   const double k = field - 1023.0 + (above ? 1.0 : 0.0);
@@ -105,7 +105,7 @@ inline void sin_cos_turn(double u, double& sine, double& cosine) {
   const double sin_alpha = odd ? c : s, cos_alpha = odd ? s : c;
   const bool swap = quadrant == 1.0 || quadrant == 3.0;
   const double a = swap ? cos_alpha : sin_alpha, b = swap ? sin_alpha : cos_alpha;
-  sine = quadrant < 2.0 ? a : -a;                           // quadrants 0 1 2 3: + + - -
+  sine = quadrant < 2.0 ? a : -a;                          // quadrants 0 1 2 3: + + - -
   cosine = (quadrant == 0.0 || quadrant == 3.0) ? b : -b;  //                   + - - +
 }
 
