@@ -47,7 +47,10 @@ void JsonReader::expect_object(const nlohmann::json& value, const std::string& k
   for (const char* name : required) {
     if (!value.contains(name)) fail(child(key, name), "missing");
   }
-  for (const auto& [name, member] : value.items()) {
+  for (const auto& item : value.items()) {
+    // A named reference, not a structured binding: C++20 lets a lambda capture bindings, but
+    // clang 14 does not implement that yet.
+    const std::string& name = item.key();
     const auto is = [&name](const char* candidate) { return name == candidate; };
     if (std::none_of(required.begin(), required.end(), is) &&
         std::none_of(optional.begin(), optional.end(), is)) {

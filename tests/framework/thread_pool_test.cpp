@@ -153,6 +153,7 @@ TEST(ThreadPool, SizeBeyondTheLimitIsAUsageErrorNamingIt) {
 #endif
 #endif
 
+#ifndef COLUMBA_SANITIZED
 // With the address space capped, the system refuses a thread stack part-way through a large pool:
 // the constructor must join the threads it started and throw an Error, never std::terminate().
 // Runs in a child process (the death test); its exit code says what happened.
@@ -168,6 +169,7 @@ TEST(ThreadPool, SizeBeyondTheLimitIsAUsageErrorNamingIt) {
     std::_Exit(!e.is_usage() && named ? 0 : 4);
   }
 }
+#endif
 
 TEST(ThreadPoolDeathTest, RefusedThreadStartIsACleanError) {
 #ifdef COLUMBA_SANITIZED
