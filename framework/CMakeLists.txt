@@ -8,6 +8,7 @@ add_custom_target(columba_commit
 add_library(columba_framework SHARED
   src/budget.cpp
   src/context.cpp
+  src/eigen_abi.cpp
   src/error.cpp
   src/evaluator.cpp
   src/gradient_check.cpp

@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "columba/eigen_abi.hpp"
 #include "columba/error.hpp"
 #include "plugin_file.hpp"
 #include "plugin_index.hpp"
@@ -104,6 +105,13 @@ struct Registry::Impl {
       return "was built against plugin ABI version " + std::to_string(abi) +
              " but this Columba has ABI version " + std::to_string(kAbiVersion) +
              "; rebuild the plugin";
+    if (!library->has("columba_eigen_abi"))
+      return std::string(
+          "is not a Columba plugin (no columba_eigen_abi symbol; was it built with the "
+          "COLUMBA_PLUGIN macro?)");
+    if (auto mismatch =
+            eigen_abi_mismatch(library->get<const EigenAbi>("columba_eigen_abi"), kEigenAbi))
+      return *mismatch;
     // Everything the plugin runs to describe itself is guarded: a plugin that throws there is
     // one failed file, never a failed registry.
     try {

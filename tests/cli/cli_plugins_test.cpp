@@ -118,6 +118,18 @@ TEST(CliPlugins, AnAbiMismatchNamesTheFileAndBothVersions) {
   EXPECT_THAT(r.err, HasSubstr("ABI version " + std::to_string(kAbiVersion)));
 }
 
+TEST(CliPlugins, OtherEigenSettingsNameTheFileBothValuesAndTheFix) {
+  const auto r = columba("plugins", {"eigen"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(row_of(r.out, "misaligned"), "");
+  EXPECT_THAT(
+      r.err,
+      HasSubstr((test::test_plugin_dir("eigen") / "columba_test_eigen_mismatch.so").string() +
+                ": was built with Eigen settings that differ"));
+  EXPECT_THAT(r.err, HasSubstr("EIGEN_MAX_ALIGN_BYTES=32 where Columba has "));
+  EXPECT_THAT(r.err, HasSubstr("docs/plugins.md"));
+}
+
 TEST(CliPlugins, DuplicateNamesAreAnErrorNamingBothFiles) {
   const auto r = columba("plugins", {"duplicate"});
   EXPECT_NE(r.exit_code, 0);

@@ -1,5 +1,6 @@
 // The registry: loading the bundled plugins, names and kinds, the messages for unknown names,
-// refusing ABI mismatches, skipping broken files, duplicate names, and objects that outlive it.
+// refusing ABI and Eigen-settings mismatches, skipping broken files, duplicate names, and objects
+// that outlive it.
 
 #include "columba/registry.hpp"
 
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "columba/abi.hpp"
+#include "columba/eigen_abi.hpp"
 #include "columba/run.hpp"
 #include "framework_test_support.hpp"
 #include "test_support.hpp"
@@ -22,6 +24,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 const std::vector<std::string> kBenchmarks = {"sphere",   "rosenbrock", "rastrigin",      "ackley",
                                               "griewank", "schwefel",   "styblinski_tang"};
@@ -124,6 +127,40 @@ TEST(Registry, RefusesAPluginBuiltAgainstAnotherAbiNamingTheFileAndBothVersions)
   EXPECT_THAT(failure.reason, HasSubstr("ABI version " + std::to_string(kAbiVersion)));
   const Error e = test::expect_error([&] { registry.make_solver("from_the_future"); });
   EXPECT_THAT(e.what(), HasSubstr("1 plugin file(s) failed to load"));
+}
+
+// The test plugin is built with -DEIGEN_MAX_ALIGN_BYTES=32; this tree with Eigen's defaults (16
+// on x86-64, and plain malloc unless GCC's ASan is on).
+TEST(Registry, RefusesAPluginBuiltWithOtherEigenSettingsNamingBothValuesAndTheFix) {
+  const Registry registry({test::test_plugin_dir("eigen")});
+  EXPECT_TRUE(registry.components().empty());
+  ASSERT_EQ(registry.failures().size(), 1u);
+  const LoadFailure& failure = registry.failures().front();
+  EXPECT_EQ(failure.file, test::test_plugin_dir("eigen") / "columba_test_eigen_mismatch.so");
+  EXPECT_THAT(failure.reason, HasSubstr("was built with Eigen settings that differ"));
+  EXPECT_THAT(failure.reason, HasSubstr("EIGEN_MAX_ALIGN_BYTES=32 where Columba has " +
+                                        std::to_string(kEigenAbi.max_align_bytes) + " ("));
+  EXPECT_THAT(failure.reason, HasSubstr("-mavx"));
+  if (kEigenAbi.malloc_already_aligned == 1) {
+    EXPECT_THAT(failure.reason, HasSubstr("EIGEN_MALLOC_ALREADY_ALIGNED=0 where Columba has 1"));
+  }
+  EXPECT_THAT(failure.reason, HasSubstr("rebuild the plugin with the compiler flags"));
+  const Error e = test::expect_error([&] { registry.make_solver("misaligned"); });
+  EXPECT_THAT(e.what(), HasSubstr("1 plugin file(s) failed to load"));
+}
+
+TEST(EigenAbi, EachDifferingSettingIsNamedAloneAndEqualSettingsPass) {
+  const EigenAbi columba{1, 16, 16};
+  EXPECT_EQ(eigen_abi_mismatch(columba, columba), std::nullopt);
+  const auto sanitizer = eigen_abi_mismatch({0, 16, 16}, columba);
+  ASSERT_TRUE(sanitizer.has_value());
+  EXPECT_THAT(*sanitizer, HasSubstr("EIGEN_MALLOC_ALREADY_ALIGNED=0 where Columba has 1 ("));
+  EXPECT_THAT(*sanitizer, HasSubstr("-fsanitize=address"));
+  EXPECT_THAT(*sanitizer, Not(HasSubstr("EIGEN_MAX_ALIGN_BYTES=")));
+  const auto avx512 = eigen_abi_mismatch({0, 64, 64}, columba);
+  ASSERT_TRUE(avx512.has_value());
+  EXPECT_THAT(*avx512, HasSubstr("EIGEN_MAX_ALIGN_BYTES=64 where Columba has 16"));
+  EXPECT_THAT(*avx512, HasSubstr("EIGEN_MAX_STATIC_ALIGN_BYTES=64 where Columba has 16"));
 }
 
 TEST(Registry, ReportsEveryBrokenFileAndStillLoadsTheSoundOneBesideThem) {

@@ -6,6 +6,7 @@
 #   probes/     random_search and far_corner solvers (probe_solvers.hpp)
 #   faulty/     the problems throwing, nan_cost and inf_cost (faulty.cpp)
 #   abi/        a plugin claiming ABI version 999
+#   eigen/      a plugin built with EIGEN_MAX_ALIGN_BYTES=32 (other Eigen settings than libcolumba)
 #   duplicate/  two libraries both defining the solver "twin"
 #   broken/     a text file named broken.so, an ELF cut after its 64-byte header, a library
 #               without descriptor, a plugin whose descriptor throws, and one sound plugin
@@ -24,6 +25,8 @@ endfunction()
 columba_test_plugin(probes probes probes.cpp)
 columba_test_plugin(faulty faulty faulty.cpp)
 columba_test_plugin(abi_mismatch abi abi_mismatch.cpp)
+columba_test_plugin(eigen_mismatch eigen eigen_mismatch.cpp)
+target_compile_definitions(columba_plugin_test_eigen_mismatch PRIVATE EIGEN_MAX_ALIGN_BYTES=32)
 columba_test_plugin(twin_a duplicate twin_a.cpp)
 columba_test_plugin(twin_b duplicate twin_b.cpp)
 columba_test_plugin(survivor broken survivor.cpp)

@@ -7,8 +7,7 @@
 
 #include "columba/plugin.hpp"
 
-extern "C" BOOST_SYMBOL_EXPORT const int columba_abi_version;
-extern "C" BOOST_SYMBOL_EXPORT const int columba_abi_version = COLUMBA_ABI_VERSION;
+COLUMBA_PLUGIN_ABI_RECORDS
 
 namespace {
 const columba::PluginDescriptor& throwing_descriptor() {

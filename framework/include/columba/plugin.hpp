@@ -11,10 +11,11 @@
 //                                                        "Simulated annealing"))
 //
 // One library may export several components: pass several, or a std::vector<Component> built by
-// a function (the NLopt plugin's family of `nlopt:` solvers). The library exports two symbols:
-// `columba_abi_version` (an int, read first) and `columba_plugin` (a Boost.DLL alias of a function
-// returning the descriptor), so the registry refuses a plugin built against another ABI before it
-// touches anything whose layout may differ.
+// a function (the NLopt plugin's family of `nlopt:` solvers). The library exports three symbols:
+// `columba_abi_version` (an int, read first), `columba_eigen_abi` (the plugin's Eigen settings,
+// columba/eigen_abi.hpp, read next) and `columba_plugin` (a Boost.DLL alias of a function
+// returning the descriptor), so the registry refuses a plugin built against another ABI, or with
+// Eigen flags that make vectors incompatible, before it touches anything whose layout may differ.
 
 #include <boost/config.hpp>
 #include <boost/dll/alias.hpp>
@@ -26,6 +27,7 @@
 #include <vector>
 
 #include "columba/abi.hpp"
+#include "columba/eigen_abi.hpp"
 #include "columba/options.hpp"
 #include "columba/problem.hpp"
 #include "columba/solver.hpp"
@@ -101,14 +103,20 @@ PluginDescriptor make_descriptor(Parts&&... parts) {
 
 }  // namespace columba
 
-#define COLUMBA_PLUGIN(...)                                                           \
+// The two ABI records, for a plugin that writes its descriptor alias by hand (a test plugin).
+#define COLUMBA_PLUGIN_ABI_RECORDS                                                    \
   extern "C" BOOST_SYMBOL_EXPORT const int columba_abi_version;                       \
   extern "C" BOOST_SYMBOL_EXPORT const int columba_abi_version = COLUMBA_ABI_VERSION; \
-  namespace {                                                                         \
-  const ::columba::PluginDescriptor& columba_plugin_descriptor() {                    \
-    static const ::columba::PluginDescriptor descriptor =                             \
-        ::columba::detail::make_descriptor(__VA_ARGS__);                              \
-    return descriptor;                                                                \
-  }                                                                                   \
-  }                                                                                   \
+  extern "C" BOOST_SYMBOL_EXPORT const ::columba::EigenAbi columba_eigen_abi;         \
+  extern "C" BOOST_SYMBOL_EXPORT const ::columba::EigenAbi columba_eigen_abi = ::columba::kEigenAbi;
+
+#define COLUMBA_PLUGIN(...)                                        \
+  COLUMBA_PLUGIN_ABI_RECORDS                                       \
+  namespace {                                                      \
+  const ::columba::PluginDescriptor& columba_plugin_descriptor() { \
+    static const ::columba::PluginDescriptor descriptor =          \
+        ::columba::detail::make_descriptor(__VA_ARGS__);           \
+    return descriptor;                                             \
+  }                                                                \
+  }                                                                \
   BOOST_DLL_ALIAS(columba_plugin_descriptor, columba_plugin)
