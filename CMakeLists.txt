@@ -13,7 +13,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(COLUMBA_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 option(COLUMBA_BUILD_TESTS "Build the GoogleTest suites and the benchmarks" ON)
-option(COLUMBA_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(COLUMBA_BUILD_BENCHMARKS "Build the Google Benchmark programs (tests/bench*; not tests)" ON)
+option(COLUMBA_SANITIZE "Build with AddressSanitizer and UBSan (./make.sh sanitize)" OFF)
+option(COLUMBA_FUZZ "Build the libFuzzer targets of tests/fuzz (clang, with COLUMBA_SANITIZE)" OFF)
 # Optional dependencies: each is looked for only when its option is on, and what needs it is
 # skipped with a message when it is not found, so a machine without Ceres still builds the rest.
 option(COLUMBA_WITH_CERES "Build the Ceres refiners (plugins/ceres)" ON)
@@ -31,9 +33,18 @@ target_compile_options(columba_warnings INTERFACE -Wall -Wextra -Wpedantic
   $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>
   $<$<BOOL:${COLUMBA_WERROR}>:-Werror>)
 
+# The sanitizer build: every UBSan report is fatal (no recovery), as ASan's are, so a report
+# fails the test that caused it. COLUMBA_SANITIZE_FLAGS is also what tests/sdk passes to the
+# third-party builds, which must match (docs/plugins.md, "Flags that must match").
 if(COLUMBA_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  set(COLUMBA_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all
+      -fno-omit-frame-pointer)
+  add_compile_options(${COLUMBA_SANITIZE_FLAGS})
+  add_link_options(${COLUMBA_SANITIZE_FLAGS})
+endif()
+if(COLUMBA_FUZZ AND NOT (CMAKE_CXX_COMPILER_ID STREQUAL "Clang" AND COLUMBA_SANITIZE))
+  message(FATAL_ERROR "COLUMBA_FUZZ needs clang (libFuzzer) and COLUMBA_SANITIZE=ON; "
+                      "./make.sh fuzz configures both")
 endif()
 
 include(GNUInstallDirs)

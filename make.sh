@@ -4,6 +4,10 @@
 #   ./make.sh build   install missing Debian packages, configure and build into build/
 #   ./make.sh run     build, then run the paper's experiment (table and figures into results/)
 #   ./make.sh test    build, then run the whole test suite
+#   ./make.sh sanitize  build with clang, AddressSanitizer and UBSan into build-asan/, then run the
+#                     whole suite there with leak detection on; any sanitizer report fails
+#   ./make.sh fuzz [N]  build the libFuzzer targets (tests/fuzz/) into build-asan/ and run each
+#                     on N inputs (default 20000) from its seed corpus; a crash fails
 #
 # Every subcommand is idempotent and quick when nothing changed.
 set -euo pipefail
@@ -14,9 +18,17 @@ readonly PACKAGES=(
   libeigen3-dev libnlopt-cxx-dev libceres-dev libboost-dev libboost-filesystem-dev
   nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   libgdal-dev gdal-bin proj-bin gnuplot-nox libopenmpi-dev openmpi-bin libompl-dev ompl-demos
-  libpagmo-dev
+  libpagmo-dev clang-14 libclang-rt-14-dev
 )
 readonly BUILD_DIR=build
+# The sanitizer and fuzzer build: clang 14 (libFuzzer, and ASan's leak checker), -O1 -g so that
+# reports have line numbers and the suite runs in minutes; no benchmarks (they are not tests).
+readonly SANITIZE_DIR=build-asan
+readonly SANITIZE_CONFIGURE=(
+  -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo
+  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g" -DCOLUMBA_WERROR=ON -DCOLUMBA_SANITIZE=ON
+  -DCOLUMBA_FUZZ=ON -DCOLUMBA_BUILD_BENCHMARKS=OFF
+)
 JOBS=$(nproc)
 readonly JOBS
 
@@ -61,12 +73,116 @@ run_tests() {
   (cd "$BUILD_DIR" && OMP_NUM_THREADS=1 ctest --output-on-failure -j"$JOBS")
 }
 
+build_sanitized() {
+  install_missing_packages
+  if [ ! -f "$SANITIZE_DIR/CMakeCache.txt" ]; then
+    cmake -S . -B "$SANITIZE_DIR" "${SANITIZE_CONFIGURE[@]}"
+  fi
+  cmake --build "$SANITIZE_DIR" -j"$JOBS" "$@"
+}
+
+# The sanitizers' settings for every process the suite starts (tests, the CLI they run, the SDK
+# build). Reports go to files, not only to stderr, so that one in a child whose exit code a test
+# does not look at still fails the pass; exitcode=86 keeps a report from passing for an expected
+# "exit 1". Leaks in third-party code are suppressed one by one in tests/sanitize/lsan.supp.
+export_sanitizer_options() {
+  local reports=$1
+  local common="exitcode=86:log_path=$reports/report:print_suppressions=0"
+  export ASAN_OPTIONS="$common:detect_leaks=1:halt_on_error=1:detect_stack_use_after_return=1"
+  export LSAN_OPTIONS="$common:suppressions=$PWD/tests/sanitize/lsan.supp"
+  export UBSAN_OPTIONS="$common:halt_on_error=1:print_stacktrace=1"
+}
+
+# Fails, printing them, if the sanitizers wrote any report into the folder.
+check_no_reports() {
+  local reports=$1
+  local found
+  found=$(find "$reports" -type f | sort)
+  [ -z "$found" ] && return 0
+  echo "make.sh: $(echo "$found" | wc -l) sanitizer report(s):" >&2
+  for report in $found; do
+    echo "--- $report" >&2
+    cat "$report" >&2
+  done
+  return 1
+}
+
+# The ctest names that cannot run under the sanitizers, from tests/sanitize/skip.txt (one regular
+# expression per line, each with its reason after a `#`); listed, never skipped silently.
+sanitizer_skip_regex() {
+  local list=tests/sanitize/skip.txt regex="" line name reason
+  while IFS= read -r line; do
+    case "$line" in '' | '#'*) continue ;; esac
+    name=${line%%#*}
+    name=${name//[[:space:]]/}
+    reason=${line#"${line%%#*}"}
+    reason=${reason#\#}
+    if [ -z "$name" ] || [ -z "${reason//[[:space:]]/}" ]; then
+      echo "make.sh: $list: '$line' is not 'REGEX  # reason'" >&2
+      return 1
+    fi
+    regex+="${regex:+|}$name"
+  done <"$list"
+  echo "$regex"
+}
+
+run_sanitized_tests() {
+  build_sanitized
+  local skip reports
+  skip=$(sanitizer_skip_regex)
+  reports=$PWD/$SANITIZE_DIR/sanitizer-reports
+  rm -rf "$reports"
+  mkdir -p "$reports"
+  local exclude=()
+  if [ -n "$skip" ]; then
+    exclude=(-E "$skip")
+    echo "make.sh: not run under the sanitizers (tests/sanitize/skip.txt):"
+    grep -v '^#' tests/sanitize/skip.txt | sed '/^$/d; s/^/  /'
+    (cd "$SANITIZE_DIR" && ctest -N -R "$skip" | grep 'Test *#' | sed 's/^ */  skipped: /')
+  fi
+  export_sanitizer_options "$reports"
+  (cd "$SANITIZE_DIR" && OMP_NUM_THREADS=1 ctest --output-on-failure -j"$JOBS" "${exclude[@]}")
+  check_no_reports "$reports"
+  echo "make.sh: sanitizer pass clean (0 reports)"
+}
+
+# Each fuzz target on a fixed number of inputs, starting from its seed corpus (read only: new
+# inputs go to a scratch folder). A crash, leak or UBSan report stops the target and fails.
+run_fuzzers() {
+  local runs=${1:-20000}
+  build_sanitized --target columba_fuzz_targets
+  local reports=$PWD/$SANITIZE_DIR/fuzz-reports
+  rm -rf "$reports"
+  mkdir -p "$reports"
+  export_sanitizer_options "$reports"
+  for target in "$SANITIZE_DIR"/tests/fuzz/bin/*; do
+    local name scratch
+    name=$(basename "$target")
+    scratch=$SANITIZE_DIR/tests/fuzz/scratch/$name
+    rm -rf "$scratch"
+    mkdir -p "$scratch"
+    echo "make.sh: fuzzing $name on $runs inputs"
+    if ! "$target" -runs="$runs" -print_final_stats=1 -artifact_prefix="$scratch/" "$scratch" \
+      "tests/fuzz/corpus/${name#fuzz_}" >"$scratch.log" 2>&1; then
+      tail -n 40 "$scratch.log" >&2
+      check_no_reports "$reports" || true
+      echo "make.sh: $name failed; the input is in $scratch/" >&2
+      return 1
+    fi
+    grep -E '^(stat::number_of_executed_units|Done [0-9]+ runs)' "$scratch.log" | sed 's/^/  /'
+  done
+  check_no_reports "$reports"
+  echo "make.sh: every fuzz target ran $runs inputs without a crash"
+}
+
 case "${1:-}" in
   build) build ;;
   run) run_main_job ;;
   test) run_tests ;;
+  sanitize) run_sanitized_tests ;;
+  fuzz) run_fuzzers "${2:-}" ;;
   *)
-    echo "usage: ./make.sh build | run | test" >&2
+    echo "usage: ./make.sh build | run | test | sanitize | fuzz [N]" >&2
     exit 2
     ;;
 esac

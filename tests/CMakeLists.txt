@@ -12,7 +12,8 @@ target_compile_definitions(columba_test_support PUBLIC
   COLUMBA_TEST_PLUGIN_DIR="${COLUMBA_PLUGIN_OUTPUT_DIR}"
   COLUMBA_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   COLUMBA_TEST_BINARY_DIR="${PROJECT_BINARY_DIR}"
-  COLUMBA_CLI="${PROJECT_BINARY_DIR}/bin/columba")
+  COLUMBA_CLI="${PROJECT_BINARY_DIR}/bin/columba"
+  $<$<BOOL:${COLUMBA_SANITIZE}>:COLUMBA_TEST_SANITIZED>)
 
 # columba_add_test(NAME SOURCES src... [LIBRARIES lib...] [DEPENDS target...])
 # One GoogleTest program; every TEST in it becomes a ctest case. DEPENDS names plugins or the CLI
@@ -51,6 +52,10 @@ foreach(list_file IN LISTS test_lists)
   endforeach()
   if(skip)
     message(STATUS "Columba: tests/${folder} skipped (COLUMBA_WITH_${skip} is off or its package was not found)")
+  elseif(folder MATCHES "^bench" AND NOT COLUMBA_BUILD_BENCHMARKS)
+    message(STATUS "Columba: tests/${folder} skipped (benchmarks, not tests; COLUMBA_BUILD_BENCHMARKS is off)")
+  elseif(folder MATCHES "^fuzz" AND NOT COLUMBA_FUZZ)
+    continue()  # the fuzz targets: only in the sanitizer build (./make.sh fuzz)
   else()
     add_subdirectory(${dir})
   endif()

@@ -10,6 +10,7 @@ add_library(columba_cli STATIC
   cmd_plugins.cpp
   cmd_run.cpp
   cmd_table.cpp
+  decision_vector.cpp
   path_output.cpp
   plot/convergence.cpp
   plot/data.cpp

@@ -1,14 +1,12 @@
 // `columba evaluate`: the report of one point, given as the decision vector or as a path.
 
-#include <charconv>
-#include <cmath>
 #include <iostream>
-#include <sstream>
 
 #include "cli_support.hpp"
 #include "columba/error.hpp"
 #include "columba/record.hpp"
 #include "commands.hpp"
+#include "decision_vector.hpp"
 #ifdef COLUMBA_HAVE_MISSIONS
 #include "import.hpp"
 #endif
@@ -28,24 +26,6 @@ struct EvaluateArguments {
   mission::ImportSettings import;
 #endif
 };
-
-Vector read_decision_vector(const std::filesystem::path& file) {
-  std::istringstream text(read_text(file));
-  std::vector<double> values;
-  std::string token;
-  while (text >> token) {
-    double v = 0.0;
-    const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), v);
-    if (error != std::errc() || end != token.data() + token.size())
-      throw usage_error(file.string() + ": '" + token + "' is not a number (entry " +
-                        std::to_string(values.size() + 1) + ")");
-    if (!std::isfinite(v))
-      throw usage_error(file.string() + ": '" + token + "' is not a finite number (entry " +
-                        std::to_string(values.size() + 1) + ")");
-    values.push_back(v);
-  }
-  return Eigen::Map<const Vector>(values.data(), static_cast<Eigen::Index>(values.size()));
-}
 
 Vector point_of(const EvaluateArguments& args, const Problem& problem) {
   const int given =

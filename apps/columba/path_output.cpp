@@ -65,7 +65,11 @@ bool parse_number(const std::string& text, double& value) {
 }  // namespace
 
 nlohmann::json read_points_csv(const std::filesystem::path& file) {
-  std::istringstream lines(read_text(file));
+  return parse_points_csv(read_text(file), file.string());
+}
+
+nlohmann::json parse_points_csv(std::string_view text, const std::string& source) {
+  std::istringstream lines{std::string(text)};
   nlohmann::json points = nlohmann::json::array();
   std::string line;
   for (int number = 1; std::getline(lines, line); ++number) {
@@ -83,12 +87,12 @@ nlohmann::json read_points_csv(const std::filesystem::path& file) {
     }
     if (values.size() != 3) {
       if (number == 1 && points.empty()) continue;  // a header line such as "x,y,z"
-      throw usage_error(file.string() + ":" + std::to_string(number) +
+      throw usage_error(source + ":" + std::to_string(number) +
                         ": expected three numbers x,y,z, got '" + line + "'");
     }
     points.push_back(values);
   }
-  if (points.empty()) throw usage_error(file.string() + ": no x,y,z points");
+  if (points.empty()) throw usage_error(source + ": no x,y,z points");
   return points;
 }
 

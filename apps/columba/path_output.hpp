@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 
 namespace columba::cli {
 
@@ -18,5 +19,7 @@ void write_path_csv(const nlohmann::json& report, const std::string& problem,
 
 // Reads x,y,z lines (an optional header line, '#' comments) into [[x, y, z], ...].
 nlohmann::json read_points_csv(const std::filesystem::path& file);
+// The same from the text of such a file; `source` names it in messages (usage errors).
+nlohmann::json parse_points_csv(std::string_view text, const std::string& source);
 
 }  // namespace columba::cli

@@ -15,6 +15,10 @@ set_target_properties(columba_sdk_wrong_abi PROPERTIES
 find_program(COLUMBA_PKG_CONFIG NAMES pkg-config pkgconf)
 
 set(sdk_work ${CMAKE_CURRENT_BINARY_DIR}/work)
+# A third-party plugin must be built with the flags that decide Eigen's allocator and layout as
+# libcolumba was (docs/plugins.md, "Flags that must match"): under ./make.sh sanitize, the
+# sanitizer flags.
+string(JOIN " " sdk_extra_flags ${COLUMBA_SANITIZE_FLAGS})
 # columba_sdk_test(STEP [SETUP fixture...] [REQUIRES fixture...]): one step of sdk_test.cmake.
 function(columba_sdk_test step)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SETUP;REQUIRES")
@@ -23,6 +27,7 @@ function(columba_sdk_test step)
             -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK=${sdk_work} -DCXX=${CMAKE_CXX_COMPILER}
             -DGENERATOR=${CMAKE_GENERATOR} -DPKG_CONFIG=${COLUMBA_PKG_CONFIG}
             -DWRONG_ABI_DIR=${CMAKE_CURRENT_BINARY_DIR}/wrong_abi
+            "-DEXTRA_CXX_FLAGS=${sdk_extra_flags}"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/sdk_test.cmake)
   set_tests_properties(sdk_${step} PROPERTIES LABELS sdk TIMEOUT 300
     FIXTURES_SETUP "${arg_SETUP}" FIXTURES_REQUIRED "${arg_REQUIRES}")

@@ -1,6 +1,8 @@
 # One step of the out-of-tree SDK test (see CMakeLists.txt beside this file), run as
 #   cmake -DSTEP=<step> -DBINARY_DIR=... -DSOURCE_DIR=... -DWORK=... -DCXX=... -DGENERATOR=...
-#         [-DPKG_CONFIG=...] [-DWRONG_ABI_DIR=...] -P sdk_test.cmake
+#         [-DPKG_CONFIG=...] [-DWRONG_ABI_DIR=...] [-DEXTRA_CXX_FLAGS="..."] -P sdk_test.cmake
+#
+# EXTRA_CXX_FLAGS: flags the third-party builds add to compiling and linking (the sanitizer build's).
 #
 # Everything runs from the installed prefix WORK/prefix, as a third party would: the installed CLI,
 # find_package(Columba) from the installed package, pkg-config from the installed columba.pc.
@@ -109,7 +111,8 @@ function(step_build_examples)
     file(REMOVE_RECURSE ${build})
     run_checked(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples/${example} -B ${build}
                         -G ${GENERATOR} -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=${CXX}
-                        "-DCMAKE_CXX_FLAGS=-Wall -Wextra -Wpedantic -Werror"
+                        "-DCMAKE_CXX_FLAGS=-Wall -Wextra -Wpedantic -Werror ${EXTRA_CXX_FLAGS}"
+                        "-DCMAKE_MODULE_LINKER_FLAGS=${EXTRA_CXX_FLAGS}"
                         -DCMAKE_PREFIX_PATH=${PREFIX} -DCMAKE_INSTALL_PREFIX=${third_party_prefix})
     run_checked(COMMAND ${CMAKE_COMMAND} --build ${build})
     run_checked(COMMAND ${CMAKE_COMMAND} --install ${build})
@@ -200,7 +203,7 @@ function(step_pkg_config)
   if(NOT plugindir STREQUAL "${PREFIX}/lib/columba/plugins")
     fail("pkg-config's plugindir is ${plugindir}, expected ${PREFIX}/lib/columba/plugins")
   endif()
-  separate_arguments(flags UNIX_COMMAND "${flags}")
+  separate_arguments(flags UNIX_COMMAND "${flags} ${EXTRA_CXX_FLAGS}")
   set(out ${WORK}/pkg-config/columba_one_plus_one_es.so)
   file(REMOVE_RECURSE ${WORK}/pkg-config)
   file(MAKE_DIRECTORY ${WORK}/pkg-config)

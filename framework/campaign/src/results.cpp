@@ -68,10 +68,14 @@ std::string system_error(const std::string& what, const std::filesystem::path& f
 }  // namespace
 
 ResultsScan scan_results(const std::filesystem::path& file) {
-  ResultsScan scan;
-  if (!std::filesystem::exists(file)) return scan;
+  if (!std::filesystem::exists(file)) return {};
   std::ifstream in(file, std::ios::binary);
   if (!in) throw usage_error("cannot read file '" + file.string() + "'");
+  return scan_results(in, file);
+}
+
+ResultsScan scan_results(std::istream& in, const std::filesystem::path& file) {
+  ResultsScan scan;
   std::size_t line_number = 0;
   DuplicateFilter filter(file);
   for (std::string line; std::getline(in, line);) {
@@ -80,7 +84,7 @@ ResultsScan scan_results(const std::filesystem::path& file) {
       scan.torn = "line " + std::to_string(line_number) + " has no newline (an interrupted write)";
       return scan;
     }
-    const bool last = in.peek() == std::ifstream::traits_type::eof();
+    const bool last = in.peek() == std::istream::traits_type::eof();
     const std::string where = file.string() + ":" + std::to_string(line_number);
     nlohmann::json record;
     if (const std::string wrong = parse_record(line, record); !wrong.empty()) {

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <iosfwd>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -24,6 +25,8 @@ struct ResultsScan {
 // error naming the file and line. A run found twice (two writers, a file appended twice) is kept
 // once, at its first line, with a warning naming both lines. A missing file reads as empty.
 ResultsScan scan_results(const std::filesystem::path& file);
+// The same from a stream of such a file's content; `file` names it in messages.
+ResultsScan scan_results(std::istream& in, const std::filesystem::path& file);
 
 // Truncates the file to its good lines when the scan found a torn one, saying so on stderr.
 void drop_torn_line(const std::filesystem::path& file, const ResultsScan& scan);
