@@ -137,6 +137,21 @@ PlannedPath solution(const ob::ProblemDefinition& pdef, const PathForm& form) {
   return planned;
 }
 
+// Clears the planner when it goes, returned from or thrown out of solve(): OMPL 1.5's LazyPRM (so
+// LazyPRMstar) frees its roadmap's states in clear() but not in its destructor (OMPL issue 833,
+// fixed in 1.6), which leaked the whole roadmap of every run. The solution path in the problem
+// definition holds copies of its states, so it outlives this.
+class ClearedAtExit {
+ public:
+  explicit ClearedAtExit(ob::Planner& planner) : planner_(planner) {}
+  ~ClearedAtExit() { planner_.clear(); }
+  ClearedAtExit(const ClearedAtExit&) = delete;
+  ClearedAtExit& operator=(const ClearedAtExit&) = delete;
+
+ private:
+  ob::Planner& planner_;
+};
+
 }  // namespace
 
 PlannedPath plan(const PathForm& form, const Planner& planner, const PlanSettings& settings,
@@ -148,6 +163,7 @@ PlannedPath plan(const PathForm& form, const Planner& planner, const PlanSetting
   pdef->setOptimizationObjective(objective(si, form, settings, meter));
 
   const ob::PlannerPtr ompl_planner = planner.allocate(si);
+  const ClearedAtExit cleared(*ompl_planner);
   for (const auto& [name, value] : settings.parameters)
     if (!ompl_planner->params().setParam(name, value))
       throw Error("ompl:" + planner.name + ": OMPL refused " + name + " = " + value);

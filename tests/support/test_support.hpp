@@ -15,6 +15,14 @@ inline std::filesystem::path source_dir() { return COLUMBA_TEST_SOURCE_DIR; }
 inline std::filesystem::path binary_dir() { return COLUMBA_TEST_BINARY_DIR; }
 inline std::string cli() { return COLUMBA_CLI; }
 
+// The few tests that plan against the clock scale their wall-time budgets by this: the sanitizer
+// build (./make.sh sanitize: -O1, ASan and UBSan) runs several times slower than Release.
+#ifdef COLUMBA_TEST_SANITIZED
+inline constexpr double kWallTimeScale = 4;
+#else
+inline constexpr double kWallTimeScale = 1;
+#endif
+
 // A registry over the bundled plugins only (not COLUMBA_PLUGIN_PATH), shared by a test program.
 const Registry& bundled_registry();
 

@@ -121,7 +121,7 @@ TEST(OmplPlugin, EveryPlannerReturnsAScoredInBoundsPathOnMap1In0_3Seconds) {
   const PathForm& form = *problem->path_form();
   int feasible = 0;
   for (const std::string& name : planner_names()) {
-    const Result result = plan(*problem, name, seconds(0.3));
+    const Result result = plan(*problem, name, seconds(0.3 * kWallTimeScale));
     ASSERT_EQ(result.best_x.size(), problem->dimension()) << name;
     EXPECT_TRUE(problem->bounds().contains(result.best_x)) << name;
     EXPECT_TRUE(std::isfinite(result.best_cost)) << name;
