@@ -4,9 +4,28 @@
 #include <exception>
 #include <iostream>
 #include <new>
+#include <optional>
+#include <string>
 
 #include "columba/error.hpp"
 #include "commands.hpp"
+
+namespace {
+
+// CLI11 answers a first word that is no command ("columba frobnicate") with "A subcommand is
+// required": name the word and the commands instead.
+std::optional<std::string> unknown_command(CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') return std::nullopt;
+  const std::string word = argv[1];
+  std::string commands;
+  for (const CLI::App* command : app.get_subcommands([](CLI::App*) { return true; })) {
+    if (command->get_name() == word) return std::nullopt;
+    commands += (commands.empty() ? "" : ", ") + command->get_name();
+  }
+  return "unknown command '" + word + "'; commands: " + commands;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -24,6 +43,10 @@ int main(int argc, char** argv) {
   columba::cli::add_bench_command(app);
   columba::cli::add_table_command(app);
   columba::cli::add_plot_command(app);
+  if (const auto unknown = unknown_command(app, argc, argv)) {
+    std::cerr << "columba: error: " << *unknown << "\nRun with --help for more information.\n";
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

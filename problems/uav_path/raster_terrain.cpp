@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "columba/error.hpp"
+#include "json_reader.hpp"
 
 namespace columba::uav {
 
@@ -41,6 +43,27 @@ void RasterTerrain::heights(std::size_t n, const double* x, const double* y, dou
   }
 }
 
+namespace {
+
+// Heights are bounded as the scenario's own lengths are, so that the cost stays finite: a raster
+// of doubles may hold 1e300, and a file's own scale multiplies in too.
+void check_heights(const raster::ElevationGrid& grid, const RasterTerrainSpec& spec,
+                   const std::string& source) {
+  for (std::size_t row = 0; row < grid.rows(); ++row) {
+    for (std::size_t column = 0; column < grid.columns(); ++column) {
+      const double height = grid.cell(row, column);
+      if (std::isnan(height) || std::abs(height) <= kMaxScenarioLength) continue;
+      throw usage_error("scenario '" + source + "': key 'terrain.raster': " + spec.file.string() +
+                        ": the height of cell (row " + std::to_string(row) + ", column " +
+                        std::to_string(column) + ") is " + format_number(height) +
+                        " km (the file's value · scale + offset), beyond ±" +
+                        format_number(kMaxScenarioLength) + " km");
+    }
+  }
+}
+
+}  // namespace
+
 raster::ElevationGrid read_raster_terrain(const RasterTerrainSpec& spec,
                                           const std::string& source) {
   raster::RasterOptions options;
@@ -48,11 +71,14 @@ raster::ElevationGrid read_raster_terrain(const RasterTerrainSpec& spec,
   options.offset = spec.offset;
   options.origin = spec.origin;
   options.cell_size = spec.cell_size;
+  std::optional<raster::ElevationGrid> grid;
   try {
-    return raster::read_elevation_grid(spec.file, options);
+    grid.emplace(raster::read_elevation_grid(spec.file, options));
   } catch (const Error& e) {
     throw usage_error("scenario '" + source + "': key 'terrain.raster': " + e.what());
   }
+  check_heights(*grid, spec, source);
+  return std::move(*grid);
 }
 
 }  // namespace columba::uav

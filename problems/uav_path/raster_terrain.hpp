@@ -33,8 +33,9 @@ class RasterTerrain final : public Terrain {
   double wall_;
 };
 
-// Reads the raster of spec. A file GDAL cannot read as elevations is a usage error naming the
-// scenario, the key terrain.raster, the file and GDAL's reason.
+// Reads the raster of spec. A file GDAL cannot read as elevations, or a height (the file's value
+// · scale + offset) beyond ±kMaxScenarioLength, is a usage error naming the scenario, the key
+// terrain.raster, the file and GDAL's reason or the cell.
 raster::ElevationGrid read_raster_terrain(const RasterTerrainSpec& spec, const std::string& source);
 
 }  // namespace columba::uav

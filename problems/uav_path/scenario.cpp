@@ -17,14 +17,13 @@ constexpr long long kMaxWaypoints = 100000;
 constexpr double kWeightSumTolerance = 1e-9;
 
 // Bounds that keep the cost finite (docs/spec.md §2.3) for every accepted scenario. With every
-// length and coordinate within kMaxLength (km; 25 times round the Earth), a segment is shorter
-// than 4e6, so with W <= 1e5 (W + 1 segments, 6W + 7 check points): J_l = sum l^2 < 2e18;
+// length and coordinate within kMaxScenarioLength (km; 25 times round the Earth), a segment is
+// shorter than 4e6, so with W <= 1e5 (W + 1 segments, 6W + 7 check points): J_l = sum l^2 < 2e18;
 // J_t = sum_i (l_i/5) sum_k t_k sum_s 1/d^4, with d floored at 1e-6 and t_k <= kMaxLevel, is below
 // 4e41 per threat; a check point's violation is below 1e7 per term (analytic terrain, clearance,
 // altitude, one threat's radius), so penalty <= kMaxPenalty keeps mu * violation below 1e28 per
 // threat. All stay far below 1.8e308 even with millions of threats. The terrain's alpha and beta
 // are bounded alike, so that cos(alpha r) and sin(beta r) get finite arguments.
-constexpr double kMaxLength = 1e6;
 constexpr double kMaxLevel = 1e6;
 constexpr double kMaxPenalty = 1e15;
 constexpr double kMaxCost = 1e300;
@@ -43,7 +42,7 @@ Point3 read_point(const JsonReader& reader, const json& root, const char* name) 
     if (!value[i].is_number()) reader.fail(key, "must be a number");
     xyz[i] = value[i].get<double>();
     if (!std::isfinite(xyz[i])) reader.fail(key, "must be finite");
-    reader.require_magnitude(xyz[i], key, kMaxLength);
+    reader.require_magnitude(xyz[i], key, kMaxScenarioLength);
   }
   return {xyz[0], xyz[1], xyz[2]};
 }
@@ -56,8 +55,8 @@ std::array<double, 2> read_pair(const JsonReader& reader, const json& object, co
   }
   const std::array<double, 2> pair{value[0].get<double>(), value[1].get<double>()};
   if (!std::isfinite(pair[0]) || !std::isfinite(pair[1])) reader.fail(key, "must be finite");
-  reader.require_magnitude(pair[0], key + "[0]", kMaxLength);
-  reader.require_magnitude(pair[1], key + "[1]", kMaxLength);
+  reader.require_magnitude(pair[0], key + "[0]", kMaxScenarioLength);
+  reader.require_magnitude(pair[1], key + "[1]", kMaxScenarioLength);
   return pair;
 }
 
@@ -70,8 +69,8 @@ RasterTerrainSpec read_raster(const JsonReader& reader, const json& terrain,
   spec.file = file.is_absolute() ? file : base_dir / file;
   if (terrain.contains("scale")) spec.scale = reader.number(terrain, "terrain", "scale");
   if (terrain.contains("offset")) spec.offset = reader.number(terrain, "terrain", "offset");
-  reader.require_magnitude(spec.scale, "terrain.scale", kMaxLength);
-  reader.require_magnitude(spec.offset, "terrain.offset", kMaxLength);
+  reader.require_magnitude(spec.scale, "terrain.scale", kMaxScenarioLength);
+  reader.require_magnitude(spec.offset, "terrain.offset", kMaxScenarioLength);
   if (spec.scale == 0) reader.fail("terrain.scale", "must not be 0");
   if (terrain.contains("origin")) spec.origin = read_pair(reader, terrain, "origin");
   if (terrain.contains("cell_size")) {
@@ -94,9 +93,9 @@ TerrainSpec read_terrain(const JsonReader& reader, const json& root,
   spec.beta = reader.number(terrain, "terrain", "beta");
   spec.amplitude = reader.number(terrain, "terrain", "amplitude");
   reader.require_non_negative(spec.amplitude, "terrain.amplitude");
-  reader.require_magnitude(spec.alpha, "terrain.alpha", kMaxLength);
-  reader.require_magnitude(spec.beta, "terrain.beta", kMaxLength);
-  reader.require_magnitude(spec.amplitude, "terrain.amplitude", kMaxLength);
+  reader.require_magnitude(spec.alpha, "terrain.alpha", kMaxScenarioLength);
+  reader.require_magnitude(spec.beta, "terrain.beta", kMaxScenarioLength);
+  reader.require_magnitude(spec.amplitude, "terrain.amplitude", kMaxScenarioLength);
   return spec;
 }
 
@@ -113,9 +112,9 @@ std::vector<Threat> read_threats(const JsonReader& reader, const json& root) {
     t.level = reader.number(list[i], key, "level");
     reader.require_positive(t.radius, JsonReader::child(key, "radius"));
     reader.require_non_negative(t.level, JsonReader::child(key, "level"));
-    reader.require_magnitude(t.x, JsonReader::child(key, "x"), kMaxLength);
-    reader.require_magnitude(t.y, JsonReader::child(key, "y"), kMaxLength);
-    reader.require_magnitude(t.radius, JsonReader::child(key, "radius"), kMaxLength);
+    reader.require_magnitude(t.x, JsonReader::child(key, "x"), kMaxScenarioLength);
+    reader.require_magnitude(t.y, JsonReader::child(key, "y"), kMaxScenarioLength);
+    reader.require_magnitude(t.radius, JsonReader::child(key, "radius"), kMaxScenarioLength);
     reader.require_magnitude(t.level, JsonReader::child(key, "level"), kMaxLevel);
     threats.push_back(t);
   }
@@ -144,9 +143,9 @@ void read_bounds(const JsonReader& reader, const json& root, Scenario& s) {
   s.z_min = reader.number(bounds, "bounds", "z_min");
   s.z_max = reader.number(bounds, "bounds", "z_max");
   reader.require_positive(s.half_width, "bounds.half_width");
-  reader.require_magnitude(s.half_width, "bounds.half_width", kMaxLength);
-  reader.require_magnitude(s.z_min, "bounds.z_min", kMaxLength);
-  reader.require_magnitude(s.z_max, "bounds.z_max", kMaxLength);
+  reader.require_magnitude(s.half_width, "bounds.half_width", kMaxScenarioLength);
+  reader.require_magnitude(s.z_min, "bounds.z_min", kMaxScenarioLength);
+  reader.require_magnitude(s.z_max, "bounds.z_max", kMaxScenarioLength);
   if (!(s.z_min < s.z_max)) {
     reader.fail("bounds", "z_min must be < z_max (got z_min = " + format_number(s.z_min) +
                               ", z_max = " + format_number(s.z_max) + ")");
@@ -257,7 +256,7 @@ Scenario parse_scenario(std::string_view text, const std::string& source,
   read_bounds(reader, root, s);
   s.clearance = reader.number(root, "", "clearance");
   reader.require_non_negative(s.clearance, "clearance");
-  reader.require_magnitude(s.clearance, "clearance", kMaxLength);
+  reader.require_magnitude(s.clearance, "clearance", kMaxScenarioLength);
   read_optional(reader, root, s);
   check_endpoints_apart(reader, s);
   return s;

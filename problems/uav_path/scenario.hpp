@@ -12,6 +12,11 @@
 
 namespace columba::uav {
 
+// The largest magnitude of every length, coordinate and height a scenario gives, in km (25 times
+// round the Earth), a raster terrain's heights included: with the other bounds of scenario.cpp it
+// keeps the cost of every accepted scenario finite (the derivation is there).
+inline constexpr double kMaxScenarioLength = 1e6;
+
 struct Point3 {
   double x = 0, y = 0, z = 0;
 };
