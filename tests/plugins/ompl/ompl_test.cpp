@@ -266,7 +266,7 @@ TEST(OmplPlugin, PlansAroundTheDiscInA2DWorkspace) {
   const double straight = problem.evaluate(
       form.waypoints_to_decision(resample({form.start(), form.goal()}, kDiscWaypoints)));
   for (const std::string name : {"RRTstar", "BITstar", "FMT"}) {
-    const Result result = plan(problem, name, seconds(0.3));
+    const Result result = plan(problem, name, seconds(0.3 * kWallTimeScale));
     ASSERT_EQ(result.trace.size(), 1u);
     EXPECT_EQ(result.trace[0].phase, "exact solution") << name;
     // Around the disc: longer than the line (10); the resampled chords may graze the disc
