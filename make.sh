@@ -7,7 +7,7 @@
 #   ./make.sh sanitize  build with clang, AddressSanitizer and UBSan into build-asan/, then run the
 #                     whole suite there with leak detection on; any sanitizer report fails
 #   ./make.sh fuzz [N]  build the libFuzzer targets (tests/fuzz/) into build-asan/ and run each
-#                     on N inputs (default 20000) from its seed corpus; a crash fails
+#                     on N inputs (default 50000) from its seed corpus; a crash fails
 #
 # Every subcommand is idempotent and quick when nothing changed.
 set -euo pipefail
@@ -149,7 +149,7 @@ run_sanitized_tests() {
 # Each fuzz target on a fixed number of inputs, starting from its seed corpus (read only: new
 # inputs go to a scratch folder). A crash, leak or UBSan report stops the target and fails.
 run_fuzzers() {
-  local runs=${1:-20000}
+  local runs=${1:-50000}
   build_sanitized --target columba_fuzz_targets
   local reports=$PWD/$SANITIZE_DIR/fuzz-reports
   rm -rf "$reports"
