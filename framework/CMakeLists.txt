@@ -25,7 +25,9 @@ add_library(columba_framework SHARED
   src/registry.cpp
   src/result.cpp
   src/run.cpp
+  src/sibling_library.cpp
   src/solver.cpp
+  src/text_file.cpp
   src/thread_pool.cpp
   src/version.cpp
   ${commit_cpp})

@@ -18,11 +18,13 @@ add_library(columba_cli STATIC
   plot/world.cpp)
 target_include_directories(columba_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(columba_cli PUBLIC Columba::framework Columba::campaign CLI11::CLI11)
-# Missions (export, run --mission-out, evaluate --mission) read and write through GDAL and PROJ.
+# Missions (export, run --mission-out, evaluate --mission) read and write through GDAL and PROJ,
+# in libcolumba_mission, which the commands open on first use (mission/library.hpp).
 if(COLUMBA_HAVE_GDAL)
   add_subdirectory(mission)
-  target_sources(columba_cli PRIVATE cmd_export.cpp mission_arguments.cpp)
-  target_link_libraries(columba_cli PUBLIC columba_mission)
+  target_sources(columba_cli PRIVATE cmd_export.cpp mission_arguments.cpp mission_library.cpp)
+  target_link_libraries(columba_cli PUBLIC columba_mission_options)
+  add_dependencies(columba_cli columba_mission)
   target_compile_definitions(columba_cli PUBLIC COLUMBA_HAVE_MISSIONS=1)
 endif()
 

@@ -1,13 +1,9 @@
 #include "cli_support.hpp"
 
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstring>
-#include <fstream>
 #include <iostream>
 #include <limits>
-#include <sstream>
 
 #include "columba/error.hpp"
 #include "columba/json_text.hpp"
@@ -15,8 +11,6 @@
 #include "columba/thread_pool.hpp"
 
 namespace columba::cli {
-
-std::string reason_of(int error) { return error != 0 ? std::strerror(error) : "unknown reason"; }
 
 Registry open_registry() {
   Registry registry;
@@ -26,38 +20,8 @@ Registry open_registry() {
   return registry;
 }
 
-std::string read_text(const std::filesystem::path& path) {
-  std::error_code ignored;
-  if (std::filesystem::is_directory(path, ignored))
-    throw usage_error("cannot read file '" + path.string() + "': it is a directory");
-  errno = 0;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw usage_error("cannot read file '" + path.string() + "': " + reason_of(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw usage_error("cannot read file '" + path.string() + "': " + reason_of(errno));
-  return text.str();
-}
-
 nlohmann::json read_json(const std::filesystem::path& path) {
   return parse_json(read_text(path), path.string());
-}
-
-void write_text(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path temporary = path.string() + ".tmp";
-  const auto fail = [&](const std::filesystem::path& file, int error) {
-    return Error("cannot write file '" + file.string() + "': " + reason_of(error));
-  };
-  {
-    errno = 0;
-    std::ofstream out(temporary, std::ios::binary);
-    if (!out) throw fail(temporary, errno);
-    out << text;
-    if (!out.flush()) throw fail(temporary, errno);
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error) throw Error("cannot write file '" + path.string() + "': " + error.message());
 }
 
 CLI::Validator integer_at_least(std::int64_t min) {

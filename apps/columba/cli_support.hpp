@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "columba/registry.hpp"
+#include "columba/text_file.hpp"
 
 namespace columba::cli {
 
@@ -18,15 +19,9 @@ namespace columba::cli {
 // other plugins stay usable). `columba plugins` opens and reports every file.
 Registry open_registry();
 
-// The reason for a failed system call, from its errno ("unknown reason" when it set none).
-std::string reason_of(int error);
-
-// A file's whole content; a missing, unreadable or directory path is a usage error naming it.
-std::string read_text(const std::filesystem::path& path);
+// Files are read and written with columba/text_file.hpp (read_text, write_text, reason_of).
 // Parses a JSON file strictly (columba/json_text.hpp); a failure names the file, line and column.
 nlohmann::json read_json(const std::filesystem::path& path);
-// Writes text atomically enough for results: to path.tmp, then renamed over path.
-void write_text(const std::filesystem::path& path, const std::string& text);
 
 // Checks for numeric flags, in words ("--budget-evals: must be an integer >= 1, got '0'"). CLI11's
 // own PositiveNumber prints its range with 309 digits, lets NaN through (a NaN time budget never

@@ -10,7 +10,7 @@
 #include "columba/record.hpp"
 #include "commands.hpp"
 #ifdef COLUMBA_HAVE_MISSIONS
-#include "import.hpp"
+#include "mission_library.hpp"
 #endif
 #include "path_output.hpp"
 
@@ -57,7 +57,7 @@ Vector point_of(const EvaluateArguments& args, const Problem& problem) {
     const auto format = args.mission_format.empty()
                             ? mission::format_of(args.mission_file)
                             : mission::parse_format(args.mission_format, "--format");
-    return mission::import_mission(problem, args.mission_file, format, args.import);
+    return import_mission_file(problem, args.mission_file, format, args.import);
   }
 #endif
   if (!args.waypoints_file.empty()) {

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "columba/error.hpp"
+#include "mission_library.hpp"
 
 namespace columba::cli {
 
@@ -57,10 +58,9 @@ void MissionArguments::write(const nlohmann::json& report, const std::string& wh
   mission::ExportOptions resolved = options;
   if (!altitude.empty())
     resolved.altitude = mission::parse_altitude_reference(altitude, "--altitude");
-  const mission::Mission m = mission::mission_from_report(report, where);
-  mission::write_mission(m, format, resolved, file);
+  const auto written = write_report_mission(report, where, format, resolved, file);
   std::cout << "wrote " << file.string() << " (" << mission::to_string(format) << ", "
-            << m.path.size() << " vertices, " << m.threats.size() << " no-fly circles)\n";
+            << written.vertices << " vertices, " << written.threats << " no-fly circles)\n";
 }
 
 }  // namespace columba::cli

@@ -8,6 +8,7 @@
 
 #include "columba/abi.hpp"
 #include "columba/error.hpp"
+#include "columba/text_file.hpp"
 
 namespace columba::detail {
 
@@ -85,17 +86,7 @@ void write_index_entry(const std::filesystem::path& plugin, const IndexEntry& en
   const nlohmann::json json = {
       {"index", kIndexFormat}, {"abi", kAbiVersion},    {"file", plugin.filename().string()},
       {"size", stamp->size},   {"mtime", stamp->mtime}, {"components", components}};
-  const std::filesystem::path target = index_file_of(plugin);
-  const std::filesystem::path temporary = target.string() + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << json.dump() << '\n';
-    if (!out) throw Error("cannot write the plugin index entry '" + temporary.string() + "'");
-  }
-  std::error_code ec;
-  std::filesystem::rename(temporary, target, ec);
-  if (ec)
-    throw Error("cannot write the plugin index entry '" + target.string() + "': " + ec.message());
+  write_text(index_file_of(plugin), json.dump() + "\n");
 }
 
 }  // namespace columba::detail

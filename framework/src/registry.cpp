@@ -1,7 +1,6 @@
 #include "columba/registry.hpp"
 
 #include <algorithm>
-#include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
 #include <cstdlib>
 #include <deque>
@@ -11,6 +10,7 @@
 #include <sstream>
 
 #include "columba/error.hpp"
+#include "columba/sibling_library.hpp"
 #include "plugin_file.hpp"
 #include "plugin_index.hpp"
 
@@ -205,8 +205,7 @@ std::vector<fs::path> Registry::default_search_path() {
   std::vector<fs::path> folders;
   // libcolumba sits in <prefix>/lib in the build tree and in an install alike; its plugins are in
   // <prefix>/lib/columba/plugins.
-  const fs::path library = boost::dll::this_line_location().string();
-  const fs::path beside = (library.parent_path() / "columba" / "plugins").lexically_normal();
+  const fs::path beside = (framework_folder() / "columba" / "plugins").lexically_normal();
   std::error_code ec;
   if (fs::is_directory(beside, ec)) {
     folders.push_back(beside);

@@ -60,25 +60,6 @@ NoFlyZone zone(const LocalFrame& frame, const nlohmann::json& threat) {
 
 }  // namespace
 
-AltitudeReference parse_altitude_reference(const std::string& text, const std::string& option) {
-  if (text == "amsl") return AltitudeReference::kAmsl;
-  if (text == "home") return AltitudeReference::kHome;
-  if (text == "terrain") return AltitudeReference::kTerrain;
-  throw usage_error(option + ": '" + text + "' is not an altitude reference (amsl, home, terrain)");
-}
-
-const char* to_string(AltitudeReference reference) {
-  switch (reference) {
-    case AltitudeReference::kAmsl:
-      return "amsl";
-    case AltitudeReference::kHome:
-      return "home";
-    case AltitudeReference::kTerrain:
-      return "terrain";
-  }
-  return "?";
-}
-
 double Mission::height(const Vertex& v, AltitudeReference reference) const {
   switch (reference) {
     case AltitudeReference::kAmsl:
