@@ -1,6 +1,5 @@
 #include "planners.hpp"
 
-#include <ompl/geometric/planners/fmt/FMT.h>
 #include <ompl/geometric/planners/informedtrees/ABITstar.h>
 #include <ompl/geometric/planners/informedtrees/AITstar.h>
 #include <ompl/geometric/planners/informedtrees/BITstar.h>
@@ -13,6 +12,8 @@
 #include <ompl/geometric/planners/rrt/SORRTstar.h>
 
 #include <memory>
+
+#include "metric_fmt.hpp"
 
 namespace columba::ompl_plugin {
 
@@ -201,7 +202,7 @@ const std::vector<Planner>& planners() {
        {}},
       {"FMT",
        "Janson et al.'s Fast Marching Tree: a lazy dynamic programme over a batch of samples",
-       "classompl_1_1geometric_1_1FMT.html", allocator<og::FMT>(), fmt_parameters()},
+       "classompl_1_1geometric_1_1FMT.html", allocator<MetricFmt>(), fmt_parameters()},
   };
   return table;
 }

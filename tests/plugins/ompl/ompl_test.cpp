@@ -1,8 +1,9 @@
 // The OMPL planners: the planner table against OMPL's own parameters, the arc-length resampling,
 // and the plugin through the registry: every planner plans on uav_path map1 within a short time
 // budget, the same seed gives the same bits inside one process (under an evaluation budget),
-// budgets are honoured, OMPL prints nothing, a 2-D workspace plans too, and a problem without a
-// path form (or without a decomposed cost, for objective=segments) is refused before the run.
+// budgets are honoured, OMPL prints nothing, a 2-D workspace plans too, FMT plans on the raster
+// scenario that crashed OMPL's own FMT, and a problem without a path form (or without a decomposed
+// cost, for objective=segments) is refused before the run.
 
 #include <gtest/gtest.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -275,6 +276,21 @@ TEST(OmplPlugin, PlansAroundTheDiscInA2DWorkspace) {
     EXPECT_LT(result.best_cost, 0.1 * straight) << name;
     const std::vector<Vector> waypoints = form.decision_to_waypoints(result.best_x);
     EXPECT_EQ(waypoints.size(), static_cast<std::size_t>(kDiscWaypoints));
+  }
+}
+
+// The raster scenario crashed OMPL's own FMT in ~FMT (a double free, metric_fmt.hpp): uav_path's
+// motion cost there makes a state nearer to a lower neighbour than to itself. Seeds 1, 2 and 5
+// crashed under this budget; the plugin's FMT finds its neighbours by distance and plans.
+TEST(OmplPlugin, FmtPlansOnTheRasterScenarioWhoseCostIsNotAMetric) {
+  const auto problem = bundled_registry().make_problem(
+      "uav_path", {{"scenario", (source_dir() / "campaigns/scenarios/christmas.json").string()}});
+  for (const std::uint64_t seed : {1, 2, 3, 5}) {
+    const Result result = plan(*problem, "FMT", evaluations(3000), seed);
+    ASSERT_EQ(result.trace.size(), 1u) << seed;
+    EXPECT_EQ(result.trace[0].phase, "exact solution") << seed;
+    EXPECT_TRUE(std::isfinite(result.best_cost)) << seed;
+    EXPECT_EQ(result.best_cost, problem->evaluate(result.best_x)) << seed;
   }
 }
 
