@@ -1,6 +1,7 @@
 # spso_uav: the SPSO UAV benchmark (duongpm/SPSO) as a problem plugin, with its terrain.
 columba_add_plugin(spso_uav
   SOURCES spso_uav.cpp spso_cost.cpp spso_constraints.cpp spso_encoding.cpp spso_terrain.cpp
+          spso_path_form.cpp
   LIBRARIES columba_raster Boost::filesystem)
 
 # The terrain goes to <prefix>/share/columba/spso in the build tree (at build time) and in an

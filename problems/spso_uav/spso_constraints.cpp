@@ -6,12 +6,6 @@
 #include "spso_cost.hpp"
 
 namespace columba::spso {
-namespace {
-
-// As in spso_cost.cpp: the collision radius is R + drone size.
-constexpr double kDroneSize = 1.0;
-
-}  // namespace
 
 IndexRange index_range(std::size_t cells) {
   const double edge = static_cast<double>(cells) + 0.5;

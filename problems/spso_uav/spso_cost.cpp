@@ -11,7 +11,6 @@ namespace columba::spso {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kDroneSize = 1.0;
 constexpr double kDangerDistance = 10.0 * kDroneSize;
 constexpr double kTurningMax = 45.0;
 constexpr double kClimbMax = 45.0;

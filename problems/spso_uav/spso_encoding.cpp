@@ -27,6 +27,10 @@ Encoding parse_encoding(const std::string& name) {
                     "'; valid: cartesian, spherical");
 }
 
+double phi_centre(const Scenario& scenario) {
+  return std::atan2(scenario.goal_y - scenario.start_y, scenario.goal_x - scenario.start_x);
+}
+
 Bounds encoding_bounds(Encoding encoding, const Scenario& scenario, std::size_t nodes,
                        std::size_t columns, std::size_t rows) {
   const auto n = static_cast<Eigen::Index>(nodes);
@@ -45,7 +49,7 @@ Bounds encoding_bounds(Encoding encoding, const Scenario& scenario, std::size_t 
   const double dy = scenario.goal_y - scenario.start_y;
   const double dz = scenario.goal_z - scenario.start_z;
   const double r_max = 2.0 * std::sqrt(dx * dx + dy * dy + dz * dz) / static_cast<double>(nodes);
-  const double phi0 = std::atan2(dy, dx);
+  const double phi0 = phi_centre(scenario);
   b.lower << Vector::Zero(n), Vector::Constant(n, -kAngleRange),
       Vector::Constant(n, phi0 - kAngleRange);
   b.upper << Vector::Constant(n, r_max), Vector::Constant(n, kAngleRange),
@@ -71,6 +75,27 @@ void spherical_to_cartesian(const Scenario& scenario, std::size_t columns, std::
     cartesian[k] = x;
     cartesian[n + k] = y;
     cartesian[2 * n + k] = z;
+  }
+}
+
+void cartesian_to_spherical(const Scenario& scenario, ConstVectorRef cartesian,
+                            VectorRef spherical) {
+  const Eigen::Index n = cartesian.size() / 3;
+  const double centre = phi_centre(scenario);
+  double x = scenario.start_x;
+  double y = scenario.start_y;
+  double z = scenario.start_z;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const double dx = cartesian[k] - x, dy = cartesian[n + k] - y, dz = cartesian[2 * n + k] - z;
+    const double run = std::hypot(dx, dy);
+    spherical[k] = std::hypot(run, dz);
+    spherical[n + k] = std::atan2(dz, run);
+    spherical[2 * n + k] =
+        run == 0.0 ? centre
+                   : centre + std::remainder(std::atan2(dx, dy) - centre, 2.0 * std::numbers::pi);
+    x = cartesian[k];
+    y = cartesian[n + k];
+    z = cartesian[2 * n + k];
   }
 }
 

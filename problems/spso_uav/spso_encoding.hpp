@@ -24,9 +24,20 @@ Encoding parse_encoding(const std::string& name);
 Bounds encoding_bounds(Encoding encoding, const Scenario& scenario, std::size_t nodes,
                        std::size_t columns, std::size_t rows);
 
+// The centre of the spherical encoding's phi range: atan2(dy, dx) of the start-goal vector.
+double phi_centre(const Scenario& scenario);
+
 // SphericalToCart.m: writes the Cartesian vector [x.., y.., z..] of the spherical vector
 // `spherical` into `cartesian` (same size).
 void spherical_to_cartesian(const Scenario& scenario, std::size_t columns, std::size_t rows,
                             ConstVectorRef spherical, VectorRef cartesian);
+
+// The inverse without the clipping: the steps [r.., psi.., phi..] from node to node of the
+// Cartesian vector `cartesian` (r the step's length, psi its climb, phi its heading from the
+// y-axis, taken within pi of phi_centre() and set to it where the step has no horizontal part).
+// spherical_to_cartesian() gives the nodes back, to rounding, whenever they are on the map; a
+// step that leaves the encoding's bounds comes back outside them.
+void cartesian_to_spherical(const Scenario& scenario, ConstVectorRef cartesian,
+                            VectorRef spherical);
 
 }  // namespace columba::spso

@@ -9,6 +9,9 @@
 
 namespace columba::spso {
 
+// MyCost.m's drone size: a threat's collision cylinder has radius R + kDroneSize.
+constexpr double kDroneSize = 1.0;
+
 struct Threat {
   double x;
   double y;

@@ -54,6 +54,8 @@ SpsoUavProblem::SpsoUavProblem(const Options& options)
   bounds_ =
       encoding_bounds(encoding_, scenario_, static_cast<std::size_t>(options.integer("nodes")),
                       terrain_->columns(), terrain_->rows());
+  path_form_ = std::make_unique<SpsoPathForm>(scenario_, *terrain_, encoding_,
+                                              static_cast<int>(options.integer("nodes")));
 }
 
 std::string SpsoUavProblem::extra_info() const {

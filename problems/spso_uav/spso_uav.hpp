@@ -9,6 +9,7 @@
 #include "columba/problem.hpp"
 #include "spso_cost.hpp"
 #include "spso_encoding.hpp"
+#include "spso_path_form.hpp"
 
 namespace columba::spso {
 
@@ -40,6 +41,10 @@ class SpsoUavProblem final : public Problem {
   double constraint_tolerance() const override { return 0.0; }
   ConstrainedValue evaluate_constrained(ConstVectorRef x, VectorRef constraints) const override;
 
+  // The path form (spso_path_form.hpp): the nodes in the benchmark's coordinates, validity
+  // against the threats' collision cylinders, no decomposition (J4 spans two segments).
+  const PathForm* path_form() const override { return path_form_.get(); }
+
  private:
   using NodeBuffer = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, 3 * kMaxNodes, 1>;
 
@@ -66,6 +71,7 @@ class SpsoUavProblem final : public Problem {
   std::string heights_;
   Encoding encoding_;
   Bounds bounds_;
+  std::unique_ptr<SpsoPathForm> path_form_;  // refers to scenario_ and *terrain_
 };
 
 }  // namespace columba::spso

@@ -5,9 +5,10 @@
 // through waypoints_to_decision(), and the problem scores the decision vector, so every table
 // compares like with like.
 //
-// Points are in the workspace's coordinates (uav_path: world x east, y north, z up, in km). In a
-// 3-D workspace the last coordinate is the altitude: planners that build a grid take its levels
-// as absolute values and lay their stations and lateral offsets in the horizontal plane.
+// Points are in the workspace's coordinates (uav_path: world x east, y north, z up, in km;
+// spso_uav: column, row and height above ground). In a 3-D workspace the last coordinate is the
+// altitude: planners that build a grid take its levels as absolute values and lay their stations
+// and lateral offsets in the horizontal plane.
 //
 // The decomposition (optional) is what lets a planner score partial paths exactly: for a path
 // P_0 = start, P_1..P_W, P_{W+1} = goal whose waypoints are in the problem's order (uav_path:
@@ -16,8 +17,9 @@
 //   evaluate(waypoints_to_decision(P_1..P_W)) = Σ_{j=0}^{W+1} vertex_cost(P_j)
 //                                             + Σ_{i=1}^{W+1} segment_cost(P_{i−1}, P_i)
 //
-// A cost with a term that spans more than one segment (a turn angle) does not decompose; such a
-// problem says decomposes() = false and planners fall back to the path length.
+// A cost with a term that spans more than one segment (a turn angle, as spso_uav's J4) does not
+// decompose; such a problem says decomposes() = false: OMPL's planners then minimise the path
+// length, and the lattice, which needs the decomposition, refuses the problem.
 
 #include <vector>
 

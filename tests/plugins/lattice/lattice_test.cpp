@@ -1,6 +1,7 @@
 // The lattice: exact on its restricted problem (the search against brute force over every path
 // of a small lattice), deterministic whatever the thread count, within its budget, refused on a
-// problem without a path form, and on uav_path a feasible path that only improves level by level.
+// problem without a path form or without a decomposed cost (spso_uav), and on uav_path a feasible
+// path that only improves level by level.
 
 #include <gtest/gtest.h>
 
@@ -134,15 +135,26 @@ TEST(LatticePlugin, HonoursTheEvaluationBudget) {
   EXPECT_EQ(result.best_x.size(), problem->dimension()) << "a path is returned even so";
 }
 
-TEST(LatticePlugin, IsRefusedOnAProblemWithoutAPathForm) {
-  const auto sphere = bundled_registry().make_problem("sphere", nlohmann::json::object());
+void expect_refusal(const Problem& problem, const std::string& words) {
   try {
-    (void)plan(*sphere, 1);
+    (void)plan(problem, 1);
     FAIL() << "expected a usage error";
   } catch (const Error& e) {
     EXPECT_TRUE(e.is_usage());
-    EXPECT_NE(std::string(e.what()).find("path form"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(problem.name()), std::string::npos) << e.what();
   }
+}
+
+TEST(LatticePlugin, IsRefusedOnAProblemWithoutAPathForm) {
+  expect_refusal(*bundled_registry().make_problem("sphere", nlohmann::json::object()), "path form");
+}
+
+// spso_uav has a path form, but J4 (a turn angle) spans two segments: no decomposition.
+TEST(LatticePlugin, IsRefusedOnAPathFormWhoseCostDoesNotDecompose) {
+  const auto spso = bundled_registry().make_problem("spso_uav", nlohmann::json::object());
+  ASSERT_NE(spso->path_form(), nullptr);
+  expect_refusal(*spso, "a cost that decomposes into segment terms");
 }
 
 }  // namespace

@@ -2,19 +2,22 @@
 // and the plugin through the registry: every planner plans on uav_path map1 within a short time
 // budget, the same seed gives the same bits inside one process (under an evaluation budget),
 // budgets are honoured, OMPL prints nothing, a 2-D workspace plans too, FMT plans on the raster
-// scenario that crashed OMPL's own FMT, and a problem without a path form (or without a decomposed
-// cost, for objective=segments) is refused before the run.
+// scenario that crashed OMPL's own FMT, BIT* then SLSQP on spso_uav (no decomposition) gives a
+// feasible path, and a problem without a path form (or without a decomposed cost, for
+// objective=segments) is refused before the run.
 
 #include <gtest/gtest.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/util/Console.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
 
 #include "columba/error.hpp"
 #include "columba/path.hpp"
+#include "columba/pipeline.hpp"
 #include "columba/run.hpp"
 #include "planners.hpp"
 #include "resample.hpp"
@@ -294,6 +297,31 @@ TEST(OmplPlugin, FmtPlansOnTheRasterScenarioWhoseCostIsNotAMetric) {
   }
 }
 
+// spso_uav's cost does not decompose (its turn-angle term spans two segments): the planner
+// minimises the path length, the problem scores the path, and SLSQP (central differences on the
+// benchmark's cost) polishes it. The planner's budget is evaluations, so the run is the same on a
+// loaded machine.
+TEST(OmplPlugin, BitStarThenSlsqpFindsAFeasiblePathOnSpsoInBothEncodings) {
+  const auto solvers = bundled_registry().names(ComponentKind::solver);
+  if (std::find(solvers.begin(), solvers.end(), "nlopt:LD_SLSQP") == solvers.end())
+    GTEST_SKIP() << "the nlopt plugin is not built";
+  PipelineSpec spec = parse_pipeline("ompl:BITstar -> nlopt:LD_SLSQP");
+  spec.stages[0].budget.evaluations = 1000;
+  spec.stages[1].budget.evaluations = 20000;  // SLSQP may not converge on this discontinuous cost
+  for (const std::string encoding : {"cartesian", "spherical"}) {
+    const auto problem = bundled_registry().make_problem("spso_uav", {{"encoding", encoding}});
+    RunSettings settings;
+    settings.seed = 3;
+    const PipelineResult run = run_pipeline(bundled_registry(), *problem, spec, settings);
+    ASSERT_EQ(run.stages.size(), 2u);
+    EXPECT_TRUE(std::isfinite(run.stages[0].cost_out)) << encoding << ": BIT*'s path is feasible";
+    EXPECT_LT(run.stages[1].cost_out, run.stages[0].cost_out) << encoding;
+    EXPECT_TRUE(std::isfinite(run.result.best_cost)) << encoding;
+    EXPECT_EQ(run.result.best_cost, problem->evaluate(run.result.best_x)) << encoding;
+    EXPECT_TRUE(problem->report(run.result.best_x)["feasible"].get<bool>()) << encoding;
+  }
+}
+
 void expect_refusal(const Problem& problem, const std::string& planner, nlohmann::json options,
                     const std::string& words) {
   try {
@@ -312,6 +340,8 @@ TEST(OmplPlugin, IsRefusedOnAProblemWithoutAPathFormBeforeTheRun) {
     expect_refusal(*sphere, name, nlohmann::json::object(), "path form");
   const DiscProblem whole(false);
   expect_refusal(whole, "BITstar", {{"objective", "segments"}}, "decomposes");
+  const auto spso = bundled_registry().make_problem("spso_uav", nlohmann::json::object());
+  expect_refusal(*spso, "BITstar", {{"objective", "segments"}}, "decomposes");
   EXPECT_EQ(plan(whole, "BITstar", evaluations(500)).best_x.size(), 2 * kDiscWaypoints)
       << "objective=auto plans on the path length";
 }

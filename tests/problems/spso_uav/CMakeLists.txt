@@ -1,7 +1,7 @@
 find_package(GDAL REQUIRED)
 columba_add_test(spso_uav_test
   SOURCES spso_cost_test.cpp spso_reference_test.cpp spso_problem_test.cpp spso_cli_test.cpp
-          spso_constraints_test.cpp
+          spso_constraints_test.cpp spso_path_form_test.cpp
           spso_test_terrain.cpp
   LIBRARIES GDAL::GDAL
   DEPENDS columba_plugin_spso_uav columba)
