@@ -35,6 +35,7 @@ struct RunArguments {
   std::optional<double> budget_seconds;
   std::optional<double> target;
   int threads = 0;
+  bool time_cost = false;
   std::string json_file;
   std::string trace_file;
   std::string path_file;
@@ -81,6 +82,10 @@ void print_summary(const Problem& problem, const RunDescription& run, const Pipe
   summary.add_row({"evaluations", std::to_string(r.evaluations)});
   summary.add_row({"iterations", std::to_string(r.iterations)});
   summary.add_row({"time", format_number(r.seconds, 4) + " s"});
+  if (r.cost_seconds && r.seconds > 0)
+    summary.add_row({"cost time", format_number(*r.cost_seconds, 4) + " s (" +
+                                      format_number(100 * (1 - *r.cost_seconds / r.seconds), 3) +
+                                      " % of the run outside the cost)"});
   summary.add_row({"stop reason", to_string(r.stop_reason)});
   if (report.is_object())
     for (const auto& [key, value] : report.items())
@@ -117,7 +122,7 @@ void run(const RunArguments& args) {
                              args.budget(),     0};
   ThreadPool pool(args.threads);
   description.threads = pool.size();
-  RunSettings settings{description.seed, description.budget, &pool, {}};
+  RunSettings settings{description.seed, description.budget, &pool, {}, args.time_cost};
   const PipelineResult out = run_pipeline(registry, *problem, description.pipeline, settings);
   for (std::size_t k = 0; k < out.stages.size(); ++k)
     if (!out.stages[k].not_run.empty())
@@ -160,6 +165,9 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--threads", args->threads, "Evaluation threads (0: all cores)")
       ->check(thread_count_check())
       ->capture_default_str();
+  cmd->add_flag("--time-cost", args->time_cost,
+                "Time the problem's own work: the record's cost_seconds and the share of the run "
+                "outside the cost (two clock reads per call into the problem)");
   cmd->add_option("--json", args->json_file, "Write the whole result as JSON");
   cmd->add_option("--trace", args->trace_file, "Write the convergence trace as CSV");
   cmd->add_option("--path-out", args->path_file,

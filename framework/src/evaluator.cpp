@@ -31,10 +31,29 @@ auto guarded(const Problem& problem, ConstVectorRef x, Call&& call) {
   }
 }
 
+// A single call into the problem: guarded, and timed when the run times the cost. (A batch's
+// columns are guarded one by one and timed together, in for_each_column.)
+template <class Call>
+auto timed(Evaluator& evaluator, const Problem& problem, ConstVectorRef x, Call&& call) {
+  return guarded(problem, x, [&] {
+    const Evaluator::CostClock clock(evaluator);
+    return call();
+  });
+}
+
 }  // namespace
 
-Evaluator::Evaluator(const Problem& problem, const Budget& budget, ThreadPool* pool)
-    : problem_(problem), budget_(budget), pool_(pool), start_(std::chrono::steady_clock::now()) {}
+Evaluator::Evaluator(const Problem& problem, const Budget& budget, ThreadPool* pool, bool time_cost)
+    : problem_(problem),
+      budget_(budget),
+      pool_(pool),
+      start_(std::chrono::steady_clock::now()),
+      time_cost_(time_cost) {}
+
+double Evaluator::cost_seconds() const {
+  const std::chrono::steady_clock::duration ticks(cost_ticks_.load(std::memory_order_relaxed));
+  return std::chrono::duration<double>(ticks).count();
+}
 
 std::int64_t Evaluator::remaining() const {
   if (!budget_.evaluations) return std::numeric_limits<std::int64_t>::max() / 4;
@@ -93,7 +112,7 @@ ConstrainedValue Evaluator::evaluate_constrained(ConstVectorRef x, VectorRef con
   }
   ++evaluations_;
   ConstrainedValue value =
-      guarded(problem_, x, [&] { return problem_.evaluate_constrained(x, constraints); });
+      timed(*this, problem_, x, [&] { return problem_.evaluate_constrained(x, constraints); });
   value.cost = checked(value.cost, x);
   value.objective = checked(value.objective, x);
   check_constrained(constraints, x);
@@ -114,7 +133,7 @@ ConstrainedValue Evaluator::evaluate_constrained_with_derivatives(ConstVectorRef
     return {inf, inf};
   }
   ++evaluations_;
-  ConstrainedValue value = guarded(problem_, x, [&] {
+  ConstrainedValue value = timed(*this, problem_, x, [&] {
     return problem_.evaluate_constrained_with_derivatives(x, constraints, objective_gradient,
                                                           jacobian);
   });
@@ -152,13 +171,19 @@ void Evaluator::evaluate_constrained_batch(const Population& population, VectorR
     check_constrained(g, column);
     violations[j] = violation(g);
   };
-  if (pool_ != nullptr) {
-    pool_->parallel_for(static_cast<std::size_t>(k), evaluate_column);
-  } else {
-    for (Eigen::Index j = 0; j < k; ++j) evaluate_column(static_cast<std::size_t>(j));
-  }
+  for_each_column(k, evaluate_column);
   evaluations_ += k;
   for (Eigen::Index j = 0; j < k; ++j) consider(costs[j], population.col(j), violations[j] == 0.0);
+}
+
+// The columns 0..k-1 of a batch, on the pool when there is one, timed as one call.
+void Evaluator::for_each_column(Eigen::Index k, const std::function<void(std::size_t)>& column) {
+  const CostClock clock(*this);
+  if (pool_ != nullptr) {
+    pool_->parallel_for(static_cast<std::size_t>(k), column);
+  } else {
+    for (Eigen::Index j = 0; j < k; ++j) column(static_cast<std::size_t>(j));
+  }
 }
 
 bool Evaluator::charge(std::int64_t evaluations) {
@@ -170,7 +195,7 @@ bool Evaluator::charge(std::int64_t evaluations) {
 double Evaluator::evaluate(ConstVectorRef x) {
   if (remaining() == 0) return std::numeric_limits<double>::infinity();
   ++evaluations_;
-  const double cost = checked(guarded(problem_, x, [&] { return problem_.evaluate(x); }), x);
+  const double cost = checked(timed(*this, problem_, x, [&] { return problem_.evaluate(x); }), x);
   consider(cost, x);
   return cost;
 }
@@ -184,11 +209,7 @@ void Evaluator::evaluate_batch(const Population& population, VectorRef costs) {
     costs[static_cast<Eigen::Index>(j)] =
         checked(guarded(problem_, column, [&] { return problem_.evaluate(column); }), column);
   };
-  if (pool_ != nullptr) {
-    pool_->parallel_for(static_cast<std::size_t>(k), evaluate_column);
-  } else {
-    for (Eigen::Index j = 0; j < k; ++j) evaluate_column(static_cast<std::size_t>(j));
-  }
+  for_each_column(k, evaluate_column);
   evaluations_ += k;
   for (Eigen::Index j = 0; j < k; ++j) consider(costs[j], population.col(j));
 }
@@ -206,7 +227,7 @@ double Evaluator::evaluate_with_gradient(ConstVectorRef x, VectorRef gradient) {
   }
   ++evaluations_;
   const double cost = checked(
-      guarded(problem_, x, [&] { return problem_.evaluate_with_gradient(x, gradient); }), x);
+      timed(*this, problem_, x, [&] { return problem_.evaluate_with_gradient(x, gradient); }), x);
   if (!gradient.allFinite())
     throw Error("problem '" + problem_.name() +
                 "' returned a non-finite gradient at x = " + point_text(x));
@@ -217,7 +238,7 @@ double Evaluator::evaluate_with_gradient(ConstVectorRef x, VectorRef gradient) {
 bool Evaluator::residuals(ConstVectorRef x, VectorRef residuals, double* jacobian) {
   if (remaining() == 0) return false;
   ++evaluations_;
-  guarded(problem_, x, [&] { problem_.residuals(x, residuals, jacobian); });
+  timed(*this, problem_, x, [&] { problem_.residuals(x, residuals, jacobian); });
   if (!residuals.allFinite())
     throw Error("problem '" + problem_.name() +
                 "' returned non-finite residuals at x = " + point_text(x));

@@ -221,6 +221,10 @@ std::optional<Result> run_stage(const Problem& problem, Solver& solver,
   Result out = results[best];
   if (results.size() > 1) {
     out.evaluations = evaluations;
+    if (settings.time_cost) {
+      out.cost_seconds = 0.0;
+      for (const Result& r : results) *out.cost_seconds += r.cost_seconds.value_or(0.0);
+    }
     out.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
     out.candidates.clear();
@@ -289,6 +293,7 @@ PipelineResult run_pipeline(const Registry& registry, const Problem& problem,
   PipelineResult out;
   Result& result = out.result;
   result.best_cost = std::numeric_limits<double>::infinity();
+  if (settings.time_cost) result.cost_seconds = 0.0;
   for (std::size_t k = 0; k < spec.stages.size(); ++k) {
     const double used =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
@@ -330,6 +335,7 @@ PipelineResult run_pipeline(const Registry& registry, const Problem& problem,
     record.seconds = stage.seconds;
     record.stop_reason = stage.stop_reason;
     record.starts = std::move(starts);
+    record.cost_seconds = stage.cost_seconds;
     out.stages.push_back(record);
 
     append_trace(result.trace, stage, record.solver, spec.stages.size() > 1, result.evaluations,
@@ -342,6 +348,7 @@ PipelineResult run_pipeline(const Registry& registry, const Problem& problem,
     }
     result.evaluations += stage.evaluations;
     result.iterations += stage.iterations;
+    if (result.cost_seconds) *result.cost_seconds += stage.cost_seconds.value_or(0.0);
     result.stop_reason = stage.stop_reason;
   }
   result.seconds =
@@ -380,6 +387,7 @@ nlohmann::json to_json(const StageResult& stage) {
                          {"stop_reason", to_string(stage.stop_reason)},
                          {"starts", starts_json(stage.starts)}};
   if (!stage.not_run.empty()) json["not_run"] = stage.not_run;
+  if (stage.cost_seconds) json["cost_seconds"] = *stage.cost_seconds;
   return json;
 }
 

@@ -66,6 +66,7 @@ nlohmann::json make_run_record(const Registry& registry, const Problem& problem,
   record["evaluations"] = r.evaluations;
   record["iterations"] = r.iterations;
   record["seconds"] = r.seconds;
+  if (r.cost_seconds) record["cost_seconds"] = *r.cost_seconds;
   record["stop_reason"] = to_string(r.stop_reason);
   record["seed"] = run.seed;
   record["threads"] = run.threads;

@@ -15,7 +15,7 @@ Result run_solver(const Problem& problem, Solver& solver, const std::vector<Vect
       throw usage_error("start point for solver '" + solver.name() + "' has " +
                         std::to_string(x.size()) + " entries; problem '" + problem.name() +
                         "' has dimension " + std::to_string(problem.dimension()));
-  Evaluator evaluator(problem, settings.budget, settings.pool);
+  Evaluator evaluator(problem, settings.budget, settings.pool, settings.time_cost);
   Random random(settings.seed);
   Context context(evaluator, random, settings.budget, settings.observers);
   for (Observer* observer : settings.observers) observer->on_start(problem, solver.name());
@@ -32,6 +32,7 @@ Result run_solver(const Problem& problem, Solver& solver, const std::vector<Vect
   if (result.best_x.size() == 0)
     throw Error("solver '" + solver.name() + "' found no point inside the bounds of problem '" +
                 problem.name() + "' (" + std::to_string(result.evaluations) + " evaluations)");
+  if (settings.time_cost) result.cost_seconds = evaluator.cost_seconds();
   for (Observer* observer : settings.observers) observer->on_finish(result);
   return result;
 }

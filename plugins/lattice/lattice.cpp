@@ -18,12 +18,16 @@
 // path of the levels before it is the result (the straight line, if the first level could not
 // finish). Deterministic:
 // no random numbers, and the search does not depend on the thread count.
+//
+// Timing the cost (RunSettings::time_cost): each level's validity tests and its search are
+// timed as two batches of the problem's work (evaluator.hpp's CostClock).
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
 #include "columba/error.hpp"
+#include "columba/evaluator.hpp"
 #include "columba/plugin.hpp"
 #include "search.hpp"
 #include "station_grid.hpp"
@@ -97,19 +101,25 @@ class Lattice final : public Solver {
     bool found = false;
     for (int level = 0; level <= levels_ && context.next_iteration_allowed(); ++level) {
       std::vector<std::vector<Node>> layers;
-      std::int64_t nodes = 0;
-      for (int s = 1; s <= grid.stations(); ++s) {
-        layers.push_back(
-            level == 0 ? grid.nodes(s, grid.lateral_min(), dl, lateral_cells_ + 1,
-                                    grid.altitude_min(), dz, vertical_cells_ + 1)
-                       : window(grid, best.waypoints[static_cast<std::size_t>(s - 1)], s, dl, dz));
-        nodes += static_cast<std::int64_t>(layers.back().size());
+      {
+        const Evaluator::CostClock validity_tests(evaluator);  // each node asks valid()
+        layers = level_layers(grid, level, best, dl, dz);
       }
+      std::int64_t nodes = 0;
+      for (const auto& layer : layers) nodes += static_cast<std::int64_t>(layer.size());
       // The slopes bound the steps, but a level may always move by one of its cells.
       const StepBounds bounds{std::max(lateral_slope_ * grid.spacing(), dl),
                               std::max(vertical_slope_ * grid.spacing(), dz)};
       LatticePath path;
-      if (!find_path(form, layers, from, to, bounds, evaluator.pool(), charge, path)) break;
+      bool searched = false;
+      {
+        // Timed as one batch of the problem's work: the search is its segment and vertex
+        // costs, beside which its comparisons (a few ns per segment) are not worth two clock
+        // reads each.
+        const Evaluator::CostClock segment_costs(evaluator);
+        searched = find_path(form, layers, from, to, bounds, evaluator.pool(), charge, path);
+      }
+      if (!searched) break;
       if (!found || path.cost <= best.cost) best = std::move(path);
       found = true;
       evaluator.evaluate(decision_of(form, best));
@@ -124,6 +134,19 @@ class Lattice final : public Solver {
  private:
   static double altitude_of(const StationGrid& grid, const Vector& p) {
     return grid.has_altitude() ? p[2] : 0.0;
+  }
+
+  // The valid nodes of every station: the whole grid at level 0, then windows around the best
+  // path.
+  std::vector<std::vector<Node>> level_layers(const StationGrid& grid, int level,
+                                              const LatticePath& best, double dl, double dz) const {
+    std::vector<std::vector<Node>> layers;
+    for (int s = 1; s <= grid.stations(); ++s)
+      layers.push_back(
+          level == 0 ? grid.nodes(s, grid.lateral_min(), dl, lateral_cells_ + 1,
+                                  grid.altitude_min(), dz, vertical_cells_ + 1)
+                     : window(grid, best.waypoints[static_cast<std::size_t>(s - 1)], s, dl, dz));
+    return layers;
   }
 
   std::vector<Node> window(const StationGrid& grid, const Node& centre, int station, double dl,

@@ -7,7 +7,8 @@
 // evaluation budget, a default planning time.
 //
 // OMPL may call back from a helper thread (PRM's solution checker runs beside its roadmap), so a
-// mutex guards the evaluator, which is not thread-safe.
+// mutex guards the evaluator, which is not thread-safe. The calls themselves are the problem's
+// work: each is timed (the evaluator's CostClock, thread-safe) when the run times the cost.
 
 #include <chrono>
 #include <cstdint>
@@ -29,6 +30,8 @@ class Meter {
   bool stop();
   // Path-form calls so far, charged or not.
   std::int64_t calls() const;
+  // The run's evaluator, for the CostClock around each call into the path form.
+  Evaluator& evaluator() const { return evaluator_; }
 
  private:
   mutable std::mutex mutex_;

@@ -41,7 +41,11 @@ class FormValidity final : public ob::StateValidityChecker {
   bool isValid(const ob::State* state, double& dist) const override {
     meter_.charge();
     const auto p = point(state, dimension_);
-    const bool valid = form_.valid(p, &dist);
+    bool valid = false;
+    {
+      const Evaluator::CostClock clock(meter_.evaluator());
+      valid = form_.valid(p, &dist);
+    }
     return valid || p == start_ || p == goal_;
   }
   double clearance(const ob::State* state) const override {
@@ -69,12 +73,14 @@ class SegmentObjective final : public ob::OptimizationObjective {
 
   ob::Cost stateCost(const ob::State* state) const override {
     meter_.charge();
+    const Evaluator::CostClock clock(meter_.evaluator());
     return ob::Cost(form_.vertex_cost(point(state, dimension_)));
   }
   ob::Cost initialCost(const ob::State* state) const override { return stateCost(state); }
   ob::Cost motionCost(const ob::State* a, const ob::State* b) const override {
     meter_.charge();
     const auto pa = point(a, dimension_), pb = point(b, dimension_);
+    const Evaluator::CostClock clock(meter_.evaluator());
     return ob::Cost(form_.segment_cost(pa, pb) + form_.vertex_cost(pb));
   }
   bool isSymmetric() const override { return false; }

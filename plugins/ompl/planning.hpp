@@ -16,8 +16,8 @@
 //   is admissible for any nonnegative cost but informs nothing: the informed planners then sample
 //   the whole workspace. The cost threshold is −inf, so no solution ends a run early.
 //
-// Every call into the path form is charged to the meter (meter.hpp); the planner runs until
-// meter.stop().
+// Every call into the path form is charged to the meter (meter.hpp), and timed as the problem's
+// work when the run times the cost; the planner runs until meter.stop().
 
 #include <string>
 #include <utility>

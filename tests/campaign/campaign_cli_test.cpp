@@ -248,6 +248,28 @@ TEST(TableCli, FormatsAndReference) {
   EXPECT_NE(bad.err.find("known: PSO, PSO-small"), std::string::npos) << bad.err;
 }
 
+// "time_cost": every record carries cost_seconds, and the table its share outside the cost.
+TEST(TableCli, ATimedCampaignShowsTheShareOfTimeOutsideTheCost) {
+  TempDir dir("table_time_cost");
+  auto timed = nlohmann::json::parse(campaign(2, 10));
+  timed["time_cost"] = true;
+  write_file(dir / "c.json", timed.dump());
+  ASSERT_EQ(bench(dir / "c.json", dir / "out").exit_code, 0);
+  for (const auto& record : lines_of(dir / "out" / "results.jsonl")) {
+    ASSERT_TRUE(record.contains("cost_seconds")) << record.dump();
+    EXPECT_LE(record["cost_seconds"].get<double>(), record["seconds"].get<double>());
+  }
+  const auto csv =
+      run_command(cli() + " table " + (dir / "out" / "results.jsonl").string() + " --format csv");
+  ASSERT_EQ(csv.exit_code, 0) << csv.err;
+  EXPECT_NE(csv.out.find("mean time (ms),outside cost,std cost"), std::string::npos) << csv.out;
+  write_file(dir / "plain.json", campaign(2, 10));
+  ASSERT_EQ(bench(dir / "plain.json", dir / "plain").exit_code, 0);
+  const auto plain = run_command(cli() + " table " + (dir / "plain" / "results.jsonl").string());
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  EXPECT_EQ(plain.out.find("outside cost"), std::string::npos) << plain.out;
+}
+
 void expect_figure(const std::filesystem::path& stem) {
   for (const char* extension : {".png", ".svg"}) {
     const auto file = stem.string() + extension;

@@ -76,6 +76,17 @@ TEST(CampaignSpec, MultiStageOptionsPerStageOrAsStages) {
   EXPECT_DOUBLE_EQ(*campaign.pipelines[1].spec.budget.seconds, 10.0);
 }
 
+TEST(CampaignSpec, TimeCostIsOffUnlessTheFileTurnsItOn) {
+  EXPECT_FALSE(campaign_from_json(campaign_json(), "c.json").time_cost);
+  auto json = campaign_json();
+  json["time_cost"] = true;
+  EXPECT_TRUE(campaign_from_json(json, "c.json").time_cost);
+  json["time_cost"] = "yes";
+  EXPECT_NE(usage_message(json).find("c.json: \"time_cost\" must be true or false, got \"yes\""),
+            std::string::npos)
+      << usage_message(json);
+}
+
 TEST(CampaignSpec, BadFilesAreUsageErrorsNamingTheKey) {
   auto json = campaign_json();
   json["pipelines"][0]["solver"] = "pso -> pso";

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "columba/error.hpp"
 
@@ -33,6 +35,16 @@ std::vector<nlohmann::json> records() {
   for (int i = 0; i < 4; ++i) all.push_back(record("map2", "A", i, a2[i]));
   for (int i = 0; i < 5; ++i) all.push_back(record("map2", "B", i, b2[i]));
   return all;
+}
+
+// The long layout as CSV lines, the header first.
+std::vector<std::string> long_csv(const CampaignTable& table) {
+  std::ostringstream csv;
+  long_layout(table).print_csv(csv);
+  std::istringstream text(csv.str());
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(text, line);) lines.push_back(line);
+  return lines;
 }
 
 TEST(CampaignTable, StatisticsPerProblemAndPipeline) {
@@ -70,13 +82,9 @@ TEST(CampaignTable, ReferenceDefaultsToTheFirstPipelineAndMustExist) {
 }
 
 TEST(CampaignTable, LongLayoutHasEveryColumn) {
-  std::ostringstream csv;
-  long_layout(build_table(records(), "A")).print_csv(csv);
-  std::istringstream lines(csv.str());
-  std::string header, first, second;
-  std::getline(lines, header);
-  std::getline(lines, first);
-  std::getline(lines, second);
+  const auto lines = long_csv(build_table(records(), "A"));
+  ASSERT_GE(lines.size(), 3u);
+  const std::string &header = lines[0], &first = lines[1], &second = lines[2];
   EXPECT_EQ(header,
             "problem,pipeline,runs,mean path length,mean cost,mean time (ms),std cost,median cost,"
             "best cost,worst cost,mean J/J_best,feasible,mean evaluations,p vs A,p (Holm)");
@@ -119,18 +127,41 @@ TEST(CampaignTable, SmoothnessKeysGetTheirOwnTestsWhenReported) {
   EXPECT_FALSE(b1.metrics[1].has_value());                  // no mean turn reported
   EXPECT_FALSE(table.rows[3].metrics[0].has_value());       // map2 reports no turn
 
-  std::ostringstream csv;
-  long_layout(table).print_csv(csv);
-  std::istringstream lines(csv.str());
-  std::string header, first, second;
-  std::getline(lines, header);
-  std::getline(lines, first);
-  std::getline(lines, second);
+  const auto lines = long_csv(table);
+  ASSERT_GE(lines.size(), 3u);
+  const std::string &header = lines[0], &second = lines[2];
   EXPECT_EQ(header,
             "problem,pipeline,runs,mean path length,mean cost,mean time (ms),std cost,median cost,"
             "best cost,worst cost,mean J/J_best,feasible,mean evaluations,p vs A,p (Holm),"
             "max turn (deg),p max turn (Holm)");
   EXPECT_EQ(second, "map1,B,4,65,6.5,100,1.291,6.5,5,8,3.25,75%,1001.5,0.0304,0.0608,6.5,0.0304");
+}
+
+// map1's runs timed the cost: run r spent 0.025·(r + 1) of its 0.1 s in it, so A's share outside
+// is 1 − mean(0.25, 0.5, 0.75, 1) = 37.5 %; one of map2's B runs did not time it, so no share.
+TEST(CampaignTable, OutsideCostIsTheMeanShareOfTheRunsTimeOutsideTheCost) {
+  auto all = records();
+  for (auto& r : all)
+    if (r["problem_label"] == "map1") r["cost_seconds"] = 0.025 * (r["run"].get<int>() + 1);
+  for (auto& r : all)
+    if (r["problem_label"] == "map2" && r["pipeline_label"] == "A") r["cost_seconds"] = 0.05;
+  all.back()["cost_seconds"] = 0.05;  // map2 / B: one run of five
+  const CampaignTable table = build_table(all, "A");
+  EXPECT_DOUBLE_EQ(*table.rows[0].outside_cost_share, 0.375);
+  EXPECT_DOUBLE_EQ(*table.rows[2].outside_cost_share, 0.5);
+  EXPECT_FALSE(table.rows[3].outside_cost_share.has_value());
+
+  const auto lines = long_csv(table);
+  ASSERT_EQ(lines.size(), 5u);
+  const std::string &header = lines[0], &first = lines[1], &last = lines[4];
+  EXPECT_EQ(header,
+            "problem,pipeline,runs,mean path length,mean cost,mean time (ms),outside cost,std cost,"
+            "median cost,best cost,worst cost,mean J/J_best,feasible,mean evaluations,p vs A,"
+            "p (Holm)");
+  EXPECT_EQ(first, "map1,A,4,25,2.5,100,37.5%,1.291,2.5,1,4,1.25,100%,1001.5,-,-");
+  EXPECT_EQ(last.substr(0, last.find(",-,") + 2), "map2,B,5,38,3.8,100,-");
+  // Records that never timed the cost keep the layout of LongLayoutHasEveryColumn.
+  EXPECT_EQ(long_csv(build_table(records(), "A"))[0].find("outside cost"), std::string::npos);
 }
 
 TEST(CampaignTable, RecordsWithoutLabelsAreRefused) {

@@ -52,6 +52,26 @@ TEST(CliRun, AcceptanceSphere30WithPsoReachesBelow1e8) {
     EXPECT_NE(test::row_of(run.command.out, row), "") << row;
 }
 
+TEST(CliRun, TimeCostRecordsTheSecondsInTheCostAndPrintsTheShareOutside) {
+  const std::string line =
+      "run --problem rastrigin --problem-opt dim=5 --solver pso --seed 4 "
+      "--solver-opt population=20 --solver-opt iterations=10 --threads 1";
+  const RunOutput timed = run_json(line + " --time-cost", "time_cost");
+  ASSERT_TRUE(timed.record.contains("cost_seconds"));
+  const double cost = timed.record["cost_seconds"].get<double>();
+  EXPECT_GT(cost, 0.0);
+  EXPECT_LE(cost, timed.record["seconds"].get<double>());
+  EXPECT_EQ(timed.record["stages"][0]["cost_seconds"].get<double>(), cost);
+  EXPECT_THAT(test::row_of(timed.command.out, "cost time"), HasSubstr("outside the cost"));
+  const RunOutput plain = run_json(line, "no_time_cost");
+  EXPECT_FALSE(plain.record.contains("cost_seconds"));
+  EXPECT_EQ(test::row_of(plain.command.out, "cost time"), "");
+  nlohmann::json stripped = timed.record;
+  stripped.erase("cost_seconds");
+  stripped["stages"][0].erase("cost_seconds");
+  EXPECT_EQ(without_times(stripped)["best_x"], without_times(plain.record)["best_x"]);
+}
+
 TEST(CliRun, TheJsonRecordHasEveryStableKey) {
   const RunOutput run = run_json(
       "run --problem rastrigin --problem-opt dim=5 --solver pso --seed 4 "

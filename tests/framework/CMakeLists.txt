@@ -11,6 +11,7 @@ columba_add_test(framework_test
     vector_math_test.cpp
     thread_pool_test.cpp
     evaluator_test.cpp
+    cost_timing_test.cpp
     constrained_evaluator_test.cpp
     context_test.cpp
     pipeline_spec_test.cpp

@@ -29,7 +29,7 @@ struct Recorded {
   PipelineResult out;
 };
 
-Recorded record_of(std::uint64_t seed, ThreadPool* pool = nullptr) {
+Recorded record_of(std::uint64_t seed, ThreadPool* pool = nullptr, bool time_cost = false) {
   RunDescription run;
   run.problem = "rastrigin";
   run.problem_options = {{"dim", "4"}};
@@ -39,7 +39,7 @@ Recorded record_of(std::uint64_t seed, ThreadPool* pool = nullptr) {
   run.seed = seed;
   run.budget.seconds = 60.0;  // recorded, never reached
   const auto problem = registry().make_problem(run.problem, run.problem_options);
-  RunSettings settings{seed, run.budget, pool, {}};
+  RunSettings settings{seed, run.budget, pool, {}, time_cost};
   Recorded r;
   r.out = run_pipeline(registry(), *problem, run.pipeline, settings);
   r.record = make_run_record(registry(), *problem, run, r.out);
@@ -48,7 +48,11 @@ Recorded record_of(std::uint64_t seed, ThreadPool* pool = nullptr) {
 
 nlohmann::json without_times(nlohmann::json record) {
   record.erase("seconds");
-  for (auto& stage : record["stages"]) stage.erase("seconds");
+  record.erase("cost_seconds");
+  for (auto& stage : record["stages"]) {
+    stage.erase("seconds");
+    stage.erase("cost_seconds");
+  }
   return record;
 }
 
@@ -58,6 +62,22 @@ TEST(RunRecord, HasEveryStableTopLevelKey) {
        {"best_cost", "best_x", "evaluations", "iterations", "seconds", "stop_reason", "seed",
         "budget", "trace", "options", "plugins", "commit", "stages", "report"})
     EXPECT_TRUE(record.contains(key)) << key;
+}
+
+// cost_seconds only when the run timed the cost (RunSettings::time_cost), at the top and per stage.
+TEST(RunRecord, CarriesCostSecondsOnlyWhenTheRunTimedTheCost) {
+  const nlohmann::json plain = record_of(1).record;
+  EXPECT_FALSE(plain.contains("cost_seconds"));
+  EXPECT_FALSE(plain["stages"][0].contains("cost_seconds"));
+  const Recorded timed = record_of(1, nullptr, true);
+  EXPECT_EQ(timed.record["cost_seconds"].get<double>(), *timed.out.result.cost_seconds);
+  EXPECT_GT(timed.record["cost_seconds"].get<double>(), 0.0);
+  EXPECT_LE(timed.record["cost_seconds"].get<double>(), timed.record["seconds"].get<double>());
+  double stages = 0;
+  for (const auto& stage : timed.record["stages"]) stages += stage["cost_seconds"].get<double>();
+  EXPECT_EQ(timed.record["cost_seconds"].get<double>(), stages);
+  EXPECT_EQ(without_times(timed.record).dump(), without_times(plain).dump())
+      << "timing changes nothing but the times";
 }
 
 TEST(RunRecord, ValuesAgreeWithTheRun) {

@@ -94,6 +94,7 @@ void check_record(const Json& record, const std::string& where) {
       {"evaluations", is_count, "a non-negative integer"},
       {"iterations", is_count, "a non-negative integer"},
       {"seconds", is_number, "a number"},
+      {"cost_seconds", is_number, "a number"},
       {"stop_reason", is_text, "a string"},
       {"stages", [](const Json& v) { return v.is_array(); }, "an array"}};
   check_fields(record, top, where, "");

@@ -26,7 +26,7 @@ nlohmann::json CampaignRunner::run(const RunKey& key, ThreadPool* pool, Observer
   const RunDescription description{problem.problem,  problem.options,
                                    pipeline.spec,    campaign_.seed_of(key),
                                    campaign_.budget, pool != nullptr ? pool->size() : 1};
-  RunSettings settings{description.seed, description.budget, pool, {}};
+  RunSettings settings{description.seed, description.budget, pool, {}, campaign_.time_cost};
   if (observer != nullptr) settings.observers.push_back(observer);
   const PipelineResult result =
       run_pipeline(registry_, *problems_[key.problem], description.pipeline, settings);

@@ -141,7 +141,7 @@ std::string Campaign::hash() const {
 }
 
 Campaign campaign_from_json(const nlohmann::json& json, const std::string& where) {
-  check_keys(json, {"name", "runs", "seed", "problems", "pipelines", "budget"}, where);
+  check_keys(json, {"name", "runs", "seed", "problems", "pipelines", "budget", "time_cost"}, where);
   Campaign campaign;
   campaign.source = json;
   campaign.name = required_string(json, "name", where);
@@ -160,6 +160,12 @@ Campaign campaign_from_json(const nlohmann::json& json, const std::string& where
       labelled_list<CampaignPipeline>(json, "pipelines", where, pipeline_from_json_entry);
   if (json.contains("budget"))
     campaign.budget = budget_from_json(json["budget"], where + ": budget");
+  if (json.contains("time_cost")) {
+    if (!json["time_cost"].is_boolean())
+      throw usage_error(where + ": \"time_cost\" must be true or false, got " +
+                        json["time_cost"].dump());
+    campaign.time_cost = json["time_cost"].get<bool>();
+  }
   check_run_count(campaign, where);
   return campaign;
 }

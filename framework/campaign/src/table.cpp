@@ -78,6 +78,17 @@ std::optional<double> ratio_to_best(const Records& runs) {
   return sum / static_cast<double>(runs.size());
 }
 
+std::optional<double> outside_cost_share(const Records& runs) {
+  double sum = 0;
+  for (const Json* r : runs) {
+    const auto cost = r->find("cost_seconds");
+    const double seconds = number(*r, "seconds");
+    if (cost == r->end() || !cost->is_number() || !(seconds > 0)) return std::nullopt;
+    sum += 1.0 - cost->get<double>() / seconds;
+  }
+  return sum / static_cast<double>(runs.size());
+}
+
 TableRow make_row(const std::string& problem, const std::string& pipeline, const Records& runs) {
   TableRow row;
   row.problem = problem;
@@ -88,6 +99,7 @@ TableRow make_row(const std::string& problem, const std::string& pipeline, const
   row.path_length = report_summary(runs, report_keys::path_length);
   row.ratio_to_best = ratio_to_best(runs);
   row.feasible_share = feasible_share(runs);
+  row.outside_cost_share = outside_cost_share(runs);
   for (const ReportMetric& metric : tested_report_metrics()) {
     const auto summary = report_summary(runs, metric.key);
     row.metrics.push_back(summary ? std::optional(MetricStatistics{*summary, {}, {}})
@@ -164,6 +176,11 @@ const TableRow* find_row(const CampaignTable& table, const std::string& problem,
   return nullptr;
 }
 
+bool any_row_times_the_cost(const CampaignTable& table) {
+  return std::any_of(table.rows.begin(), table.rows.end(),
+                     [](const TableRow& row) { return row.outside_cost_share.has_value(); });
+}
+
 bool any_row_has(const CampaignTable& table, std::size_t metric) {
   return std::any_of(table.rows.begin(), table.rows.end(),
                      [&](const TableRow& row) { return row.metrics[metric].has_value(); });
@@ -214,6 +231,10 @@ TextTable long_layout(const CampaignTable& table) {
                                   "mean evaluations",
                                   "p vs " + table.reference,
                                   "p (Holm)"};
+  const bool outside_cost = any_row_times_the_cost(table);
+  const auto time_column =
+      std::find(header.begin(), header.end(), "mean time (ms)") - header.begin();
+  if (outside_cost) header.insert(header.begin() + time_column + 1, "outside cost");
   const auto& metrics = tested_report_metrics();
   std::vector<std::size_t> shown;
   for (std::size_t m = 0; m < metrics.size(); ++m) {
@@ -241,6 +262,8 @@ TextTable long_layout(const CampaignTable& table) {
                                    format_number(row.evaluations.mean, 7),
                                    row.test ? format_number(row.test->p, 3) : "-",
                                    cell(row.p_holm, 3)};
+    if (outside_cost)
+      cells.insert(cells.begin() + time_column + 1, percent(row.outside_cost_share));
     for (const std::size_t m : shown) {
       const auto& statistics = row.metrics[m];
       cells.push_back(statistics ? format_number(statistics->summary.mean, 4) : "-");

@@ -3,9 +3,11 @@
 // with its own before it calls anything in the plugin. Bump it whenever a public header changes
 // the layout or the virtual interface of a type that crosses the plugin boundary (Problem, Solver,
 // Context, Evaluator, Random, Options, Component, PluginDescriptor). Version 3: Random became
-// block-drawn xoshiro256++ lanes (its layout is inlined into every plugin that draws).
+// block-drawn xoshiro256++ lanes (its layout is inlined into every plugin that draws). Version 4:
+// the Evaluator times the problem's work (its CostClock is inlined into the planners) and
+// Result carries cost_seconds.
 
-#define COLUMBA_ABI_VERSION 3
+#define COLUMBA_ABI_VERSION 4
 
 namespace columba {
 inline constexpr int kAbiVersion = COLUMBA_ABI_VERSION;

@@ -11,10 +11,18 @@
 //
 // Results never depend on the thread count: each column is evaluated independently into its own
 // slot, and the best is updated afterwards in column order (ties keep the earlier column).
+//
+// Timing the problem's own work (opt-in, RunSettings::time_cost): the evaluator reads the clock
+// around each call it makes into the problem (a batch once, around its whole parallel loop, not
+// per column), and solvers time the problem's work they do outside it (a planner's calls into
+// the path form) with a CostClock. Off by default: two clock reads (some 40 ns) would perturb a
+// cost of 50 ns.
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
 
 #include "columba/budget.hpp"
@@ -26,8 +34,9 @@ namespace columba {
 
 class Evaluator {
  public:
-  // pool may be null (evaluate inline). The clock starts at construction.
-  Evaluator(const Problem& problem, const Budget& budget, ThreadPool* pool);
+  // pool may be null (evaluate inline). The clock starts at construction. time_cost: time the
+  // problem's work (see above).
+  Evaluator(const Problem& problem, const Budget& budget, ThreadPool* pool, bool time_cost = false);
 
   const Problem& problem() const { return problem_; }
   // The run's thread pool (null: one thread), for solvers that parallelise work of their own
@@ -77,6 +86,32 @@ class Evaluator {
   // segments). Returns false, counting only what was left, when the budget cannot cover them.
   bool charge(std::int64_t evaluations);
 
+  // --- Timing the problem's work ---
+  // A scope whose wall time counts as the problem's work when the run times it; nothing
+  // otherwise. Thread-safe: scopes open on several threads at once add up their threads' times
+  // (the evaluator's own batches are timed once, on the calling thread).
+  class CostClock {
+   public:
+    explicit CostClock(Evaluator& evaluator)
+        : evaluator_(evaluator.time_cost_ ? &evaluator : nullptr) {
+      if (evaluator_ != nullptr) start_ = std::chrono::steady_clock::now();
+    }
+    ~CostClock() {
+      if (evaluator_ != nullptr)
+        evaluator_->cost_ticks_.fetch_add((std::chrono::steady_clock::now() - start_).count(),
+                                          std::memory_order_relaxed);
+    }
+    CostClock(const CostClock&) = delete;
+    CostClock& operator=(const CostClock&) = delete;
+
+   private:
+    Evaluator* evaluator_;
+    std::chrono::steady_clock::time_point start_;
+  };
+  bool times_cost() const { return time_cost_; }
+  // Seconds spent in the problem's work so far; 0 when the run does not time it.
+  double cost_seconds() const;
+
   std::int64_t evaluations() const { return evaluations_; }
   // Evaluations left in the budget (a large number when unlimited).
   std::int64_t remaining() const;
@@ -102,11 +137,14 @@ class Evaluator {
   void check_constrained(ConstVectorRef constraints, ConstVectorRef x) const;
   void consider(double cost, ConstVectorRef x, bool feasible);
   void consider(double cost, ConstVectorRef x) { consider(cost, x, !std::isinf(cost)); }
+  void for_each_column(Eigen::Index k, const std::function<void(std::size_t)>& column);
 
   const Problem& problem_;
   Budget budget_;
   ThreadPool* pool_;
   std::chrono::steady_clock::time_point start_;
+  bool time_cost_;
+  std::atomic<std::chrono::steady_clock::rep> cost_ticks_{0};
   std::int64_t evaluations_ = 0;
   double best_cost_ = std::numeric_limits<double>::infinity();
   Vector best_x_;

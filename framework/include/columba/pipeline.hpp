@@ -24,6 +24,7 @@
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -78,7 +79,8 @@ struct StageResult {
   std::int64_t iterations = 0;
   double seconds = 0.0;
   StopReason stop_reason = StopReason::finished;
-  std::vector<StartResult> starts;  // one per start refined (a single entry for a plain stage)
+  std::vector<StartResult> starts;     // one per start refined (a single entry for a plain stage)
+  std::optional<double> cost_seconds;  // in the problem's work, when the run times it
   // Why the stage never ran ("no evaluations left in the pipeline's budget", "the target was
   // reached"); empty when it ran. A stage that does not run still has its row, with no
   // evaluations and cost_out = cost_in, so that nothing the user asked for vanishes silently.

@@ -1,7 +1,9 @@
 #pragma once
 // The result record of one run, as `columba run --json` writes it and as every line of a
 // campaign's results.jsonl holds it. Stable top-level keys: best_cost, best_x, evaluations,
-// iterations, seconds, stop_reason, seed, budget, trace, options, plugins, commit, stages, report.
+// iterations, seconds, stop_reason, seed, budget, trace, options, plugins, commit, stages, report;
+// and cost_seconds (in the problem's own work, also per stage) when the run timed it
+// (RunSettings::time_cost).
 
 #include <cstdint>
 #include <nlohmann/json.hpp>

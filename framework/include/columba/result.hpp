@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,8 @@ struct Result {
   // basins, and a pipeline's multi-start stage polishes them too.
   std::vector<Vector> candidates;
   std::vector<double> candidate_costs;  // their costs, in the same order
+  // Seconds spent in the problem's own work (RunSettings::time_cost); empty when not timed.
+  std::optional<double> cost_seconds;
 };
 
 nlohmann::json to_json(const TraceRow& row);

@@ -19,6 +19,9 @@ struct RunSettings {
   Budget budget;
   ThreadPool* pool = nullptr;  // null: evaluate on the calling thread
   std::vector<Observer*> observers;
+  // Time the problem's own work (evaluator.hpp) into Result::cost_seconds. Off by default: the
+  // clock reads around every call would perturb a cheap cost.
+  bool time_cost = false;
 };
 
 // Checks the solver's requirements, then runs it. Exceptions from the problem or the solver

@@ -9,13 +9,16 @@
 //                  {"label": "PSO+LM", "stages": [{"solver": "pso"},
 //                                                 {"solver": "ceres:lm", "budget": {"evaluations":
 //                                                 5000}}]}],
-//    "budget": {"evaluations": null, "seconds": null, "iterations": null, "target": null}}
+//    "budget": {"evaluations": null, "seconds": null, "iterations": null, "target": null},
+//    "time_cost": true}
 //
 // A pipeline is either "solver" (a pipeline text) with "options" (an object for a one-stage
 // pipeline, an array of one object per stage for a longer one), or "stages" in the pipeline-file
 // form of pipeline.hpp (each stage with its own options and budget). Either may carry a "budget"
-// for the pipeline's total. The campaign's "budget" applies to every run. Labels must be unique
-// and non-empty; unknown keys are usage errors.
+// for the pipeline's total. The campaign's "budget" applies to every run. "time_cost" (false by
+// default) times the problem's own work in every run (RunSettings::time_cost), so that each
+// record carries cost_seconds and `columba table` the share of time outside the cost. Labels
+// must be unique and non-empty; unknown keys are usage errors.
 //
 // Sizes: "runs" is at most kMaxRunsPerCell, and problems x pipelines x runs at most kMaxRuns (each
 // run's key is held in memory from the start; a million runs of even 0.1 s is more than a day).
@@ -59,6 +62,7 @@ struct Campaign {
   std::vector<CampaignProblem> problems;
   std::vector<CampaignPipeline> pipelines;
   Budget budget;
+  bool time_cost = false;
   nlohmann::json source;  // the file's content as parsed: what is stored and compared on resume
 
   // Every run in the fixed global order: problem, then pipeline, then run index.

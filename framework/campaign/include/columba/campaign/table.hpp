@@ -39,8 +39,11 @@ struct TableRow {
   std::optional<Summary> path_length;    // from report.path_length, when every run has one
   std::optional<double> ratio_to_best;   // mean J / J_best, when the problem declares J_best != 0
   std::optional<double> feasible_share;  // from report.feasible, when every run has one
-  std::optional<RankSumTest> test;       // against the reference pipeline on the same problem
-  std::optional<double> p_holm;          // test.p, Holm-corrected across the whole table
+  // Mean over the runs of 1 − cost_seconds / seconds: the share of the run's time spent outside
+  // the problem's own work, when every run timed it (a campaign's "time_cost").
+  std::optional<double> outside_cost_share;
+  std::optional<RankSumTest> test;  // against the reference pipeline on the same problem
+  std::optional<double> p_holm;     // test.p, Holm-corrected across the whole table
   // One per tested_report_metrics(), in that order; empty where a run lacks the key.
   std::vector<std::optional<MetricStatistics>> metrics;
 };
@@ -57,7 +60,8 @@ struct CampaignTable {
 CampaignTable build_table(const std::vector<nlohmann::json>& records, const std::string& reference);
 
 // One row per problem x pipeline with every statistic; a tested report metric adds its mean and its
-// Holm-corrected p when some row has it.
+// Holm-corrected p when some row has it, and "outside cost" follows the time when some row has
+// outside_cost_share.
 TextTable long_layout(const CampaignTable& table);
 // The paper's Table 2: one row per pipeline; mean path length, mean cost and mean time (ms) with
 // one column per problem under each.
