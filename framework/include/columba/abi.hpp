@@ -4,8 +4,10 @@
 // the layout or the virtual interface of a type that crosses the plugin boundary (Problem, Solver,
 // Context, Evaluator, Random, Options, Component, PluginDescriptor). Version 3: Random became
 // block-drawn xoshiro256++ lanes (its layout is inlined into every plugin that draws). Version 4:
-// a plugin also records the Eigen settings that decide how Eigen allocates and lays out vectors
-// (`columba_eigen_abi`, columba/eigen_abi.hpp), which the registry compares next.
+// the Evaluator times the problem's work (its CostClock is inlined into the planners) and
+// Result carries cost_seconds; a plugin also records the Eigen settings that decide how Eigen
+// allocates and lays out vectors (`columba_eigen_abi`, columba/eigen_abi.hpp), which the registry
+// compares next.
 
 #define COLUMBA_ABI_VERSION 4
 
