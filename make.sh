@@ -6,8 +6,9 @@
 #   ./make.sh test    build, then run the whole test suite
 #   ./make.sh sanitize  build with clang, AddressSanitizer and UBSan into build-asan/, then run the
 #                     whole suite there with leak detection on; any sanitizer report fails
-#   ./make.sh fuzz [N]  build the libFuzzer targets (tests/fuzz/) into build-asan/ and run each
-#                     on N inputs (default 50000) from its seed corpus; a crash fails
+#   ./make.sh fuzz [N | Ss]  build the libFuzzer targets (tests/fuzz/) into build-asan/ and run
+#                     each on N inputs (default 50000; CI's) from its seed corpus, or for S
+#                     seconds ("./make.sh fuzz 600s", a long run); a crash fails
 #
 # Every subcommand is idempotent and quick when nothing changed.
 set -euo pipefail
@@ -22,7 +23,9 @@ readonly PACKAGES=(
 )
 readonly BUILD_DIR=build
 # The sanitizer and fuzzer build: clang 14 (libFuzzer, and ASan's leak checker), -O1 -g so that
-# reports have line numbers and the suite runs in minutes; no benchmarks (they are not tests).
+# reports have line numbers and the suite runs in minutes; no benchmarks (they are not tests, and
+# leaving them out keeps the clean build, most of the pass's time in CI, shorter). Measured on
+# the 2-core VM (README, "Tests"): the build about 20 min from clean, the suite 5 min.
 readonly SANITIZE_DIR=build-asan
 readonly SANITIZE_CONFIGURE=(
   -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo
@@ -146,10 +149,19 @@ run_sanitized_tests() {
   echo "make.sh: sanitizer pass clean (0 reports)"
 }
 
-# Each fuzz target on a fixed number of inputs, starting from its seed corpus (read only: new
-# inputs go to a scratch folder). A crash, leak or UBSan report stops the target and fails.
+# Each fuzz target on a fixed number of inputs, or for a fixed time ("600s"), starting from its
+# seed corpus (read only: new inputs go to a scratch folder). A crash, leak or UBSan report stops
+# the target and fails.
 run_fuzzers() {
-  local runs=${1:-50000}
+  local amount=${1:-50000} limit what
+  if [[ $amount =~ ^[0-9]+$ ]]; then
+    limit=(-runs="$amount") what="on $amount inputs"
+  elif [[ $amount =~ ^[0-9]+s$ ]]; then
+    limit=(-max_total_time="${amount%s}" -runs=-1) what="for ${amount%s} s"
+  else
+    echo "make.sh: fuzz takes a number of inputs (50000) or of seconds (600s), got '$amount'" >&2
+    return 2
+  fi
   build_sanitized --target columba_fuzz_targets
   local reports=$PWD/$SANITIZE_DIR/fuzz-reports
   rm -rf "$reports"
@@ -161,8 +173,8 @@ run_fuzzers() {
     scratch=$SANITIZE_DIR/tests/fuzz/scratch/$name
     rm -rf "$scratch"
     mkdir -p "$scratch"
-    echo "make.sh: fuzzing $name on $runs inputs"
-    if ! "$target" -runs="$runs" -print_final_stats=1 -artifact_prefix="$scratch/" "$scratch" \
+    echo "make.sh: fuzzing $name $what"
+    if ! "$target" "${limit[@]}" -print_final_stats=1 -artifact_prefix="$scratch/" "$scratch" \
       "tests/fuzz/corpus/${name#fuzz_}" >"$scratch.log" 2>&1; then
       tail -n 40 "$scratch.log" >&2
       check_no_reports "$reports" || true
@@ -172,7 +184,7 @@ run_fuzzers() {
     grep -E '^(stat::number_of_executed_units|Done [0-9]+ runs)' "$scratch.log" | sed 's/^/  /'
   done
   check_no_reports "$reports"
-  echo "make.sh: every fuzz target ran $runs inputs without a crash"
+  echo "make.sh: every fuzz target ran $what without a crash"
 }
 
 case "${1:-}" in
@@ -182,7 +194,7 @@ case "${1:-}" in
   sanitize) run_sanitized_tests ;;
   fuzz) run_fuzzers "${2:-}" ;;
   *)
-    echo "usage: ./make.sh build | run | test | sanitize | fuzz [N]" >&2
+    echo "usage: ./make.sh build | run | test | sanitize | fuzz [N | Ss]" >&2
     exit 2
     ;;
 esac
