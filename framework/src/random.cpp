@@ -62,12 +62,19 @@ Random::Random(std::uint64_t seed) : seed_(seed) {
   }
 }
 
-// All lanes step at once as one GCC vector of kLanes words: two SSE2 registers with the baseline
-// instruction set, one AVX2 register in the AVX2 clone. (Written as a loop over lanes, the
-// compiler unrolls it into scalar code instead.)
+// All lanes step at once as one GCC vector of kLanes words: four SSE2 registers with the baseline
+// instruction set, two AVX2 ones, one AVX-512 register (whose rotate is one instruction). (Written
+// as a loop over lanes, the compiler unrolls it into scalar code instead.) Integer operations
+// only, so every clone gives the same words.
 using Lanes = std::uint64_t __attribute__((vector_size(8 * Random::kLanes)));
 
-COLUMBA_VECTOR_CLONES void Random::generate(std::uint64_t* out, std::size_t steps) {
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__)
+#define COLUMBA_GENERATOR_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
+#else
+#define COLUMBA_GENERATOR_CLONES
+#endif
+
+COLUMBA_GENERATOR_CLONES void Random::generate(std::uint64_t* out, std::size_t steps) {
   Lanes s[4];
   std::memcpy(s, state_.data(), sizeof s);
   for (std::size_t step = 0; step < steps; ++step, out += kLanes) {
@@ -91,13 +98,20 @@ void Random::refill() {
 }
 
 void Random::words(std::uint64_t* out, std::size_t count) {
-  std::size_t done = 0;
-  while (done < count && next_ < kBufferSize)
-    out[done++] = buffer_[static_cast<std::size_t>(next_++)];
+  const auto take_buffered = [&](std::size_t done) {
+    const std::size_t n = std::min(count - done, static_cast<std::size_t>(kBufferSize - next_));
+    std::memcpy(out + done, buffer_.data() + next_, n * sizeof(std::uint64_t));
+    next_ += static_cast<int>(n);
+    return done + n;
+  };
+  std::size_t done = take_buffered(0);
   const std::size_t whole = (count - done) / kLanes;
   generate(out + done, whole);
   done += whole * kLanes;
-  while (done < count) out[done++] = bits();
+  if (done < count) {  // less than one step left: a step into the buffer, the rest kept there
+    refill();
+    take_buffered(done);
+  }
 }
 
 std::uint64_t Random::index(std::uint64_t n) {
@@ -109,38 +123,63 @@ std::uint64_t Random::index(std::uint64_t n) {
   }
 }
 
-// In chunks through a small buffer on the stack, which stays in L1: converting in place would
-// write doubles over the words, reading one type through another's storage.
+// Words are converted in chunks through a small buffer on the stack, which stays in L1:
+// converting in place would write doubles over the words, reading one type through another's
+// storage. `convert(offset, words, n)` converts words[0 .. n) into the outputs from `offset`;
+// it is inlined into each (cloned) caller, so its loop vectorises with the caller's instructions.
+template <class Convert>
+[[gnu::always_inline]] inline void Random::in_chunks(std::size_t count, Convert convert) {
+  constexpr std::size_t kChunk = 256;
+  std::array<std::uint64_t, kChunk> chunk;
+  for (std::size_t from = 0; from < count; from += kChunk) {
+    const std::size_t n = std::min(kChunk, count - from);
+    words(chunk.data(), n);
+    convert(from, chunk.data(), n);
+  }
+}
+
+namespace {
+
+// +1.0 when bit `bit` of the word is set, −1.0 otherwise: the bit moved into the sign of -1.0, bit
+// operations only, so it vectorises.
+template <int bit>
+double sign_of_bit(std::uint64_t word) {
+  return std::bit_cast<double>(0xbff0000000000000ULL ^ ((word << (63 - bit)) & (1ULL << 63)));
+}
+
+}  // namespace
+
 COLUMBA_VECTOR_CLONES void Random::uniform(std::span<double> out) {
-  constexpr std::size_t kChunk = 256;
-  std::array<std::uint64_t, kChunk> chunk;
-  for (std::size_t from = 0; from < out.size(); from += kChunk) {
-    const std::size_t n = std::min(kChunk, out.size() - from);
-    words(chunk.data(), n);
-    for (std::size_t j = 0; j < n; ++j) out[from + j] = to_unit(chunk[j]);
-  }
+  in_chunks(out.size(), [out](std::size_t from, const std::uint64_t* w, std::size_t n) {
+    for (std::size_t j = 0; j < n; ++j) out[from + j] = to_unit(w[j]);
+  });
 }
 
-// The top bit of each word moved into the sign of -1.0: bit operations only, so it vectorises.
 COLUMBA_VECTOR_CLONES void Random::signs(std::span<double> out) {
-  constexpr std::size_t kChunk = 256;
-  std::array<std::uint64_t, kChunk> chunk;
-  for (std::size_t from = 0; from < out.size(); from += kChunk) {
-    const std::size_t n = std::min(kChunk, out.size() - from);
-    words(chunk.data(), n);
-    for (std::size_t j = 0; j < n; ++j)
-      out[from + j] = std::bit_cast<double>(0xbff0000000000000ULL ^ (chunk[j] & (1ULL << 63)));
-  }
+  in_chunks(out.size(), [out](std::size_t from, const std::uint64_t* w, std::size_t n) {
+    for (std::size_t j = 0; j < n; ++j) out[from + j] = sign_of_bit<63>(w[j]);
+  });
 }
 
-void Random::uniform_positive(std::span<double> out) {
-  uniform(out);
-  for (double& x : out) x = 1.0 - x;
+COLUMBA_VECTOR_CLONES void Random::uniform_with_signs(std::span<double> u, std::span<double> sign) {
+  in_chunks(u.size(), [u, sign](std::size_t from, const std::uint64_t* w, std::size_t n) {
+    for (std::size_t j = 0; j < n; ++j) {
+      u[from + j] = to_unit(w[j]);
+      sign[from + j] = sign_of_bit<kSpareBit>(w[j]);
+    }
+  });
 }
 
-void Random::uniform(std::span<double> out, double low, double high) {
-  uniform(out);
-  for (double& x : out) x = low + (high - low) * x;
+COLUMBA_VECTOR_CLONES void Random::uniform_positive(std::span<double> out) {
+  in_chunks(out.size(), [out](std::size_t from, const std::uint64_t* w, std::size_t n) {
+    for (std::size_t j = 0; j < n; ++j) out[from + j] = 1.0 - to_unit(w[j]);
+  });
+}
+
+COLUMBA_VECTOR_CLONES void Random::uniform(std::span<double> out, double low, double high) {
+  in_chunks(out.size(), [out, low, high](std::size_t from, const std::uint64_t* w, std::size_t n) {
+    for (std::size_t j = 0; j < n; ++j) out[from + j] = low + (high - low) * to_unit(w[j]);
+  });
 }
 
 namespace {

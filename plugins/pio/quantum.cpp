@@ -26,8 +26,9 @@ COLUMBA_VECTOR_CLONES void quantum_step(
 
 }  // namespace
 
-// Draws per pigeon, in blocks of D: φ ~ U(0,1), then m ~ U(0,1], then (independent sign draw only)
-// D fair signs. No velocity is kept: the quantum update never reads one.
+// Draws per pigeon, in blocks of D: φ ~ U(0,1) (with the independent sign draw, each sign from a
+// spare bit of its φ's word), then m ~ U(0,1]. No velocity is kept: the quantum update never
+// reads one.
 void QuantumPio::map_compass_move(Swarm& swarm, std::int64_t t, Random& random) const {
   const Settings& set = settings();
   swarm.mean_best = swarm.best_x.rowwise().mean();                  // §1.3, Eq. 11
@@ -37,9 +38,12 @@ void QuantumPio::map_compass_move(Swarm& swarm, std::int64_t t, Random& random) 
   const auto phi = draw_block(swarm, 0), m = draw_block(swarm, 1), sign = draw_block(swarm, 2);
   const Eigen::Index dimension = swarm.x.rows();
   for (Eigen::Index i = 0; i < swarm.size(); ++i) {
-    random.uniform(phi);
+    if (independent) {
+      random.uniform_with_signs(phi, sign);
+    } else {
+      random.uniform(phi);
+    }
     random.uniform_positive(m);
-    if (independent) random.signs(sign);
     const auto step = independent ? quantum_step<true> : quantum_step<false>;
     step(dimension, swarm.x.col(i).data(), swarm.best_x.col(i).data(), swarm.global_x.data(),
          swarm.mean_best.data(), phi.data(), m.data(), sign.data(), epsilon, decay);

@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "columba/error.hpp"
+#include "columba/vector_math.hpp"
 
 namespace columba::pio {
 
@@ -96,7 +97,7 @@ Swarm initial_swarm(const Settings& settings, const std::vector<Vector>& start, 
   return swarm;
 }
 
-void clip(Population& x, const Bounds& bounds) {
+COLUMBA_VECTOR_CLONES void clip(Population& x, const Bounds& bounds) {
   const double* __restrict lower = bounds.lower.data();
   const double* __restrict upper = bounds.upper.data();
   for (Eigen::Index i = 0; i < x.cols(); ++i) {

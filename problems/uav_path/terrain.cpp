@@ -8,13 +8,17 @@ namespace columba::uav {
 
 namespace {
 
+// x/5 as x·0.2: a division costs several multiplications' time and the two differ by at most an
+// ulp (0.2 is not exact), far below anything the terrain means.
+constexpr double kFifth = 0.2;
+
 COLUMBA_UAV_VECTOR_CLONES
 void heights_only(AnalyticTerrainSpec s, std::size_t n, const double* __restrict x,
                   const double* __restrict y, double* __restrict z) {
   for (std::size_t i = 0; i < n; ++i) {
     const double r = std::sqrt(x[i] * x[i] + y[i] * y[i]);
-    const double sum =
-        fast_sin(x[i] / 5 + 1) + fast_sin(y[i] / 5) + fast_cos(s.alpha * r) + fast_sin(s.beta * r);
+    const double sum = fast_sin(x[i] * kFifth + 1) + fast_sin(y[i] * kFifth) +
+                       fast_cos(s.alpha * r) + fast_sin(s.beta * r);
     z[i] = s.amplitude * std::abs(sum);
   }
 }
@@ -25,15 +29,15 @@ void heights_and_gradient(AnalyticTerrainSpec s, std::size_t n, const double* __
                           double* __restrict dzdy) {
   for (std::size_t i = 0; i < n; ++i) {
     const double r = std::sqrt(x[i] * x[i] + y[i] * y[i]);
-    const SinCos a = sin_cos(x[i] / 5 + 1), b = sin_cos(y[i] / 5);
+    const SinCos a = sin_cos(x[i] * kFifth + 1), b = sin_cos(y[i] * kFifth);
     const SinCos ar = sin_cos(s.alpha * r), br = sin_cos(s.beta * r);
     const double sum = a.sin + b.sin + ar.cos + br.sin;
     // d(cos αr + sin βr)/dr, divided by r so that times x (or y) it is the partial derivative.
     const double radial = r > 0 ? (s.beta * br.cos - s.alpha * ar.sin) / r : 0.0;
     const double slope = sum > 0 ? s.amplitude : (sum < 0 ? -s.amplitude : 0.0);
     z[i] = s.amplitude * std::abs(sum);
-    dzdx[i] = slope * (a.cos / 5 + radial * x[i]);
-    dzdy[i] = slope * (b.cos / 5 + radial * y[i]);
+    dzdx[i] = slope * (a.cos * kFifth + radial * x[i]);
+    dzdy[i] = slope * (b.cos * kFifth + radial * y[i]);
   }
 }
 
@@ -45,12 +49,12 @@ void signed_piece(AnalyticTerrainSpec s, double sign, std::size_t n, const doubl
   const double scale = sign * s.amplitude;
   for (std::size_t i = 0; i < n; ++i) {
     const double r = std::sqrt(x[i] * x[i] + y[i] * y[i]);
-    const SinCos a = sin_cos(x[i] / 5 + 1), b = sin_cos(y[i] / 5);
+    const SinCos a = sin_cos(x[i] * kFifth + 1), b = sin_cos(y[i] * kFifth);
     const SinCos ar = sin_cos(s.alpha * r), br = sin_cos(s.beta * r);
     const double radial = r > 0 ? (s.beta * br.cos - s.alpha * ar.sin) / r : 0.0;
     z[i] = scale * (a.sin + b.sin + ar.cos + br.sin);
-    dzdx[i] = scale * (a.cos / 5 + radial * x[i]);
-    dzdy[i] = scale * (b.cos / 5 + radial * y[i]);
+    dzdx[i] = scale * (a.cos * kFifth + radial * x[i]);
+    dzdy[i] = scale * (b.cos * kFifth + radial * y[i]);
   }
 }
 

@@ -135,6 +135,13 @@ TEST(Random, BlockDrawsGiveTheScalarDrawsBitForBit) {
     for (const double x : out) ASSERT_EQ(x, scalar.normal()) << n;
     block.signs(out);
     for (const double x : out) ASSERT_EQ(x, scalar.sign()) << n;
+    std::vector<double> signs(n);
+    block.uniform_with_signs(out, signs);
+    for (std::size_t j = 0; j < n; ++j) {
+      const std::uint64_t word = scalar.bits();
+      ASSERT_EQ(out[j], Random::to_unit(word)) << n;
+      ASSERT_EQ(signs[j], ((word >> Random::kSpareBit) & 1U) != 0 ? 1.0 : -1.0) << n;
+    }
     ASSERT_EQ(block.sign(), scalar.sign());
     ASSERT_EQ(block.index(n + 1), scalar.index(n + 1));
     ASSERT_EQ(block.bits(), scalar.bits());
@@ -198,6 +205,23 @@ TEST(Random, SignIsPlusOrMinusOneWithEqualOdds) {
     plus += s == 1;
   }
   EXPECT_NEAR(static_cast<double>(plus) / n, 0.5, 0.01);
+}
+
+// The sign taken from a spare bit of the uniform's word is fair and independent of the uniform:
+// its mean is 0 in each quarter of [0, 1) (4 standard errors: 4 / sqrt(n / 4)).
+TEST(Random, SignsFromTheUniformsWordsAreFairInEveryQuarter) {
+  Random random(6);
+  const std::size_t n = 400000;
+  std::vector<double> u(n), sign(n);
+  random.uniform_with_signs(u, sign);
+  double sum[4] = {}, count[4] = {};
+  for (std::size_t j = 0; j < n; ++j) {
+    ASSERT_TRUE(sign[j] == 1.0 || sign[j] == -1.0);
+    const auto quarter = static_cast<std::size_t>(4 * u[j]);
+    sum[quarter] += sign[j];
+    ++count[quarter];
+  }
+  for (int q = 0; q < 4; ++q) EXPECT_NEAR(sum[q] / count[q], 0.0, 4 / std::sqrt(n / 4.0)) << q;
 }
 
 TEST(Random, IndexIsUniformOverItsRange) {

@@ -5,9 +5,9 @@
 // Context, Evaluator, Random, Options, Component, PluginDescriptor). Version 3: Random became
 // block-drawn xoshiro256++ lanes (its layout is inlined into every plugin that draws). Version 4:
 // the Evaluator times the problem's work (its CostClock is inlined into the planners) and
-// Result carries cost_seconds.
+// Result carries cost_seconds. Version 5: Random runs eight lanes (its buffer and state grew).
 
-#define COLUMBA_ABI_VERSION 4
+#define COLUMBA_ABI_VERSION 5
 
 namespace columba {
 inline constexpr int kAbiVersion = COLUMBA_ABI_VERSION;

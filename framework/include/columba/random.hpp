@@ -10,8 +10,10 @@
 // even with the baseline x86-64 instruction set. Lane 0 starts from the seed expanded by splitmix64
 // (the authors' recommended seeding); lane k is lane 0 advanced by k jumps of 2^128 steps, so the
 // lanes never overlap within 2^128 draws each. The stream of 64-bit words is the lanes' outputs
-// interleaved: step 0 of lanes 0..3, then step 1 of lanes 0..3, and so on. Every draw, one at a
-// time or a block at once, takes the next words of that one stream, so
+// interleaved: step 0 of lanes 0..7, then step 1 of lanes 0..7, and so on. Eight lanes rather than
+// four: one lane's step depends on its previous one, so a step of all lanes is bound by that
+// chain's latency, and two or four independent vectors of lanes fill the time it leaves idle. Every
+// draw, one at a time or a block at once, takes the next words of that one stream, so
 //
 //     random.uniform(block)   gives the same numbers as   for (x : block) x = random.uniform();
 //
@@ -38,9 +40,11 @@ namespace columba {
 
 class Random {
  public:
-  static constexpr int kLanes = 4;
+  static constexpr int kLanes = 8;
   // Words generated per refill of the scalar buffer: 16 steps of every lane.
   static constexpr int kBufferSize = 16 * kLanes;
+  // The word bit uniform_with_signs() takes its sign from (below the 52 bits of U[0, 1)).
+  static constexpr int kSpareBit = 11;
 
   explicit Random(std::uint64_t seed);
 
@@ -72,6 +76,10 @@ class Random {
   void uniform(std::span<double> out, double low, double high);
   // +1.0 or -1.0 with equal probability: the values of n scalar sign() calls.
   void signs(std::span<double> out);
+  // u[j] ~ U[0, 1) and sign[j] = ±1 from one word each: u[j] is uniform() of the word and the sign
+  // is its bit kSpareBit, one of the 12 low bits the conversion to U[0, 1) drops, so the two are
+  // independent and a pair costs one word instead of two. u and sign have the same size.
+  void uniform_with_signs(std::span<double> u, std::span<double> sign);
   // Standard normals, Box-Muller on pairs of uniforms, with columba's own log, sqrt and sincos
   // (no libm), so the block form agrees with normal() bit for bit.
   void normal(std::span<double> out);
@@ -91,6 +99,9 @@ class Random {
   void refill();
   // Takes `count` words from the buffer first, then generates whole steps straight into `out`.
   void words(std::uint64_t* out, std::size_t count);
+  // Draws `count` words a chunk at a time and hands each chunk to convert (random.cpp).
+  template <class Convert>
+  void in_chunks(std::size_t count, Convert convert);
 
   std::uint64_t seed_;
   // state_[w][k]: word w of lane k's xoshiro256++ state.

@@ -120,7 +120,8 @@ void expect_identical(const Result& a, const Result& b) {
 
 // --- Quality: each threshold is ~1.5x the cost this seed reached when measured (README; the five
 // that the ABI 3 random engine moved were re-measured with it: pio rosenbrock 2.56e5 (seeds 1-8
-// of the old engine ranged 3.0e4-2.5e5), rastrigin 212, styblinski_tang -776, aoqpio
+// of the old engine ranged 3.0e4-2.5e5), rastrigin 212, styblinski_tang -776 (-738 with the
+// eight-lane engine of ABI 5, the worst of seeds 1-8, which reach -738 to -805), aoqpio
 // shifted_sphere 0.097, styblinski_tang early landmark -565; the negative ones get ~5%), far
 // below what the initial population alone gives, so that a wrong sign in an update fails. The
 // "early landmark" runs start the landmark at t = 2, while the swarm is still spread: at the
@@ -162,7 +163,7 @@ INSTANTIATE_TEST_SUITE_P(
         Quality{"aoqpio", "shifted_sphere", 0.15},
         Quality{"pio", "shifted_sphere", 245, R"({"Nc1": 1, "Nc2": 40})", "_early_landmark"},
         Quality{"aoqpio", "shifted_sphere", 280, R"({"Nc1": 1, "Nc2": 40})", "_early_landmark"},
-        Quality{"pio", "styblinski_tang", -740}, Quality{"qpio", "styblinski_tang", -680},
+        Quality{"pio", "styblinski_tang", -700}, Quality{"qpio", "styblinski_tang", -680},
         Quality{"aoqpio", "styblinski_tang", -880},
         Quality{"aoqpio", "styblinski_tang", -540, R"({"Nc1": 1, "Nc2": 40})", "_early_landmark"}),
     [](const testing::TestParamInfo<Quality>& info) {
@@ -207,13 +208,18 @@ TEST(PioSchedule, AoqpioWithItsChangesRevertedIsQpio) {
 TEST(PioSchedule, EveryOptionChangesTheRun) {
   // A short run with an early landmark, so that the landmark switches have a swarm to act on.
   const nlohmann::json base = {{"Nc1", 2}, {"Nc2", 30}};
+  // Three seeds: with one, a switch that only acts in the landmark phase can leave the best
+  // (all a trace shows) where it was, by chance.
   const auto fingerprint = [&](const char* solver, nlohmann::json change) {
     nlohmann::json options = base;
     options.update(change);
-    const Result r = run(Job(solver).with(options).on("shifted_sphere"));
     std::vector<double> trace;
-    for (const TraceRow& row : r.trace) trace.push_back(row.best_cost + 1e-3 * row.population);
-    return std::make_pair(r.evaluations, trace);
+    for (const std::uint64_t seed : {7, 8, 9}) {
+      const Result r = run(Job(solver).with(options).on("shifted_sphere").seeded(seed));
+      trace.push_back(static_cast<double>(r.evaluations));
+      for (const TraceRow& row : r.trace) trace.push_back(row.best_cost + 1e-3 * row.population);
+    }
+    return trace;
   };
   const std::vector<std::pair<const char*, nlohmann::json>> changes = {
       {"pio", {{"R", 0.5}}},

@@ -56,6 +56,9 @@ TEST(FastMath, SinAndCosAloneEqualSinCos) {
 }
 
 TEST(Terrain, MatchesTheSpecFormula) {
+  // The terrain takes x/5 as x·0.2, at most an ulp of the argument (≤ 29 here, 3.6e-15) away, in
+  // each of its two linear sines, times the amplitude 2: 1.4e-14, plus the polynomials' 1e-16s.
+  constexpr double kTolerance = 2e-14;
   const AnalyticTerrain terrain(kMapTerrain);
   std::mt19937_64 engine(5);
   std::uniform_real_distribution<double> draw(-20, 140);
@@ -67,7 +70,8 @@ TEST(Terrain, MatchesTheSpecFormula) {
   terrain.heights(x.size(), x.data(), y.data(), z.data(), nullptr, nullptr);
   terrain.heights(x.size(), x.data(), y.data(), z2.data(), zx.data(), zy.data());
   for (std::size_t i = 0; i < x.size(); ++i) {
-    EXPECT_NEAR(z[i], reference_height(kMapTerrain, x[i], y[i]), 1e-14) << x[i] << ", " << y[i];
+    EXPECT_NEAR(z[i], reference_height(kMapTerrain, x[i], y[i]), kTolerance)
+        << x[i] << ", " << y[i];
     EXPECT_EQ(z[i], z2[i]);
   }
 }
