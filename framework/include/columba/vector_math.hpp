@@ -19,8 +19,9 @@
 // Put before a function whose loops should also use AVX2 or AVX-512 where the CPU has them: GCC
 // compiles a baseline, an AVX2 and an x86-64-v4 clone and picks one at load time. Results are the
 // same bits either way as long as the compiler may not contract a·b + c into one rounding (the
-// AVX2 target has no FMA; x86-64-v4 has, so every file that uses this macro compiles with
-// -ffp-contract=off) and the loop sums nothing in a new order (the moves are element-wise).
+// AVX2 target has no FMA; x86-64-v4 has, so every file that uses this macro must compile with
+// -ffp-contract=off, as Columba's do, or its AVX-512 clone's bits differ from the baseline's) and
+// the loop sums nothing in a new order (the moves are element-wise).
 // Elsewhere (clang, other CPUs) it is empty.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__)
 #define COLUMBA_VECTOR_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
