@@ -68,13 +68,7 @@ Random::Random(std::uint64_t seed) : seed_(seed) {
 // only, so every clone gives the same words.
 using Lanes = std::uint64_t __attribute__((vector_size(8 * Random::kLanes)));
 
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__)
-#define COLUMBA_GENERATOR_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
-#else
-#define COLUMBA_GENERATOR_CLONES
-#endif
-
-COLUMBA_GENERATOR_CLONES void Random::generate(std::uint64_t* out, std::size_t steps) {
+COLUMBA_VECTOR_CLONES void Random::generate(std::uint64_t* out, std::size_t steps) {
   Lanes s[4];
   std::memcpy(s, state_.data(), sizeof s);
   for (std::size_t step = 0; step < steps; ++step, out += kLanes) {
