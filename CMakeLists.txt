@@ -20,7 +20,7 @@ option(COLUMBA_FUZZ "Build the libFuzzer targets of tests/fuzz (clang, with COLU
 # skipped with a message when it is not found, so a machine without Ceres still builds the rest.
 option(COLUMBA_WITH_CERES "Build the Ceres refiners (plugins/ceres)" ON)
 option(COLUMBA_WITH_NLOPT "Build the NLopt refiners (plugins/nlopt)" ON)
-option(COLUMBA_WITH_GDAL "Build the raster terrain library (problems/raster) and the problems that use it (uav_path, spso_uav)" ON)
+option(COLUMBA_WITH_GDAL "Build the raster and mission libraries' readers and writers (GDAL, PROJ; framework/raster, framework/mission) and the problems that use rasters (uav_path, spso_uav)" ON)
 option(COLUMBA_WITH_MPI "Spread campaigns over MPI ranks (framework/campaign)" ON)
 option(COLUMBA_WITH_OMPL "Build the OMPL planners (plugins/ompl)" ON)
 option(COLUMBA_WITH_PAGMO "Build the pagmo 2 algorithms (plugins/pagmo)" ON)
@@ -92,13 +92,20 @@ include(ColumbaPlugin)
 add_subdirectory(framework)
 
 add_subdirectory(framework/campaign)
+# Missions: the front is always built, so that without GDAL and PROJ the commands that write or
+# read a mission say that missions were not built. Rasters: only with GDAL.
+add_subdirectory(framework/mission)
+if(COLUMBA_HAVE_GDAL)
+  add_subdirectory(framework/raster)
+else()
+  message(STATUS "Columba: framework/raster skipped (COLUMBA_WITH_GDAL is off or GDAL was not found)")
+endif()
 
 # The folders that need an optional dependency, and which one.
 set(columba_needs_plugins/ceres CERES)
 set(columba_needs_plugins/nlopt NLOPT)
 set(columba_needs_plugins/ompl OMPL)
 set(columba_needs_plugins/pagmo PAGMO)
-set(columba_needs_problems/raster GDAL)
 set(columba_needs_problems/spso_uav GDAL)
 set(columba_needs_problems/uav_path GDAL)
 
@@ -128,13 +135,14 @@ endif()
 include(ColumbaPackage)
 
 # columba_warnings on every target built here (libraries, plugins, programs, tests), including the
-# folders added by the glob above, without each CMakeLists.txt having to ask for it.
+# folders added by the glob above, without each CMakeLists.txt having to ask for it. Build tree
+# only: an exported static library (Columba::raster) would otherwise carry it into the package.
 function(columba_link_warnings dir)
   get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
   foreach(target IN LISTS targets)
     get_target_property(type ${target} TYPE)
     if(type MATCHES "^(STATIC_LIBRARY|SHARED_LIBRARY|MODULE_LIBRARY|OBJECT_LIBRARY|EXECUTABLE)$")
-      target_link_libraries(${target} PRIVATE columba_warnings)
+      target_link_libraries(${target} PRIVATE $<BUILD_INTERFACE:columba_warnings>)
     endif()
   endforeach()
   get_property(subdirs DIRECTORY ${dir} PROPERTY SUBDIRECTORIES)

@@ -1,6 +1,6 @@
 # The installed SDK: a relocatable CMake package (find_package(Columba) gives Columba::framework
 # and columba_add_plugin()) and a pkg-config file, beside what the targets install themselves
-# (headers, libcolumba, the CLI, the bundled plugins).
+# (headers, libcolumba and its libraries, the CLI, the bundled plugins).
 #
 #   <prefix>/lib/cmake/Columba/   ColumbaConfig.cmake, ColumbaConfigVersion.cmake,
 #                                 ColumbaTargets*.cmake, ColumbaPlugin.cmake

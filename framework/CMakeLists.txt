@@ -40,6 +40,14 @@ add_library(Columba::framework ALIAS columba_framework)
 target_include_directories(columba_framework PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+
+# The plumbing the framework, its libraries and the CLI share but the SDK does not offer
+# (internal/include/columba/internal/: whole text files, libraries opened on first use). Not
+# installed; link it as $<BUILD_INTERFACE:columba_internal> from a target that is exported.
+add_library(columba_internal INTERFACE)
+target_include_directories(columba_internal INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/internal/include>)
+target_link_libraries(columba_framework PRIVATE $<BUILD_INTERFACE:columba_internal>)
 target_compile_features(columba_framework PUBLIC cxx_std_20)
 target_link_libraries(columba_framework
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Boost::headers

@@ -6,11 +6,13 @@ add_library(columba_cli STATIC
   cli_support.cpp
   cmd_bench.cpp
   cmd_evaluate.cpp
+  cmd_export.cpp
   cmd_plot.cpp
   cmd_plugins.cpp
   cmd_run.cpp
   cmd_table.cpp
   decision_vector.cpp
+  mission_arguments.cpp
   path_output.cpp
   plot/convergence.cpp
   plot/data.cpp
@@ -18,15 +20,14 @@ add_library(columba_cli STATIC
   plot/paths.cpp
   plot/world.cpp)
 target_include_directories(columba_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(columba_cli PUBLIC Columba::framework Columba::campaign CLI11::CLI11)
-# Missions (export, run --mission-out, evaluate --mission) read and write through GDAL and PROJ,
-# in libcolumba_mission, which the commands open on first use (mission/library.hpp).
-if(COLUMBA_HAVE_GDAL)
-  add_subdirectory(mission)
-  target_sources(columba_cli PRIVATE cmd_export.cpp mission_arguments.cpp mission_library.cpp)
-  target_link_libraries(columba_cli PUBLIC columba_mission_options)
-  add_dependencies(columba_cli columba_mission)
-  target_compile_definitions(columba_cli PUBLIC COLUMBA_HAVE_MISSIONS=1)
+# Missions (export, run --mission-out, evaluate --mission) go through Columba::mission, whose
+# writers and readers (libcolumba_mission_io, with GDAL and PROJ) it opens on first use; in a
+# build without them, the commands say that missions were not built (columba/mission/loader.hpp).
+target_link_libraries(columba_cli
+  PUBLIC Columba::framework Columba::campaign Columba::mission CLI11::CLI11
+         $<BUILD_INTERFACE:columba_internal>)
+if(TARGET columba_mission_io)
+  add_dependencies(columba_cli columba_mission_io)
 endif()
 
 add_executable(columba main.cpp)

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "columba/internal/text_file.hpp"
 #include "columba/registry.hpp"
-#include "columba/text_file.hpp"
 
 namespace columba::cli {
 
@@ -19,8 +19,9 @@ namespace columba::cli {
 // other plugins stay usable). `columba plugins` opens and reports every file.
 Registry open_registry();
 
-// Files are read and written with columba/text_file.hpp (read_text, write_text, reason_of).
-// Parses a JSON file strictly (columba/json_text.hpp); a failure names the file, line and column.
+// Files are read and written with columba/internal/text_file.hpp (read_text, write_text,
+// reason_of). Parses a JSON file strictly (columba/json_text.hpp); a failure names the file, line
+// and column.
 nlohmann::json read_json(const std::filesystem::path& path);
 
 // Checks for numeric flags, in words ("--budget-evals: must be an integer >= 1, got '0'"). CLI11's

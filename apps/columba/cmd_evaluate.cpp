@@ -4,12 +4,10 @@
 
 #include "cli_support.hpp"
 #include "columba/error.hpp"
+#include "columba/mission/loader.hpp"
 #include "columba/record.hpp"
 #include "commands.hpp"
 #include "decision_vector.hpp"
-#ifdef COLUMBA_HAVE_MISSIONS
-#include "mission_library.hpp"
-#endif
 #include "path_output.hpp"
 
 namespace columba::cli {
@@ -21,10 +19,8 @@ struct EvaluateArguments {
   std::string x_file;
   std::string waypoints_file;
   std::string mission_file;
-#ifdef COLUMBA_HAVE_MISSIONS
   std::string mission_format;
   mission::ImportSettings import;
-#endif
 };
 
 Vector point_of(const EvaluateArguments& args, const Problem& problem) {
@@ -32,14 +28,12 @@ Vector point_of(const EvaluateArguments& args, const Problem& problem) {
       !args.x_file.empty() + !args.waypoints_file.empty() + !args.mission_file.empty();
   if (given != 1)
     throw usage_error("give exactly one of --x FILE and --waypoints FILE.csv (or --mission FILE)");
-#ifdef COLUMBA_HAVE_MISSIONS
   if (!args.mission_file.empty()) {
     const auto format = args.mission_format.empty()
                             ? mission::format_of(args.mission_file)
                             : mission::parse_format(args.mission_format, "--format");
-    return import_mission_file(problem, args.mission_file, format, args.import);
+    return mission::import_mission_file(problem, args.mission_file, format, args.import);
   }
-#endif
   if (!args.waypoints_file.empty()) {
     if (!problem.can_import())
       throw usage_error("problem '" + problem.name() + "' does not take --waypoints; use --x");
@@ -73,7 +67,6 @@ void add_evaluate_command(CLI::App& app) {
   cmd->add_option("--waypoints", args->waypoints_file,
                   "CSV of x,y,z waypoints in world coordinates (start and goal excluded)")
       ->check(CLI::ExistingFile);
-#ifdef COLUMBA_HAVE_MISSIONS
   cmd->add_option("--mission", args->mission_file,
                   "Mission file (.plan, .waypoints, .kml, .geojson, .gpx) to score: its first and "
                   "last vertex must be the problem's start and goal")
@@ -88,7 +81,6 @@ void add_evaluate_command(CLI::App& app) {
                   "How far (m) the mission's first and last vertex may be from start and goal")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-#endif
   cmd->callback([args] { evaluate(*args); });
 }
 

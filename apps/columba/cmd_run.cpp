@@ -12,9 +12,7 @@
 #include "columba/record.hpp"
 #include "columba/thread_pool.hpp"
 #include "commands.hpp"
-#ifdef COLUMBA_HAVE_MISSIONS
 #include "mission_arguments.hpp"
-#endif
 #include "path_output.hpp"
 
 namespace columba::cli {
@@ -39,10 +37,8 @@ struct RunArguments {
   std::string json_file;
   std::string trace_file;
   std::string path_file;
-#ifdef COLUMBA_HAVE_MISSIONS
   std::string mission_file;
   MissionArguments mission;
-#endif
 
   // CLI11 reads unsigned integers with strtoull, which wraps "-1" and saturates overflow; a
   // record must never name a seed the user did not give.
@@ -114,9 +110,7 @@ void print_summary(const Problem& problem, const RunDescription& run, const Pipe
 void run(const RunArguments& args) {
   const Registry registry = open_registry();
   const auto problem = args.problem.make(registry);
-#ifdef COLUMBA_HAVE_MISSIONS
   if (!args.mission_file.empty()) args.mission.check(args.mission_file);
-#endif
   RunDescription description{args.problem.name, args.problem.option_json(),
                              args.pipeline(),   args.seed_value(),
                              args.budget(),     0};
@@ -133,10 +127,8 @@ void run(const RunArguments& args) {
   if (!args.json_file.empty()) write_text(args.json_file, record.dump(2) + "\n");
   if (!args.trace_file.empty()) write_trace_csv(out.result.trace, args.trace_file);
   if (!args.path_file.empty()) write_path_csv(record["report"], problem->name(), args.path_file);
-#ifdef COLUMBA_HAVE_MISSIONS
   if (!args.mission_file.empty())
     args.mission.write_to(record["report"], "problem '" + problem->name() + "'", args.mission_file);
-#endif
 }
 
 }  // namespace
@@ -172,12 +164,10 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--trace", args->trace_file, "Write the convergence trace as CSV");
   cmd->add_option("--path-out", args->path_file,
                   "Write the best path's vertices as CSV x,y,z (path problems)");
-#ifdef COLUMBA_HAVE_MISSIONS
   cmd->add_option("--mission-out", args->mission_file,
                   "Write the best path as a mission file: .plan, .waypoints, .kml, .geojson, "
                   ".gpx (needs a problem placed on the Earth: a scenario with \"geo\")");
   args->mission.add_to(*cmd);
-#endif
   cmd->callback([args] { run(*args); });
 }
 

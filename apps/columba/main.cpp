@@ -37,9 +37,7 @@ int main(int argc, char** argv) {
   columba::cli::add_plugins_command(app);
   columba::cli::add_run_command(app);
   columba::cli::add_evaluate_command(app);
-#ifdef COLUMBA_HAVE_MISSIONS
   columba::cli::add_export_command(app);
-#endif
   columba::cli::add_bench_command(app);
   columba::cli::add_table_command(app);
   columba::cli::add_plot_command(app);

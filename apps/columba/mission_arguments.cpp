@@ -3,21 +3,25 @@
 #include <iostream>
 
 #include "columba/error.hpp"
-#include "mission_library.hpp"
+#include "columba/mission/loader.hpp"
 
 namespace columba::cli {
 
 void MissionArguments::add_to(CLI::App& command) {
+  using mission::names_of;
   command.add_option("--format", format,
-                     "Mission format: plan, wpl, kml, geojson, gpx, or all (default: from the "
-                     "file's extension)");
+                     "Mission format: " + names_of(mission::kFormats) +
+                         ", or all (default: from the file's extension)");
   command.add_option("--altitude", altitude,
-                     "Altitude reference of .plan, .waypoints and .kml: amsl (default), home, "
-                     "terrain");
+                     "Altitude reference of .plan, .waypoints and .kml: " +
+                         names_of(mission::kAltitudeReferences) + " (default: amsl)");
   command
-      .add_option("--vehicle", options.vehicle, "Plan vehicleType: multirotor, fixed_wing, vtol")
+      .add_option("--vehicle", options.vehicle,
+                  "Plan vehicleType: " + names_of(mission::kVehicleTypes))
       ->capture_default_str();
-  command.add_option("--firmware", options.firmware, "Plan firmwareType: px4, ardupilot, generic")
+  command
+      .add_option("--firmware", options.firmware,
+                  "Plan firmwareType: " + names_of(mission::kFirmwareTypes))
       ->capture_default_str();
   command.add_option("--cruise-speed", options.cruise_speed, "Plan cruiseSpeed (m/s)")
       ->capture_default_str();
@@ -30,6 +34,7 @@ void MissionArguments::add_to(CLI::App& command) {
 }
 
 void MissionArguments::check(const std::filesystem::path& out) const {
+  mission::require_missions();
   formats_for(out);
   if (!altitude.empty()) mission::parse_altitude_reference(altitude, "--altitude");
   options.validate();
@@ -37,9 +42,11 @@ void MissionArguments::check(const std::filesystem::path& out) const {
 
 std::vector<mission::Format> MissionArguments::formats_for(
     const std::filesystem::path& file) const {
-  if (format == "all")
-    return {mission::Format::kPlan, mission::Format::kWpl, mission::Format::kKml,
-            mission::Format::kGeoJson, mission::Format::kGpx};
+  if (format == "all") {
+    std::vector<mission::Format> all;
+    for (const auto& f : mission::kFormats) all.push_back(f.value);
+    return all;
+  }
   if (!format.empty()) return {mission::parse_format(format, "--format")};
   return {mission::format_of(file)};
 }
@@ -58,7 +65,7 @@ void MissionArguments::write(const nlohmann::json& report, const std::string& wh
   mission::ExportOptions resolved = options;
   if (!altitude.empty())
     resolved.altitude = mission::parse_altitude_reference(altitude, "--altitude");
-  const auto written = write_report_mission(report, where, format, resolved, file);
+  const auto written = mission::write_report_mission(report, where, format, resolved, file);
   std::cout << "wrote " << file.string() << " (" << mission::to_string(format) << ", "
             << written.vertices << " vertices, " << written.threats << " no-fly circles)\n";
 }

@@ -1,6 +1,8 @@
 #pragma once
 // The options `run --mission-out` and `export` share: the format and what the writers need
-// (mission/formats.hpp, ExportOptions), and the write of one report as a mission file.
+// (columba/mission/formats.hpp, ExportOptions), and the write of one report as a mission file.
+// Each list of names in --help comes from the mission library's tables
+// (columba/mission/choices.hpp).
 
 #include <CLI/CLI.hpp>
 #include <filesystem>
@@ -8,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "formats.hpp"
+#include "columba/mission/formats.hpp"
 
 namespace columba::cli {
 
@@ -21,8 +23,8 @@ struct MissionArguments {
   // --acceptance-radius.
   void add_to(CLI::App& command);
 
-  // Fails (a usage error naming the option) on a bad format, extension, altitude or option, so a
-  // run stops before it starts rather than after.
+  // Fails (a usage error naming the option) on a bad format, extension, altitude or option, or
+  // when missions were not built, so a run stops before it starts rather than after.
   void check(const std::filesystem::path& out) const;
   // The formats to write: --format's (all five for "all"), else the one of file's extension.
   std::vector<mission::Format> formats_for(const std::filesystem::path& file) const;

@@ -8,7 +8,7 @@
 
 #include "columba/abi.hpp"
 #include "columba/error.hpp"
-#include "columba/text_file.hpp"
+#include "columba/internal/text_file.hpp"
 
 namespace columba::detail {
 

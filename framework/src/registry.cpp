@@ -11,7 +11,7 @@
 
 #include "columba/eigen_abi.hpp"
 #include "columba/error.hpp"
-#include "columba/sibling_library.hpp"
+#include "columba/internal/sibling_library.hpp"
 #include "plugin_file.hpp"
 #include "plugin_index.hpp"
 

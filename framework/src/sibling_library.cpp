@@ -1,4 +1,4 @@
-#include "columba/sibling_library.hpp"
+#include "columba/internal/sibling_library.hpp"
 
 #include <dlfcn.h>
 

@@ -1,4 +1,4 @@
-#include "columba/text_file.hpp"
+#include "columba/internal/text_file.hpp"
 
 #include <cerrno>
 #include <cstring>

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "columba/error.hpp"
-#include "columba_raster/elevation_grid.hpp"
+#include "columba/raster/elevation_grid.hpp"
 
 namespace columba::spso {
 namespace {

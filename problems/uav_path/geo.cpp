@@ -3,7 +3,7 @@
 #include <charconv>
 
 #include "columba/error.hpp"
-#include "columba_raster/georeference.hpp"
+#include "columba/raster/georeference.hpp"
 #include "raster_terrain.hpp"
 
 namespace columba::uav {

@@ -10,7 +10,7 @@
 
 #include <string>
 
-#include "columba_raster/elevation_grid.hpp"
+#include "columba/raster/elevation_grid.hpp"
 #include "scenario.hpp"
 #include "terrain.hpp"
 

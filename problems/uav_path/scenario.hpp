@@ -32,7 +32,7 @@ struct AnalyticTerrainSpec {
   double alpha = 0, beta = 0, amplitude = 1;
 };
 
-// An elevation raster read through GDAL (problems/raster, columba_raster): heights are the file's
+// An elevation raster read through GDAL (framework/raster, columba_raster): heights are the file's
 // values · scale + offset, placed by the file's geotransform unless origin (the outer corner of
 // cell (0, 0)) or cell_size ((width, height) of a cell; negative height: row 0 is north) is given.
 struct RasterTerrainSpec {

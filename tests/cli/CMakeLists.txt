@@ -13,11 +13,11 @@ target_compile_definitions(cli_test PRIVATE
   COLUMBA_TEST_PLUGINS_ROOT="${PROJECT_BINARY_DIR}/tests/plugins")
 
 # Which libraries a command loads (GDAL and PROJ only when it needs them), on uav_path scenarios.
-if(TARGET columba_plugin_uav_path AND TARGET columba_mission)
+if(TARGET columba_plugin_uav_path AND TARGET columba_mission_io)
   columba_add_test(cli_start_up_test
     SOURCES cli_start_up_test.cpp
     LIBRARIES GTest::gmock
-    DEPENDS columba columba_plugin_uav_path columba_plugin_pso columba_mission)
+    DEPENDS columba columba_plugin_uav_path columba_plugin_pso columba_mission_io)
   target_include_directories(cli_start_up_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/test_plugins)
   target_compile_definitions(cli_start_up_test PRIVATE
     COLUMBA_TEST_PLUGINS_ROOT="${PROJECT_BINARY_DIR}/tests/plugins")

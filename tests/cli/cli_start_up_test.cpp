@@ -1,5 +1,6 @@
-// GDAL and PROJ are loaded only by the commands that need them (columba/sibling_library.hpp):
-// the dynamic loader's own trace (LD_DEBUG=files, glibc) lists every object a command maps.
+// GDAL and PROJ are loaded only by the commands that need them (columba/internal/
+// sibling_library.hpp): the dynamic loader's own trace (LD_DEBUG=files, glibc) lists every object
+// a command maps.
 
 #include "cli_test_support.hpp"
 
@@ -19,6 +20,7 @@ TEST(StartUp, ARunOnAnAnalyticMapLoadsNeitherGdalNorProj) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_FALSE(maps(r, "libgdal")) << "GDAL loaded by a run that reads no raster";
   EXPECT_FALSE(maps(r, "libproj")) << "PROJ loaded by a run that writes no mission";
+  EXPECT_FALSE(maps(r, "libcolumba_mission_io.so"));
 }
 
 TEST(StartUp, ARasterScenarioLoadsGdalThroughTheRasterLibrary) {
@@ -39,7 +41,7 @@ TEST(StartUp, AMissionIsWrittenThroughTheMissionLibrary) {
                         " --solver pso --budget-evals 200 --seed 1 --mission-out " +
                         shell_quoted((dir / "best.plan").string()));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_TRUE(maps(r, "libcolumba_mission.so"));
+  EXPECT_TRUE(maps(r, "libcolumba_mission_io.so"));
   EXPECT_TRUE(std::filesystem::exists(dir / "best.plan"));
 }
 

@@ -1,4 +1,4 @@
-# Missions (apps/columba/mission): geodesy checked against PROJ's command-line cs2cs, every
+# Missions (framework/mission): geodesy checked against PROJ's command-line cs2cs, every
 # format's round trip, GDAL's ogrinfo reading what we write, and the CLI end to end. The tools
 # are found here, at configure time (Debian: proj-bin, gdal-bin); a test that needs a missing
 # one is skipped and says so.
@@ -13,7 +13,7 @@ endforeach()
 
 columba_add_test(mission_test
   SOURCES geodesy_test.cpp formats_test.cpp import_test.cpp cli_mission_test.cpp
-  LIBRARIES columba_mission columba_uav_path_core GTest::gmock
+  LIBRARIES columba_mission_io columba_uav_path_core GTest::gmock
   DEPENDS columba columba_plugin_uav_path columba_plugin_pso)
 target_compile_definitions(mission_test PRIVATE
   COLUMBA_CS2CS="${COLUMBA_CS2CS}" COLUMBA_OGRINFO="${COLUMBA_OGRINFO}")

@@ -2,7 +2,7 @@
 // every vertex; the .plan key by key against QGroundControl's documented format; the KML,
 // GeoJSON and GPX files opened by GDAL's own ogrinfo.
 
-#include "formats.hpp"
+#include "columba/mission/formats.hpp"
 
 #include <gmock/gmock.h>
 
@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "columba/error.hpp"
-#include "import.hpp"
+#include "columba/mission/import.hpp"
 #include "mission_test_support.hpp"
 
 namespace columba::mission {

@@ -1,7 +1,7 @@
 // LocalFrame and the geoid against PROJ's command-line cs2cs: the same library, but reached
 // through its own tool and CRS definitions written out here, not through our code.
 
-#include "geodesy.hpp"
+#include "columba/mission/geodesy.hpp"
 
 #include <gmock/gmock.h>
 

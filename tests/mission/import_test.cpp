@@ -1,6 +1,6 @@
 // import_mission(): a mission file back to the decision vector, its refusals, and resampling.
 
-#include "import.hpp"
+#include "columba/mission/import.hpp"
 
 #include <gmock/gmock.h>
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "mission.hpp"
+#include "columba/mission/mission.hpp"
 #include "scenario.hpp"
 #include "test_support.hpp"
 #include "uav_problem.hpp"

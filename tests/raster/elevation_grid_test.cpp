@@ -1,6 +1,6 @@
 // The in-memory grid: placement, bilinear heights and gradients, domain and nodata.
 
-#include "columba_raster/elevation_grid.hpp"
+#include "columba/raster/elevation_grid.hpp"
 
 #include <gtest/gtest.h>
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "columba/error.hpp"
-#include "columba_raster/elevation_grid.hpp"
+#include "columba/raster/elevation_grid.hpp"
 #include "test_support.hpp"
 
 namespace columba::raster {

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "formats.hpp"
+#include "columba/mission/formats.hpp"
 
 namespace columba::mission {
 

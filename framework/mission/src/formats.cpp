@@ -1,7 +1,7 @@
-#include "formats.hpp"
+#include "columba/mission/formats.hpp"
 
 #include "columba/error.hpp"
-#include "columba/text_file.hpp"
+#include "columba/internal/text_file.hpp"
 #include "format_io.hpp"
 
 namespace columba::mission {

@@ -1,4 +1,4 @@
-#include "geodesy.hpp"
+#include "columba/mission/geodesy.hpp"
 
 #include <proj.h>
 

@@ -1,4 +1,4 @@
-#include "import.hpp"
+#include "columba/mission/import.hpp"
 
 #include <algorithm>
 #include <cmath>

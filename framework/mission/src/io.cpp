@@ -1,10 +1,10 @@
-// The exports of libcolumba_mission (library.hpp).
+// The exports of libcolumba_mission_io (io.hpp).
 
-#include "library.hpp"
+#include "io.hpp"
 
 #include <boost/dll/alias.hpp>
 
-namespace columba::mission::library {
+namespace columba::mission::io {
 
 Written write_report(const nlohmann::json& report, const std::string& where, Format format,
                      const ExportOptions& options, const std::filesystem::path& file) {
@@ -13,7 +13,7 @@ Written write_report(const nlohmann::json& report, const std::string& where, For
   return {mission.path.size(), mission.threats.size()};
 }
 
-}  // namespace columba::mission::library
+}  // namespace columba::mission::io
 
-BOOST_DLL_ALIAS(columba::mission::library::write_report, columba_mission_write_report)
+BOOST_DLL_ALIAS(columba::mission::io::write_report, columba_mission_write_report)
 BOOST_DLL_ALIAS(columba::mission::import_mission, columba_mission_import)

@@ -1,4 +1,4 @@
-#include "mission.hpp"
+#include "columba/mission/mission.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
-// What the command line names in missions: formats, altitude references, vehicle and firmware
-// types, and the export options' checks. No PROJ or GDAL here: the CLI links this file, while the
-// writers and readers live in libcolumba_mission, opened on first use (mission/library.hpp).
+// What the command line names in missions, read through the tables of choices.hpp, and the export
+// options' checks. No PROJ or GDAL here: the CLI links this file, while the writers and readers
+// live in libcolumba_mission_io, opened on first use (loader.hpp).
 
 #include <charconv>
 #include <string>
@@ -12,15 +12,15 @@ namespace columba::mission {
 
 namespace {
 
-struct Named {
-  const char* name;
-  Format format;
-};
-constexpr Named kFormats[] = {{"plan", Format::kPlan},
-                              {"wpl", Format::kWpl},
-                              {"kml", Format::kKml},
-                              {"geojson", Format::kGeoJson},
-                              {"gpx", Format::kGpx}};
+// ".plan, .waypoints or .txt, ...": what format_of recognises.
+std::string known_extensions() {
+  std::string known;
+  for (const FormatName& f : kFormats) {
+    known += (known.empty() ? "" : ", ") + std::string(f.extension);
+    if (f.other_extension != nullptr) known += std::string(" or ") + f.other_extension;
+  }
+  return known;
+}
 
 }  // namespace
 
@@ -30,63 +30,32 @@ std::string exact(double value) {
 }
 
 Format parse_format(const std::string& name, const std::string& option) {
-  for (const Named& f : kFormats)
-    if (name == f.name) return f.format;
-  throw usage_error(option + ": '" + name +
-                    "' is not a mission format (plan, wpl, kml, geojson, gpx)");
+  return entry_named(kFormats, name, option, "a mission format").value;
 }
 
-const char* to_string(Format format) {
-  for (const Named& f : kFormats)
-    if (f.format == format) return f.name;
-  return "?";
-}
+const char* to_string(Format format) { return name_of(kFormats, format); }
 
 const char* extension(Format format) {
-  switch (format) {
-    case Format::kPlan:
-      return ".plan";
-    case Format::kWpl:
-      return ".waypoints";
-    case Format::kKml:
-      return ".kml";
-    case Format::kGeoJson:
-      return ".geojson";
-    case Format::kGpx:
-      return ".gpx";
-  }
+  for (const FormatName& f : kFormats)
+    if (f.value == format) return f.extension;
   return "";
 }
 
 Format format_of(const std::filesystem::path& file) {
   const std::string ext = file.extension().string();
-  if (ext == ".plan") return Format::kPlan;
-  if (ext == ".waypoints" || ext == ".txt") return Format::kWpl;
-  if (ext == ".kml") return Format::kKml;
-  if (ext == ".geojson" || ext == ".json") return Format::kGeoJson;
-  if (ext == ".gpx") return Format::kGpx;
+  for (const FormatName& f : kFormats)
+    if (ext == f.extension || (f.other_extension != nullptr && ext == f.other_extension))
+      return f.value;
   throw usage_error("mission '" + file.string() + "': cannot tell the format from the extension '" +
-                    ext +
-                    "' (.plan, .waypoints or .txt, .kml, .geojson or .json, .gpx); give --format");
+                    ext + "' (" + known_extensions() + "); give --format");
 }
 
 AltitudeReference parse_altitude_reference(const std::string& text, const std::string& option) {
-  if (text == "amsl") return AltitudeReference::kAmsl;
-  if (text == "home") return AltitudeReference::kHome;
-  if (text == "terrain") return AltitudeReference::kTerrain;
-  throw usage_error(option + ": '" + text + "' is not an altitude reference (amsl, home, terrain)");
+  return entry_named(kAltitudeReferences, text, option, "an altitude reference").value;
 }
 
 const char* to_string(AltitudeReference reference) {
-  switch (reference) {
-    case AltitudeReference::kAmsl:
-      return "amsl";
-    case AltitudeReference::kHome:
-      return "home";
-    case AltitudeReference::kTerrain:
-      return "terrain";
-  }
-  return "?";
+  return name_of(kAltitudeReferences, reference);
 }
 
 void ExportOptions::validate() const {
@@ -101,19 +70,11 @@ void ExportOptions::validate() const {
 }
 
 int vehicle_type(const std::string& vehicle) {
-  if (vehicle == "multirotor") return 2;
-  if (vehicle == "fixed_wing") return 1;
-  if (vehicle == "vtol") return 22;
-  throw usage_error("--vehicle: '" + vehicle +
-                    "' is not a vehicle type (multirotor, fixed_wing, vtol)");
+  return entry_named(kVehicleTypes, vehicle, "--vehicle", "a vehicle type").value;
 }
 
 int firmware_type(const std::string& firmware) {
-  if (firmware == "px4") return 12;
-  if (firmware == "ardupilot") return 3;
-  if (firmware == "generic") return 0;
-  throw usage_error("--firmware: '" + firmware +
-                    "' is not a firmware type (px4, ardupilot, generic)");
+  return entry_named(kFirmwareTypes, firmware, "--firmware", "a firmware type").value;
 }
 
 }  // namespace columba::mission

@@ -1,4 +1,4 @@
-#include "columba_raster/elevation_grid.hpp"
+#include "columba/raster/elevation_grid.hpp"
 
 #include <algorithm>
 #include <cassert>

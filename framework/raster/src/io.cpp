@@ -1,6 +1,6 @@
-// The exports of libcolumba_raster_io (io_library.hpp): the GDAL readers, under their aliases.
+// The exports of libcolumba_raster_io (io.hpp): the GDAL readers, under their aliases.
 
-#include "io_library.hpp"
+#include "io.hpp"
 
 #include <boost/dll/alias.hpp>
 #include <type_traits>

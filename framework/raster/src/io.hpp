@@ -1,9 +1,10 @@
 #pragma once
 // The entry points libcolumba_raster_io exports, under these aliases, with these signatures:
-// open_on_first_read.cpp (what the plugins link) calls them; io_library.cpp exports them.
+// loader.cpp (what the plugins link) calls them; io.cpp exports them
+// (columba/internal/sibling_library.hpp).
 
-#include "columba_raster/elevation_grid.hpp"
-#include "columba_raster/georeference.hpp"
+#include "columba/raster/elevation_grid.hpp"
+#include "columba/raster/georeference.hpp"
 
 namespace columba::raster::io {
 

@@ -1,9 +1,9 @@
 // The readers as the plugins see them: each call goes to libcolumba_raster_io, opened on the first
-// (io_library.hpp). The plugins link this file, never the GDAL readers themselves, so GDAL is
-// loaded only by a process that reads a raster.
+// (io.hpp; columba/internal/sibling_library.hpp says why). The plugins link this file, never the
+// GDAL readers themselves, so GDAL is loaded only by a process that reads a raster.
 
-#include "columba/sibling_library.hpp"
-#include "io_library.hpp"
+#include "columba/internal/sibling_library.hpp"
+#include "io.hpp"
 
 namespace columba::raster {
 

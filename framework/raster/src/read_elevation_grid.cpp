@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "columba/error.hpp"
-#include "columba_raster/elevation_grid.hpp"
+#include "columba/raster/elevation_grid.hpp"
 
 namespace columba::raster {
 namespace {

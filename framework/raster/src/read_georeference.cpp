@@ -5,7 +5,7 @@
 #include <ogr_spatialref.h>
 
 #include "columba/error.hpp"
-#include "columba_raster/georeference.hpp"
+#include "columba/raster/georeference.hpp"
 
 namespace columba::raster {
 namespace {

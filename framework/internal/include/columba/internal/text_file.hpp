@@ -1,6 +1,8 @@
 #pragma once
-// Whole text files read and written with errors that name them: what the CLI, the campaign
-// machinery and the mission writers share, so a failure reads the same wherever it happens.
+// Whole text files read and written with errors that name them: what the CLI, the registry's
+// plugin index and the mission writers share, so a failure reads the same wherever it happens.
+//
+// Internal to Columba's own tree (framework/internal/include is not installed).
 
 #include <filesystem>
 #include <string>

@@ -18,26 +18,41 @@
 #include <optional>
 #include <string>
 
-#include "mission.hpp"
+#include "columba/mission/mission.hpp"
 
 namespace columba::mission {
 
 enum class Format { kPlan, kWpl, kKml, kGeoJson, kGpx };
 
-// "plan", "wpl", "kml", "geojson", "gpx"; a usage error naming `option` otherwise.
+// Each format's name, the extension it is written with, and another it is recognised by.
+struct FormatName {
+  const char* name;
+  Format value;
+  const char* extension;
+  const char* other_extension;  // nullptr: none
+};
+inline constexpr FormatName kFormats[] = {{"plan", Format::kPlan, ".plan", nullptr},
+                                          {"wpl", Format::kWpl, ".waypoints", ".txt"},
+                                          {"kml", Format::kKml, ".kml", nullptr},
+                                          {"geojson", Format::kGeoJson, ".geojson", ".json"},
+                                          {"gpx", Format::kGpx, ".gpx", nullptr}};
+
+// A name of kFormats; a usage error naming `option` and the names otherwise.
 Format parse_format(const std::string& name, const std::string& option);
 // From the extension of file; a usage error listing the known ones when it is none of them.
 Format format_of(const std::filesystem::path& file);
 const char* to_string(Format format);
 const char* extension(Format format);
 
+// The plan's vehicleType, MAVLink's MAV_TYPE: 2 MAV_TYPE_QUADROTOR, 22 MAV_TYPE_VTOL_FIXEDROTOR.
+inline constexpr Named<int> kVehicleTypes[] = {{"multirotor", 2}, {"fixed_wing", 1}, {"vtol", 22}};
+// The plan's firmwareType, MAVLink's MAV_AUTOPILOT.
+inline constexpr Named<int> kFirmwareTypes[] = {{"px4", 12}, {"ardupilot", 3}, {"generic", 0}};
+
 // What the writers need beyond the mission. Names and numbers are QGroundControl's.
 struct ExportOptions {
-  // MAV_TYPE of the plan's vehicleType: "multirotor" 2 (MAV_TYPE_QUADROTOR), "fixed_wing" 1,
-  // "vtol" 22 (MAV_TYPE_VTOL_FIXEDROTOR).
-  std::string vehicle = "multirotor";
-  // MAV_AUTOPILOT of firmwareType: "px4" 12, "ardupilot" 3, "generic" 0.
-  std::string firmware = "px4";
+  std::string vehicle = "multirotor";  // a name of kVehicleTypes
+  std::string firmware = "px4";        // a name of kFirmwareTypes
   double cruise_speed = 15;  // m/s, forward speed of fixed-wing and VTOL vehicles (QGC's default)
   double hover_speed = 5;    // m/s, forward speed of multirotors (QGC's default)
   // Waypoint acceptance radius, param2 of MAV_CMD_NAV_WAYPOINT; 0 leaves it to the firmware.

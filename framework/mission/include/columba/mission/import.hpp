@@ -16,8 +16,8 @@
 #include <functional>
 #include <vector>
 
+#include "columba/mission/formats.hpp"
 #include "columba/problem.hpp"
-#include "formats.hpp"
 
 namespace columba::mission {
 

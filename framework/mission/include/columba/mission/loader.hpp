@@ -1,16 +1,38 @@
 #pragma once
-// The commands' way into libcolumba_mission (mission/library.hpp), opened on the first call.
+// The way into libcolumba_mission_io, where the writers and readers live with PROJ and GDAL:
+// each function opens it on its first call (columba/internal/sibling_library.hpp says why), so a
+// process that writes and reads no mission never loads either.
+//
+// A Columba built without GDAL and PROJ has no libcolumba_mission_io: every function here then
+// throws the one usage error that says missions were not built and how to build them.
 
-#include "library.hpp"
+#include <cstddef>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
 
-namespace columba::cli {
+#include "columba/mission/formats.hpp"
+#include "columba/mission/import.hpp"
 
-mission::library::Written write_report_mission(const nlohmann::json& report,
-                                               const std::string& where, mission::Format format,
-                                               const mission::ExportOptions& options,
-                                               const std::filesystem::path& file);
+namespace columba::mission {
 
-Vector import_mission_file(const Problem& problem, const std::filesystem::path& file,
-                           mission::Format format, const mission::ImportSettings& settings);
+// What write_report_mission wrote.
+struct Written {
+  std::size_t vertices = 0;
+  std::size_t threats = 0;
+};
 
-}  // namespace columba::cli
+// Returns when this build has the mission writers and readers; otherwise throws the usage error
+// "missions were not built ...", so a command can refuse before it does any work.
+void require_missions();
+
+// The mission of a report (mission_from_report; `where` names the report in messages), written
+// to file in format (write_mission).
+Written write_report_mission(const nlohmann::json& report, const std::string& where, Format format,
+                             const ExportOptions& options, const std::filesystem::path& file);
+
+// import_mission: a mission file back to the problem's decision vector.
+Vector import_mission_file(const Problem& problem, const std::filesystem::path& file, Format format,
+                           const ImportSettings& settings);
+
+}  // namespace columba::mission

@@ -13,7 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "geodesy.hpp"
+#include "columba/mission/choices.hpp"
+#include "columba/mission/geodesy.hpp"
 
 namespace columba::mission {
 
@@ -23,7 +24,11 @@ enum class AltitudeReference {
   kHome = 3,     // MAV_FRAME_GLOBAL_RELATIVE_ALT: metres above the home position
   kTerrain = 10  // MAV_FRAME_GLOBAL_TERRAIN_ALT: metres above the terrain under the point
 };
-// "amsl", "home", "terrain"; a usage error naming `option` otherwise.
+inline constexpr Named<AltitudeReference> kAltitudeReferences[] = {
+    {"amsl", AltitudeReference::kAmsl},
+    {"home", AltitudeReference::kHome},
+    {"terrain", AltitudeReference::kTerrain}};
+// A name of kAltitudeReferences; a usage error naming `option` and the names otherwise.
 AltitudeReference parse_altitude_reference(const std::string& text, const std::string& option);
 const char* to_string(AltitudeReference reference);
 

@@ -2,7 +2,8 @@
 // Elevation rasters: a grid of heights placed in the world plane, read from any raster file GDAL
 // reads (GeoTIFF, ASCII grid, ...), with bilinear heights and their gradient between cell centres.
 //
-// This is a static library (`columba_raster`) that problem plugins link; it is not a plugin.
+// This is a static library (`columba_raster`, Columba::raster in the installed package) that
+// problem plugins link; it is not a plugin. The readers load GDAL on the first read.
 //
 //   columba::raster::RasterOptions options;
 //   options.scale = 0.001;                                   // metres to km

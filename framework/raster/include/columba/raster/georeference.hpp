@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <string>
 
-#include "columba_raster/elevation_grid.hpp"
+#include "columba/raster/elevation_grid.hpp"
 
 namespace columba::raster {
 
