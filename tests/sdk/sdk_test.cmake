@@ -193,6 +193,24 @@ function(step_abi_refused)
   expect_contains("${listing}" "has ABI version ${host}")
 endfunction()
 
+# Code that includes an installed header kept for one more version outside the SDK still builds
+# with the third-party flags, and hears where the header went.
+function(step_forwarding_headers)
+  set(program ${WORK}/forwarding_headers)
+  separate_arguments(extra UNIX_COMMAND "${EXTRA_CXX_FLAGS}")
+  execute_process(COMMAND ${CXX} -std=c++20 -Wall -Wextra -Wpedantic -Werror ${extra}
+                          -I${PREFIX}/include ${SOURCE_DIR}/tests/sdk/forwarding_headers.cpp
+                          -L${PREFIX}/lib -lcolumba -Wl,-rpath,${PREFIX}/lib -o ${program}
+                  RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT status EQUAL 0)
+    fail("forwarding_headers.cpp did not build (${status}):\n${out}\n${err}")
+  endif()
+  foreach(header text_file sibling_library)
+    expect_contains("${err}" "columba/${header}.hpp is not part of the Columba SDK")
+  endforeach()
+  run_checked(COMMAND ${program})
+endfunction()
+
 # A plugin built with the compiler and pkg-config alone, as docs/plugins.md shows, loads too.
 function(step_pkg_config)
   set(ENV{PKG_CONFIG_PATH} ${PREFIX}/lib/pkgconfig)
