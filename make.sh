@@ -25,7 +25,7 @@ readonly BUILD_DIR=build
 # The sanitizer and fuzzer build: clang 14 (libFuzzer, and ASan's leak checker), -O1 -g so that
 # reports have line numbers and the suite runs in minutes; no benchmarks (they are not tests, and
 # leaving them out keeps the clean build, most of the pass's time in CI, shorter). Measured on
-# the 2-core VM (README, "Tests"): a clean build 25 min (1 509 s of CPU), the suite 5 min.
+# the 2-core VM (docs/performance.md): a clean build 25 min (1 509 s of CPU), the suite 5 min.
 readonly SANITIZE_DIR=build-asan
 readonly SANITIZE_CONFIGURE=(
   -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo

@@ -57,8 +57,8 @@ int main(int argc, char** argv) {
     app.exit(e);
     return 2;
   } catch (const std::bad_alloc&) {
-    // Sizes the inputs give are bounded (README, "Size limits"), but their products (population x
-    // dimension, waypoints x threats) can still exceed this machine's memory.
+    // Sizes the inputs give are bounded (docs/cli.md, "Size limits"), but their products
+    // (population x dimension, waypoints x threats) can still exceed this machine's memory.
     std::cerr << "columba: error: out of memory: the run needs more memory than this machine can "
                  "give; lower a size (population, dim, waypoints, runs) or use a larger machine\n";
     return 1;

@@ -5,7 +5,7 @@
 //
 // All are OMPL's asymptotically (near-)optimal geometric planners. Left out of the parameters on
 // purpose: BIT*'s delay_rewiring_to_first_solution and use_strict_queue_ordering, which OMPL 1.5
-// keeps only to warn that they no longer have any effect.
+// keeps as no-ops that only warn when set.
 
 #include <ompl/base/Planner.h>
 #include <ompl/base/SpaceInformation.h>

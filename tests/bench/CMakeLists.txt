@@ -1,5 +1,5 @@
-# Google Benchmark programs: measurements for the README, run by hand, never ctest cases (tests
-# do not time things). Debian package: libbenchmark-dev.
+# Google Benchmark programs: the measurements of docs/performance.md, run by hand, never ctest
+# cases (tests do not time things). Debian package: libbenchmark-dev.
 find_package(benchmark REQUIRED)
 
 add_executable(evaluator_bench evaluator_bench.cpp)

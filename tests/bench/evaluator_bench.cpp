@@ -1,4 +1,4 @@
-// The batch evaluator's two measured figures (issue 2):
+// The batch evaluator's two measured figures (docs/performance.md):
 //   (a) EvaluatorOverhead: the time per evaluation the evaluator adds beyond the function itself,
 //       on sphere-30 with N = 150, for 1 and 2 threads (target <= 50 ns);
 //   (b) TwoThreadSpeedup: batch evaluation with 2 threads against 1 on a synthetic function of

@@ -1,4 +1,4 @@
-// What a solver costs beyond the problem it solves (issue 13):
+// What a solver costs beyond the problem it solves (docs/performance.md):
 //   SolverOverhead/<solver>: one run of each swarm at the paper's settings (N = 150, 200
 //       iterations) on sphere-90, whose cost is tens of nanoseconds; the figure is the run's time
 //       per evaluation minus the cost's own time per evaluation (target <= 0.4 us).

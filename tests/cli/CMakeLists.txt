@@ -23,7 +23,7 @@ if(TARGET columba_plugin_uav_path AND TARGET columba_mission)
     COLUMBA_TEST_PLUGINS_ROOT="${PROJECT_BINARY_DIR}/tests/plugins")
 endif()
 
-# The bad-input suite (issue 15): a table of bad inputs across every command and file the CLI
+# The bad-input suite: a table of bad inputs across every command and file the CLI
 # reads. Cases on uav_path, pio or nlopt are skipped when that plugin is not built.
 set(bad_input_plugins columba columba_plugin_pso columba_plugin_benchmarks columba_test_plugins)
 foreach(plugin pio uav_path nlopt)

@@ -1,6 +1,6 @@
 // The bad-input suite: every way of giving `columba` a bad command line, option, pipeline,
-// scenario, point, campaign, results file or plugin folder that the reliability probe of issue 15
-// tried, as one table. Each case is run through the built binary and must exit with its code (2 for
+// scenario, point, campaign, results file or plugin folder that a user could plausibly try, as
+// one table. Each case is run through the built binary and must exit with its code (2 for
 // usage, 1 for a failure of the run, 0 where a warning is the right answer) and say the fragment
 // on stderr; no message may leak a library's internals ("json.exception", "what():", "std::") or
 // a stale errno ("Bad file descriptor"), and nothing may crash.

@@ -58,7 +58,7 @@ TEST(CliErrors, BadFlagValuesExit2) {
   expect_usage_error(columba(kSphere + "--solver pso --budget-evals 0"), {"--budget-evals"});
   expect_usage_error(columba(kSphere + "--solver pso --budget-evals many"), {"--budget-evals"});
   expect_usage_error(columba(kSphere + "--solver pso --threads -1"), {"--threads"});
-  // Issue 15: 999999 used to start threads for 6.6 s, then abort; now refused, naming the limit.
+  // A thread count beyond the pool's limit is refused before any thread starts, naming the limit.
   expect_usage_error(columba(kSphere + "--solver pso --threads 999999 --budget-evals 1000"),
                      {"--threads", "256"});
   expect_usage_error(columba(kSphere + "--solver pso --seed x"), {"--seed"});

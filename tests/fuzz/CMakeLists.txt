@@ -1,7 +1,7 @@
 # libFuzzer targets for every reader of user input (COLUMBA_FUZZ=ON, clang, in the sanitizer build
 # that ./make.sh sanitize and ./make.sh fuzz share). Each is a program in tests/fuzz/bin; its seed
 # corpus is corpus/<name without fuzz_>/ beside this file. ./make.sh fuzz N runs each on N inputs;
-# the README ("Tests") says how to run them for longer.
+# docs/testing.md says how to run them for longer.
 #
 # libFuzzer is guided by the coverage of the code it runs: the targets are built with
 # -fsanitize=fuzzer, and the library sources that read input with -fsanitize=fuzzer-no-link

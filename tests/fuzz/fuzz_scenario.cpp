@@ -1,7 +1,7 @@
 // The scenario reader of uav_path: parse_scenario on any bytes. An accepted scenario with the
 // analytic terrain is also built and scored at the corners and the centre of its bounds, where
-// its cost must be finite (README, "Size limits": the bounds keep every accepted scenario's cost
-// finite). Raster scenarios stop at parsing: their file names come from the input.
+// its cost must be finite (docs/cli.md, "Size limits": the bounds keep every accepted scenario's
+// cost finite). Raster scenarios stop at parsing: their file names come from the input.
 
 #include <cmath>
 #include <optional>

@@ -51,8 +51,9 @@ class Evaluator {
   // evaluations, columns k..N-1 are not evaluated and get +inf.
   void evaluate_batch(const Population& population, VectorRef costs);
   Vector evaluate_batch(const Population& population);
-  // The batch's first spelling, kept for plugins written against it. A Vector argument is a point
-  // (the overload above); an Eigen expression matches both, which is why the batch got its name.
+  // Another name for evaluate_batch, kept so that plugins calling it keep building. A Vector
+  // argument is a point (the overload above); an Eigen expression matches both, which is why the
+  // batch has a name of its own.
   void evaluate(const Population& population, VectorRef costs) {
     evaluate_batch(population, costs);
   }

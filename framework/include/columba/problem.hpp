@@ -53,7 +53,8 @@ class COLUMBA_EXPORT Problem {
 
   // --- Gradient (optional) ---
   virtual bool has_gradient() const { return false; }
-  // Returns the cost and writes dJ/dx into gradient (size dimension()). Called only when
+  // Returns the cost and writes dJ/dx into gradient (size dimension()): every entry, since the
+  // buffer arrives as the caller left it (a solver's own array), not zeroed. Called only when
   // has_gradient(); the default throws.
   virtual double evaluate_with_gradient(ConstVectorRef x, VectorRef gradient) const;
 
@@ -64,7 +65,8 @@ class COLUMBA_EXPORT Problem {
   virtual Eigen::Index residual_count() const { return 0; }
   // Writes r(x) (size residual_count()) and, when jacobian is not null, dr/dx into the
   // residual_count() x dimension() row-major buffer it points to (Ceres' own layout, so the Ceres
-  // plugin passes its buffer straight through). Thread-safe like evaluate(). The default throws.
+  // plugin passes its buffer straight through). The buffer is not zeroed: write every entry,
+  // zeros included. Thread-safe like evaluate(). The default throws.
   virtual void residuals(ConstVectorRef x, VectorRef residuals, double* jacobian) const;
 
   // --- Constrained form (optional): minimise f(x) subject to g_i(x) <= 0, i = 1..m ---
@@ -80,7 +82,8 @@ class COLUMBA_EXPORT Problem {
   virtual ConstrainedValue evaluate_constrained(ConstVectorRef x, VectorRef constraints) const;
   // The same, with ∇f into objective_gradient (size dimension()) and ∂g/∂x into the
   // constraint_count() x dimension() row-major buffer `jacobian` points to (NLopt's layout).
-  // Called only when has_constraint_derivatives().
+  // Neither arrives zeroed (the NLopt plugin reuses one buffer, which holds the previous point's
+  // values): write every entry, zeros included. Called only when has_constraint_derivatives().
   virtual bool has_constraint_derivatives() const { return false; }
   virtual ConstrainedValue evaluate_constrained_with_derivatives(ConstVectorRef x,
                                                                  VectorRef constraints,
@@ -98,9 +101,13 @@ class COLUMBA_EXPORT Problem {
   // --- Reporting (optional) ---
   // Problem-specific metrics of a point; the default gives {"cost": evaluate(x)}.
   virtual nlohmann::json report(ConstVectorRef x) const;
-  // Converts a problem-specific description of a point into the decision vector: for the UAV
-  // problems {"waypoints": [[x, y, z], ...]} in world coordinates, so that a user can score a path
-  // they already have (`columba evaluate --waypoints FILE.csv`). The default refuses.
+  // Converts a problem-specific description of a point into the decision vector, so that a user
+  // can score a point they already have in their own terms. `columba evaluate --waypoints
+  // FILE.csv` calls it with {"waypoints": [[x, y, z], ...]}, the file's vertices in world
+  // coordinates; a problem defines what else it accepts. Of the bundled problems only uav_path
+  // imports (exactly W waypoints, start and goal excluded); the benchmarks, the constrained
+  // problems and spso_uav take their decision vector (`--x`). Throw a usage_error naming the
+  // expected form for a description you refuse. The default refuses every description.
   virtual bool can_import() const { return false; }
   virtual Vector import_point(const nlohmann::json& description) const;
 

@@ -21,7 +21,7 @@ struct Requirements {
   bool gradient = false;       // Problem::has_gradient()
   bool least_squares = false;  // Problem::has_least_squares()
   bool start = false;          // a start point (local methods)
-  // Added in ABI 2, after the first three so that positional initialisers keep their meaning.
+  // After the first three, so that plugins' positional initialisers keep their meaning.
   bool constraints = false;             // Problem::has_constraints()
   bool constraint_derivatives = false;  // Problem::has_constraint_derivatives()
   bool path = false;                    // Problem::path_form() not null

@@ -6,7 +6,7 @@
 //
 // pagmo:cmaes is among the algorithms of every test: Debian's libpagmo is built for baseline
 // x86-64, and a plugin built with other instruction-set flags mismatches the Eigen members of its
-// cmaes (it crashed so in an earlier measurement); these runs are the check.
+// cmaes, which then crashes; these runs are the check.
 
 #include <gtest/gtest.h>
 

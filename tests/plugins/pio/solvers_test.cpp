@@ -118,11 +118,9 @@ void expect_identical(const Result& a, const Result& b) {
     EXPECT_EQ(a.trace[i].best_cost, b.trace[i].best_cost) << "iteration " << i + 1;
 }
 
-// --- Quality: each threshold is ~1.5x the cost this seed reached when measured (README; the five
-// that the ABI 3 random engine moved were re-measured with it: pio rosenbrock 2.56e5 (seeds 1-8
-// of the old engine ranged 3.0e4-2.5e5), rastrigin 212, styblinski_tang -776 (-738 with the
-// eight-lane engine of ABI 5, the worst of seeds 1-8, which reach -738 to -805), aoqpio
-// shifted_sphere 0.097, styblinski_tang early landmark -565; the negative ones get ~5%), far
+// --- Quality: each threshold is ~1.5x the cost this seed reaches with the current random engine
+// (the negative ones get ~5%; where a seed is unusually lucky, the threshold is taken from the
+// worst of seeds 1-8 instead: pio styblinski_tang, whose seeds reach -738 to -805), far
 // below what the initial population alone gives, so that a wrong sign in an update fails. The
 // "early landmark" runs start the landmark at t = 2, while the swarm is still spread: at the
 // paper's settings the map-and-compass phase has collapsed the swarm by t = Nc1 and the landmark
