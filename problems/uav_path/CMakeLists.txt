@@ -37,8 +37,8 @@ add_library(columba_uav_path_core STATIC
 target_include_directories(columba_uav_path_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(columba_uav_path_core PUBLIC Columba::framework columba_raster)
 # No errno from sqrt (we never pass it a negative), so the loops over check points vectorise; no
-# contraction into FMA, so every clone of a target_clones loop (fast_math.hpp) rounds alike and a
-# cost is the same to the last bit on every x86-64.
+# contraction into FMA, so every clone of a COLUMBA_VECTOR_CLONES loop (columba/vector_math.hpp)
+# rounds alike and a cost is the same to the last bit on every x86-64.
 target_compile_options(columba_uav_path_core PRIVATE -fno-math-errno -ffp-contract=off)
 set_target_properties(columba_uav_path_core PROPERTIES
   POSITION_INDEPENDENT_CODE ON

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "fast_math.hpp"
+#include "columba/vector_math.hpp"
 #include "path.hpp"
 
 namespace columba::uav {
@@ -12,7 +12,7 @@ namespace columba::uav {
 namespace {
 
 // The segment vectors and lengths: one vectorised pass over the segments.
-COLUMBA_UAV_VECTOR_CLONES
+COLUMBA_VECTOR_CLONES
 void place_segments(int segments, const double* __restrict x, const double* __restrict y,
                     const double* __restrict z, double* __restrict dx, double* __restrict dy,
                     double* __restrict dz, double* __restrict len) {
@@ -42,7 +42,7 @@ void place_samples(const Model& m, Workspace& ws) {
 
 // Per sample, Σ_k t_k / d⁴: one pass over the samples per threat keeps the inner loop free of
 // dependencies, so it vectorises.
-COLUMBA_UAV_VECTOR_CLONES
+COLUMBA_VECTOR_CLONES
 void add_threat_densities(const Model& m, const double* __restrict x, const double* __restrict y,
                           double* __restrict density) {
   const int samples = m.sample_count();
@@ -71,7 +71,7 @@ using QuarterMask = long long __attribute__((vector_size(kBlock / 4 * sizeof(lon
 // 0 whatever d is: squared distances are compared first, a block at a time, and the square roots
 // are taken only in a block with a point inside. Each point's sum is the one a plain loop over
 // every point would give, bit for bit (a skipped block would only have added +0).
-COLUMBA_UAV_VECTOR_CLONES
+COLUMBA_VECTOR_CLONES
 void add_threat_hinges(const Model& m, const double* __restrict x, const double* __restrict y,
                        double* __restrict hinge) {
   const int checks = m.check_count(), blocked = checks - checks % kBlock;
@@ -120,7 +120,7 @@ void threat_sums(const Model& m, Workspace& ws) {
 // reassociating anything, so every clone gives the same bits.
 constexpr int kSumLanes = 8;
 
-COLUMBA_UAV_VECTOR_CLONES
+COLUMBA_VECTOR_CLONES
 double violation_sum(int n, double clearance, const double* __restrict z,
                      const double* __restrict ground, const double* __restrict threat_hinge) {
   double lanes[kSumLanes] = {};

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "columba/vector_math.hpp"
 #include "cost.hpp"
-#include "fast_math.hpp"
 #include "path.hpp"
 #include "workspace.hpp"
 
@@ -14,7 +14,7 @@ namespace {
 
 // Penalty adjoints at every check point: μ·∇ of the terrain hinge (this sets the adjoints), then
 // of the threat hinges. Branch-free and on raw arrays, so the loops vectorise.
-COLUMBA_UAV_VECTOR_CLONES
+COLUMBA_VECTOR_CLONES
 void terrain_penalty_adjoints(int n, double mu, double clearance, const double* __restrict z,
                               const double* __restrict ground, const double* __restrict ground_dx,
                               const double* __restrict ground_dy, double* __restrict ax,
@@ -27,7 +27,7 @@ void terrain_penalty_adjoints(int n, double mu, double clearance, const double* 
   }
 }
 
-COLUMBA_UAV_VECTOR_CLONES
+COLUMBA_VECTOR_CLONES
 void threat_penalty_adjoints(const Model& m, double mu, const double* __restrict x,
                              const double* __restrict y, double* __restrict ax,
                              double* __restrict ay) {
@@ -64,7 +64,7 @@ void sample_lengths(const Model& m, Workspace& ws) {
 }
 
 // Adjoints of the samples from c2·(l_i/5)·Σ_k t_k/d⁴: ∂(1/d⁴)/∂p = −4·(p − c)/d⁶.
-COLUMBA_UAV_VECTOR_CLONES
+COLUMBA_VECTOR_CLONES
 void threat_cost_adjoints(const Model& m, Workspace& ws) {
   const int vertices = m.vertex_count(), checks = m.check_count();
   const double* __restrict x = ws.x.data();

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <utility>
 
-#include "fast_math.hpp"
+#include "columba/vector_math.hpp"
 
 namespace columba::uav {
 
@@ -19,7 +19,7 @@ constexpr long kInsertionMovesPerWaypoint = 8;
 constexpr int kMergeRun = 16;
 
 // Stable: waypoint i goes after every j with u_j < u_i, and after equal u_j with j < i.
-COLUMBA_UAV_VECTOR_CLONES
+COLUMBA_VECTOR_CLONES
 void sort_by_counting(const double* __restrict u, int count, int* __restrict order) {
   for (int i = 0; i < count; ++i) {
     const double ui = u[i];

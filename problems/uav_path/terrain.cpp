@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "fast_math.hpp"
+#include "columba/vector_math.hpp"
 
 namespace columba::uav {
 
@@ -12,25 +12,25 @@ namespace {
 // ulp (0.2 is not exact), far below anything the terrain means.
 constexpr double kFifth = 0.2;
 
-COLUMBA_UAV_VECTOR_CLONES
+COLUMBA_VECTOR_CLONES
 void heights_only(AnalyticTerrainSpec s, std::size_t n, const double* __restrict x,
                   const double* __restrict y, double* __restrict z) {
   for (std::size_t i = 0; i < n; ++i) {
     const double r = std::sqrt(x[i] * x[i] + y[i] * y[i]);
-    const double sum = fast_sin(x[i] * kFifth + 1) + fast_sin(y[i] * kFifth) +
-                       fast_cos(s.alpha * r) + fast_sin(s.beta * r);
+    const double sum = math::fast_sin(x[i] * kFifth + 1) + math::fast_sin(y[i] * kFifth) +
+                       math::fast_cos(s.alpha * r) + math::fast_sin(s.beta * r);
     z[i] = s.amplitude * std::abs(sum);
   }
 }
 
-COLUMBA_UAV_VECTOR_CLONES
+COLUMBA_VECTOR_CLONES
 void heights_and_gradient(AnalyticTerrainSpec s, std::size_t n, const double* __restrict x,
                           const double* __restrict y, double* __restrict z, double* __restrict dzdx,
                           double* __restrict dzdy) {
   for (std::size_t i = 0; i < n; ++i) {
     const double r = std::sqrt(x[i] * x[i] + y[i] * y[i]);
-    const SinCos a = sin_cos(x[i] * kFifth + 1), b = sin_cos(y[i] * kFifth);
-    const SinCos ar = sin_cos(s.alpha * r), br = sin_cos(s.beta * r);
+    const math::SinCos a = math::sin_cos(x[i] * kFifth + 1), b = math::sin_cos(y[i] * kFifth);
+    const math::SinCos ar = math::sin_cos(s.alpha * r), br = math::sin_cos(s.beta * r);
     const double sum = a.sin + b.sin + ar.cos + br.sin;
     // d(cos αr + sin βr)/dr, divided by r so that times x (or y) it is the partial derivative.
     const double radial = r > 0 ? (s.beta * br.cos - s.alpha * ar.sin) / r : 0.0;
@@ -42,15 +42,15 @@ void heights_and_gradient(AnalyticTerrainSpec s, std::size_t n, const double* __
 }
 
 // Piece `sign`·A·S with its gradient (sign = ±1).
-COLUMBA_UAV_VECTOR_CLONES
+COLUMBA_VECTOR_CLONES
 void signed_piece(AnalyticTerrainSpec s, double sign, std::size_t n, const double* __restrict x,
                   const double* __restrict y, double* __restrict z, double* __restrict dzdx,
                   double* __restrict dzdy) {
   const double scale = sign * s.amplitude;
   for (std::size_t i = 0; i < n; ++i) {
     const double r = std::sqrt(x[i] * x[i] + y[i] * y[i]);
-    const SinCos a = sin_cos(x[i] * kFifth + 1), b = sin_cos(y[i] * kFifth);
-    const SinCos ar = sin_cos(s.alpha * r), br = sin_cos(s.beta * r);
+    const math::SinCos a = math::sin_cos(x[i] * kFifth + 1), b = math::sin_cos(y[i] * kFifth);
+    const math::SinCos ar = math::sin_cos(s.alpha * r), br = math::sin_cos(s.beta * r);
     const double radial = r > 0 ? (s.beta * br.cos - s.alpha * ar.sin) / r : 0.0;
     z[i] = scale * (a.sin + b.sin + ar.cos + br.sin);
     dzdx[i] = scale * (a.cos * kFifth + radial * x[i]);

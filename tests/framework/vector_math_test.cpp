@@ -1,15 +1,18 @@
 // columba/vector_math.hpp against libm and long double: log within 1 ulp over the whole normal
 // range and at the reduction's edges, sin and cos of a turn fraction within 2.5e-16 absolute,
-// with the identities that pin the octant logic (exact values at the octant boundaries).
+// with the identities that pin the octant logic (exact values at the octant boundaries), and
+// sin and cos of a real within 2 ulp of glibc, the one-polynomial forms equal to the pair.
 
 #include "columba/vector_math.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cfloat>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
+#include <random>
 #include <vector>
 
 #include "columba/random.hpp"
@@ -93,6 +96,52 @@ TEST(FloorSmall, IsFloorAtAndAroundIntegers) {
   for (double x = 0.0; x < 9.0; x += 0.25) EXPECT_EQ(floor_small(x), std::floor(x)) << x;
   for (double x : {0.5, 1.5, 2.5, 3.5, 4.4999999999999991, std::nextafter(8.0, 0.0)})
     EXPECT_EQ(floor_small(x), std::floor(x)) << x;
+}
+
+TEST(SinCos, IsWithinTwoUlpOfGlibcUpTo1000) {
+  std::mt19937_64 engine(3);
+  std::uniform_real_distribution<double> draw(-1000, 1000);
+  for (int i = 0; i < 200000; ++i) {
+    const double x = draw(engine);
+    const SinCos sc = sin_cos(x);
+    const double s = std::sin(x), c = std::cos(x);
+    EXPECT_LE(std::abs(sc.sin - s), 2 * (std::nextafter(std::abs(s), 2.0) - std::abs(s))) << x;
+    EXPECT_LE(std::abs(sc.cos - c), 2 * (std::nextafter(std::abs(c), 2.0) - std::abs(c))) << x;
+  }
+  EXPECT_EQ(sin_cos(0.0).sin, 0.0);
+  EXPECT_EQ(sin_cos(0.0).cos, 1.0);
+}
+
+TEST(SinCos, IsWithin2Point3eMinus16OfGlibcUpTo1e6) {
+  std::mt19937_64 engine(5);
+  std::uniform_real_distribution<double> draw(-1e6, 1e6);
+  double worst = 0.0;
+  for (int i = 0; i < 200000; ++i) {
+    const double x = draw(engine);
+    const SinCos sc = sin_cos(x);
+    worst = std::max({worst, std::abs(sc.sin - std::sin(x)), std::abs(sc.cos - std::cos(x))});
+  }
+  EXPECT_LE(worst, 2.3e-16);
+}
+
+// The one-polynomial forms give sin_cos's values bit for bit, in every quadrant and at the
+// quadrant boundaries.
+TEST(SinCos, SinAndCosAloneEqualSinCos) {
+  std::mt19937_64 engine(4);
+  std::uniform_real_distribution<double> draw(-1000, 1000);
+  std::vector<double> xs{0.0,
+                         -0.0,
+                         1e-300,
+                         0.7853981633974483,
+                         1.5707963267948966,
+                         3.141592653589793,
+                         -4.71238898038469,
+                         1e6};
+  for (int i = 0; i < 200000; ++i) xs.push_back(draw(engine));
+  for (const double x : xs) {
+    EXPECT_EQ(fast_sin(x), sin_cos(x).sin) << x;
+    EXPECT_EQ(fast_cos(x), sin_cos(x).cos) << x;
+  }
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
-// The analytic terrain against docs/spec.md §2.1 written with std::sin, its gradient against
-// central differences, and the branch-free sin/cos it uses against glibc.
+// The analytic terrain against docs/spec.md §2.1 written with std::sin, and its gradient against
+// central differences (the branch-free sin/cos it uses is tested with columba/vector_math.hpp).
 
 #include "terrain.hpp"
 
@@ -7,8 +7,7 @@
 
 #include <cmath>
 #include <random>
-
-#include "fast_math.hpp"
+#include <vector>
 
 namespace columba::uav {
 namespace {
@@ -19,40 +18,6 @@ double reference_height(const AnalyticTerrainSpec& s, double x, double y) {
   const double r = std::sqrt(x * x + y * y);
   return s.amplitude * std::abs(std::sin(x / 5 + 1) + std::sin(y / 5) + std::cos(s.alpha * r) +
                                 std::sin(s.beta * r));
-}
-
-TEST(FastMath, SinCosWithinTwoUlpOfGlibc) {
-  std::mt19937_64 engine(3);
-  std::uniform_real_distribution<double> draw(-1000, 1000);
-  for (int i = 0; i < 200000; ++i) {
-    const double x = draw(engine);
-    const SinCos sc = sin_cos(x);
-    const double s = std::sin(x), c = std::cos(x);
-    EXPECT_LE(std::abs(sc.sin - s), 2 * (std::nextafter(std::abs(s), 2.0) - std::abs(s))) << x;
-    EXPECT_LE(std::abs(sc.cos - c), 2 * (std::nextafter(std::abs(c), 2.0) - std::abs(c))) << x;
-  }
-  EXPECT_EQ(sin_cos(0.0).sin, 0.0);
-  EXPECT_EQ(sin_cos(0.0).cos, 1.0);
-}
-
-// The one-polynomial forms give sin_cos's values bit for bit, in every quadrant and at the
-// quadrant boundaries.
-TEST(FastMath, SinAndCosAloneEqualSinCos) {
-  std::mt19937_64 engine(4);
-  std::uniform_real_distribution<double> draw(-1000, 1000);
-  std::vector<double> xs{0.0,
-                         -0.0,
-                         1e-300,
-                         0.7853981633974483,
-                         1.5707963267948966,
-                         3.141592653589793,
-                         -4.71238898038469,
-                         1e6};
-  for (int i = 0; i < 200000; ++i) xs.push_back(draw(engine));
-  for (const double x : xs) {
-    EXPECT_EQ(fast_sin(x), sin_cos(x).sin) << x;
-    EXPECT_EQ(fast_cos(x), sin_cos(x).cos) << x;
-  }
 }
 
 TEST(Terrain, MatchesTheSpecFormula) {
