@@ -14,6 +14,7 @@ add_library(columba_framework SHARED
   src/gradient_check.cpp
   src/json_text.cpp
   src/feasibility.cpp
+  src/finite_difference.cpp
   src/options.cpp
   src/path.cpp
   src/pipeline.cpp

@@ -5,6 +5,8 @@
 #include <sstream>
 
 #include "columba/error.hpp"
+#include "columba/evaluator.hpp"
+#include "columba/finite_difference.hpp"
 
 namespace columba {
 
@@ -23,18 +25,11 @@ GradientCheck check_gradient(const Problem& problem, ConstVectorRef x,
   const Eigen::Index n = x.size();
   check.analytic = Vector::Zero(n);
   check.gradient_cost = problem.evaluate_with_gradient(x, check.analytic);
-  check.cost = problem.evaluate(x);
   check.numeric.resize(n);
-  Vector probe = x;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const double h = options.step * std::max(1.0, std::abs(x[i]));
-    probe[i] = x[i] + h;
-    const double up = problem.evaluate(probe);
-    probe[i] = x[i] - h;
-    const double down = problem.evaluate(probe);
-    probe[i] = x[i];
-    check.numeric[i] = (up - down) / (2 * h);
-  }
+  Evaluator evaluator(problem, Budget{}, nullptr);
+  check.cost = finite_difference_gradient(
+      evaluator, x, check.numeric,
+      {.scheme = DifferenceScheme::central, .relative_step = options.step});
 
   const double scale = std::max(1.0, n > 0 ? check.numeric.cwiseAbs().maxCoeff() : 0.0);
   for (Eigen::Index i = 0; i < n; ++i) {

@@ -7,5 +7,4 @@ columba_add_plugin(nlopt
     algorithms.cpp
     nlopt_solver.cpp
     objective.cpp
-    finite_difference.cpp
   LIBRARIES NLopt::nlopt)

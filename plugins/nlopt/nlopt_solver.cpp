@@ -180,22 +180,21 @@ void NloptSolver::add_constraints(nlopt_opt optimizer, const Problem& problem, O
                  optimizer, name(), "constraints");
 }
 
-GradientSource NloptSolver::gradient_source(const Problem& problem) const {
+GradientChoice NloptSolver::gradient_source(const Problem& problem) const {
   switch (settings_.gradient) {
     case GradientChoice::analytic:
       if (!problem.has_gradient())
         throw usage_error("solver '" + name() +
                           "' was asked for gradient = analytic, but problem '" + problem.name() +
                           "' has no gradient; use gradient = central or forward");
-      return GradientSource::analytic;
+      return GradientChoice::analytic;
     case GradientChoice::central:
-      return GradientSource::central;
     case GradientChoice::forward:
-      return GradientSource::forward;
+      return settings_.gradient;
     case GradientChoice::automatic:
       break;
   }
-  return problem.has_gradient() ? GradientSource::analytic : GradientSource::central;
+  return problem.has_gradient() ? GradientChoice::analytic : GradientChoice::central;
 }
 
 void NloptSolver::configure(nlopt_opt optimizer, const Problem& problem, Context& context) const {
@@ -331,14 +330,14 @@ nlopt_result NloptSolver::optimize(nlopt_opt optimizer, const Problem& problem, 
 Result NloptSolver::solve(const Problem& problem, const std::vector<Vector>& start,
                           Context& context) {
   const bool constrained = explicit_constraints(problem);
-  const GradientSource source = constrained ? GradientSource::analytic : gradient_source(problem);
+  const GradientChoice gradient = constrained ? GradientChoice::analytic : gradient_source(problem);
   Vector x = initial_point(problem, start, context, constrained);
   OptimizerHandle optimizer(nlopt_create(algorithm_.id, static_cast<unsigned>(x.size())),
                             &nlopt_destroy);
   if (!optimizer) throw Error(name() + ": NLopt could not create the optimiser");
   configure(optimizer.get(), problem, context);
 
-  Objective objective(problem, context, source);
+  Objective objective(problem, context, gradient);
   objective.attach(optimizer.get());
   expect_success(nlopt_set_min_objective(optimizer.get(), &Objective::call, &objective),
                  optimizer.get(), name(), "objective");

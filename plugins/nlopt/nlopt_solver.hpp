@@ -46,7 +46,6 @@
 
 namespace columba::nlopt {
 
-enum class GradientChoice { automatic, analytic, central, forward };
 enum class ConstraintChoice { automatic, explicit_constraints, penalty };
 
 struct Settings {
@@ -73,7 +72,7 @@ class NloptSolver final : public Solver {
   Result solve(const Problem& problem, const std::vector<Vector>& start, Context& context) override;
 
  private:
-  GradientSource gradient_source(const Problem& problem) const;
+  GradientChoice gradient_source(const Problem& problem) const;
   bool explicit_constraints(const Problem& problem) const;
   Vector initial_point(const Problem& problem, const std::vector<Vector>& start, Context& context,
                        bool canonical) const;

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "columba/finite_difference.hpp"
+
 namespace columba::nlopt {
 
 double Objective::call(unsigned n, const double* x, double* gradient, void* self) {
@@ -84,16 +86,16 @@ double Objective::value(ConstVectorRef x, double* gradient) {
 double Objective::gradient_value(ConstVectorRef x, double* gradient) {
   Eigen::Map<Vector> g(gradient, x.size());
   Evaluator& evaluator = context_.evaluator();
-  switch (source_) {
-    case GradientSource::analytic:
+  switch (gradient_) {
+    case GradientChoice::analytic:
       return evaluator.evaluate_with_gradient(x, g);
-    case GradientSource::forward:
-      return finite_difference_gradient(evaluator, problem_.bounds(), x, DifferenceScheme::forward,
-                                        g);
-    case GradientSource::central:
+    case GradientChoice::forward:
+      return finite_difference_gradient(evaluator, x, g, {.scheme = DifferenceScheme::forward});
+    case GradientChoice::central:
+    case GradientChoice::automatic:
       break;
   }
-  return finite_difference_gradient(evaluator, problem_.bounds(), x, DifferenceScheme::central, g);
+  return finite_difference_gradient(evaluator, x, g, {.scheme = DifferenceScheme::central});
 }
 
 void Objective::record_progress(bool closing) {

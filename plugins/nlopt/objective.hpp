@@ -25,17 +25,20 @@
 
 #include "columba/context.hpp"
 #include "columba/problem.hpp"
-#include "finite_difference.hpp"
 
 namespace columba::nlopt {
 
-// Where an LD_ method's gradient comes from; LN_ methods never ask for one.
-enum class GradientSource { analytic, forward, central };
+// The option `gradient`: where an LD_ method's gradient comes from (LN_ methods never ask for
+// one). analytic is the problem's own; central and forward are columba/finite_difference.hpp's
+// schemes at their default steps, through the run's evaluator; automatic is analytic when the
+// problem has a gradient and central otherwise, resolved before an Objective is made.
+enum class GradientChoice { automatic, analytic, central, forward };
 
 class Objective {
  public:
-  Objective(const Problem& problem, Context& context, GradientSource source)
-      : problem_(problem), context_(context), source_(source) {}
+  // gradient: analytic, central or forward (automatic resolved).
+  Objective(const Problem& problem, Context& context, GradientChoice gradient)
+      : problem_(problem), context_(context), gradient_(gradient) {}
 
   // From now on evaluate the constrained form: call() returns f, constraints() gives
   // g_i + margin for the rows listed (all rows when empty).
@@ -69,7 +72,7 @@ class Objective {
 
   const Problem& problem_;
   Context& context_;
-  GradientSource source_;
+  GradientChoice gradient_;
   nlopt_opt optimizer_ = nullptr;
   std::exception_ptr error_;
   bool interrupted_ = false;

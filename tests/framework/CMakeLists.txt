@@ -1,6 +1,6 @@
 # The framework's own contracts, tested through its public headers: registry (with the test-only
 # plugins of tests/test_plugins), options, budgets, random engine, thread pool, evaluator,
-# context, pipelines and run records.
+# context, finite differences, pipelines and run records.
 columba_add_test(framework_test
   SOURCES
     registry_test.cpp
@@ -9,6 +9,7 @@ columba_add_test(framework_test
     budget_test.cpp
     random_test.cpp
     vector_math_test.cpp
+    finite_difference_test.cpp
     thread_pool_test.cpp
     evaluator_test.cpp
     cost_timing_test.cpp

@@ -7,6 +7,7 @@
 #include "columba/error.hpp"
 #include "columba/evaluator.hpp"
 #include "columba/feasibility.hpp"
+#include "columba/finite_difference.hpp"
 #include "columba/observer.hpp"
 #include "columba/options.hpp"
 #include "columba/path.hpp"

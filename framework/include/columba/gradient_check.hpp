@@ -4,12 +4,14 @@
 //   const auto check = columba::check_gradient(problem, x);
 //   EXPECT_TRUE(check.passed) << check.message;
 //
-// Compares evaluate_with_gradient(x) with central differences of evaluate(),
+// Compares evaluate_with_gradient(x) with the central differences of evaluate() that
+// columba/finite_difference.hpp computes,
 //   g_i ≈ (f(x + h_i e_i) − f(x − h_i e_i)) / (2 h_i),  h_i = step · max(1, |x_i|),
 // component by component, and checks that evaluate_with_gradient returns evaluate's cost. The
 // error is relative to the gradient's scale, max(1, largest |numeric component|), so that a
 // component near zero is not held to a relative tolerance it cannot meet. Choose x away from kinks
-// of the cost (a hinge at 0, an |·|): central differences are wrong there, not the gradient.
+// of the cost (a hinge at 0, an |·|): central differences are wrong there, not the gradient; and
+// at least h_i inside the bounds, where the differences are cut to one side (an O(h) error).
 
 #include <string>
 
@@ -38,7 +40,9 @@ struct GradientCheck {
 };
 
 // Throws a usage error when the problem has no gradient (has_gradient() is false) or x does not
-// have dimension() entries. Calls the problem directly (no evaluator, no budget): 2·D + 2 calls.
+// have dimension() entries. 2·D + 2 calls: evaluate_with_gradient directly (so that a NaN
+// component is reported, not thrown), the differences as one batch through an evaluator with no
+// budget and no thread pool (so a NaN or infinite cost throws naming the point, as in a run).
 GradientCheck check_gradient(const Problem& problem, ConstVectorRef x,
                              const GradientCheckOptions& options = {});
 
