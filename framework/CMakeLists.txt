@@ -17,7 +17,8 @@ add_library(columba_framework SHARED
   src/finite_difference.cpp
   src/options.cpp
   src/path.cpp
-  src/pipeline.cpp
+  src/pipeline_run.cpp
+  src/pipeline_spec.cpp
   src/plugin.cpp
   src/plugin_file.cpp
   src/plugin_index.cpp

@@ -2,13 +2,14 @@
 // input, accounting adds up, stage seeds follow the documented derivation, and budgets (the
 // stage's, the pipeline's and the run's) bound every stage.
 
+#include "columba/pipeline_run.hpp"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <limits>
 #include <string>
 
-#include "columba/pipeline.hpp"
 #include "columba/random.hpp"
 #include "framework_test_support.hpp"
 #include "test_support.hpp"

@@ -1,13 +1,14 @@
 // Pipeline specifications: the "a -> b" text form, the JSON form with per-stage options and
 // budgets, their refusals, and how command-line KEY=VALUE options reach the stages.
 
+#include "columba/pipeline_spec.hpp"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <string>
 #include <vector>
 
-#include "columba/pipeline.hpp"
 #include "framework_test_support.hpp"
 
 namespace columba {

@@ -15,7 +15,7 @@ function(columba_fuzz_coverage target folder)
   set_source_files_properties(${sources} TARGET_DIRECTORY ${target} PROPERTIES
     COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
 endfunction()
-columba_fuzz_coverage(columba_framework framework src/json_text.cpp src/pipeline.cpp
+columba_fuzz_coverage(columba_framework framework src/json_text.cpp src/pipeline_spec.cpp
                       src/budget.cpp)
 columba_fuzz_coverage(columba_campaign framework/campaign src/spec.cpp src/results.cpp
                       src/record_check.cpp)

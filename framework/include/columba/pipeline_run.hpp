@@ -1,0 +1,59 @@
+#pragma once
+// Running a pipeline (columba/pipeline.hpp tells what a pipeline is): run_pipeline and what it
+// reports per stage and per start.
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "columba/pipeline_spec.hpp"
+#include "columba/registry.hpp"
+#include "columba/result.hpp"
+#include "columba/run.hpp"
+
+namespace columba {
+
+// One start of a multi-start stage.
+struct StartResult {
+  double cost_in = 0.0;
+  double cost_out = 0.0;
+  std::int64_t evaluations = 0;
+  StopReason stop_reason = StopReason::finished;
+};
+
+struct StageResult {
+  std::string solver;
+  std::string version;
+  std::string summary;     // the solver's extra_info(): its settings in one line
+  nlohmann::json options;  // after defaults
+  double cost_in = 0.0;    // +inf for a cold start
+  double cost_out = 0.0;
+  std::int64_t evaluations = 0;
+  std::int64_t iterations = 0;
+  double seconds = 0.0;
+  StopReason stop_reason = StopReason::finished;
+  std::vector<StartResult> starts;     // one per start refined (a single entry for a plain stage)
+  std::optional<double> cost_seconds;  // in the problem's work, when the run times it
+  // Why the stage never ran ("no evaluations left in the pipeline's budget", "the target was
+  // reached"); empty when it ran. A stage that does not run still has its row, with no
+  // evaluations and cost_out = cost_in, so that nothing the user asked for vanishes silently.
+  std::string not_run;
+};
+
+struct PipelineResult {
+  Result result;  // totals over the stages; the trace is the stages' traces end to end
+  std::vector<StageResult> stages;
+};
+
+// Every stage has its StageResult, in order, including those that did not run (see not_run).
+// Stage k runs with seed derive_seed(settings.seed, {"stage"}, k) for k > 0 and settings.seed for
+// the first, so a one-stage pipeline is exactly a plain run. Every solver is made, and its
+// requirements checked, before the first stage starts.
+PipelineResult run_pipeline(const Registry& registry, const Problem& problem,
+                            const PipelineSpec& spec, const RunSettings& settings);
+
+nlohmann::json to_json(const StageResult& stage);
+
+}  // namespace columba

@@ -1,0 +1,159 @@
+// The pipeline's specification: its text and JSON forms, and command-line options per stage.
+
+#include "columba/pipeline_spec.hpp"
+
+#include <exception>
+#include <string>
+
+#include "columba/error.hpp"
+
+namespace columba {
+
+namespace {
+
+std::string trim(const std::string& text) {
+  const auto first = text.find_first_not_of(" \t\n");
+  if (first == std::string::npos) return {};
+  return text.substr(first, text.find_last_not_of(" \t\n") - first + 1);
+}
+
+constexpr int kMaxStarts = 1000;
+
+// A start count from JSON (an integer) or the command line (its text).
+int parse_starts(const nlohmann::json& value, const std::string& where) {
+  long long starts = 0;
+  bool ok = value.is_number_integer();
+  if (ok) starts = value.get<long long>();
+  if (value.is_string()) {
+    const std::string text = value.get<std::string>();
+    std::size_t used = 0;
+    try {
+      starts = std::stoll(text, &used);
+      ok = used == text.size();
+    } catch (const std::exception&) {
+      ok = false;
+    }
+  }
+  if (!ok || starts < 1 || starts > kMaxStarts)
+    throw usage_error(where + ": \"starts\" must be an integer in [1, " +
+                      std::to_string(kMaxStarts) + "], got " + value.dump());
+  return static_cast<int>(starts);
+}
+
+StageSpec stage_from_json(const nlohmann::json& json, const std::string& where) {
+  if (json.is_string()) return {json.get<std::string>(), nlohmann::json::object(), {}, 1};
+  if (!json.is_object() || !json.contains("solver") || !json["solver"].is_string())
+    throw usage_error(where + ": a stage must be a solver name or an object with a \"solver\" key");
+  StageSpec stage;
+  stage.solver = json["solver"].get<std::string>();  // before "budget", which sorts first
+  for (const auto& [key, value] : json.items()) {
+    if (key == "solver") {
+      stage.solver = value.get<std::string>();
+    } else if (key == "options") {
+      if (!value.is_object()) throw usage_error(where + ": stage \"options\" must be an object");
+      stage.options = value;
+    } else if (key == "budget") {
+      stage.budget = budget_from_json(value, where + " (stage '" + stage.solver + "')");
+    } else if (key == "starts") {
+      stage.starts = parse_starts(value, where + " (stage '" + stage.solver + "')");
+    } else {
+      throw usage_error(where + ": unknown stage key \"" + key +
+                        "\"; valid keys: solver, options, budget, starts");
+    }
+  }
+  return stage;
+}
+
+}  // namespace
+
+std::string PipelineSpec::text() const {
+  std::string all;
+  for (const auto& stage : stages) all += (all.empty() ? "" : " -> ") + stage.solver;
+  return all;
+}
+
+PipelineSpec parse_pipeline(const std::string& text) {
+  PipelineSpec spec;
+  std::size_t begin = 0;
+  for (;;) {
+    const auto arrow = text.find("->", begin);
+    const std::string name =
+        trim(text.substr(begin, arrow == std::string::npos ? std::string::npos : arrow - begin));
+    if (name.empty()) throw usage_error("pipeline '" + text + "' has an empty stage");
+    spec.stages.push_back({name, nlohmann::json::object(), {}, 1});
+    if (arrow == std::string::npos) break;
+    begin = arrow + 2;
+  }
+  return spec;
+}
+
+PipelineSpec pipeline_from_json(const nlohmann::json& json, const std::string& where) {
+  PipelineSpec spec;
+  const nlohmann::json* stages = &json;
+  if (json.is_object()) {
+    for (const auto& [key, value] : json.items())
+      if (key != "stages" && key != "budget")
+        throw usage_error(where + ": unknown pipeline key \"" + key +
+                          "\"; valid keys: stages, budget");
+    if (!json.contains("stages")) throw usage_error(where + ": missing key \"stages\"");
+    stages = &json["stages"];
+    if (json.contains("budget")) spec.budget = budget_from_json(json["budget"], where);
+  } else if (json.is_string()) {
+    return parse_pipeline(json.get<std::string>());
+  }
+  if (!stages->is_array() || stages->empty())
+    throw usage_error(where + ": \"stages\" must be a non-empty array");
+  for (const auto& stage : *stages) spec.stages.push_back(stage_from_json(stage, where));
+  return spec;
+}
+
+nlohmann::json to_json(const PipelineSpec& spec) {
+  nlohmann::json stages = nlohmann::json::array();
+  for (const auto& s : spec.stages)
+    stages.push_back({{"solver", s.solver},
+                      {"options", s.options},
+                      {"budget", to_json(s.budget)},
+                      {"starts", s.starts}});
+  return {{"stages", stages}, {"budget", to_json(spec.budget)}};
+}
+
+namespace {
+
+// "starts" is the pipeline's own stage setting, not a solver option.
+void set_stage_option(StageSpec& stage, const std::string& option, const nlohmann::json& value) {
+  if (option == "starts") {
+    stage.starts = parse_starts(value, "--solver-opt " + stage.solver + ".starts");
+  } else {
+    stage.options[option] = value;
+  }
+}
+
+}  // namespace
+
+void apply_stage_options(PipelineSpec& spec, const nlohmann::json& key_values) {
+  for (const auto& [key, value] : key_values.items()) {
+    if (spec.stages.size() == 1) {
+      set_stage_option(spec.stages.front(), key, value);
+      continue;
+    }
+    const auto dot = key.rfind('.');
+    if (dot == std::string::npos)
+      throw usage_error("--solver-opt " + key + ": the pipeline '" + spec.text() +
+                        "' has several stages; name the stage, e.g. 1." + key + " or " +
+                        spec.stages.front().solver + "." + key);
+    const std::string stage_name = key.substr(0, dot);
+    const std::string option = key.substr(dot + 1);
+    bool applied = false;
+    for (std::size_t i = 0; i < spec.stages.size(); ++i) {
+      if (stage_name == std::to_string(i + 1) || stage_name == spec.stages[i].solver) {
+        set_stage_option(spec.stages[i], option, value);
+        applied = true;
+      }
+    }
+    if (!applied)
+      throw usage_error("--solver-opt " + key + ": no stage '" + stage_name + "' in pipeline '" +
+                        spec.text() + "' (use a 1-based index or a solver name)");
+  }
+}
+
+}  // namespace columba
