@@ -137,12 +137,39 @@ ConstrainedValue Evaluator::evaluate_constrained_with_derivatives(ConstVectorRef
     return problem_.evaluate_constrained_with_derivatives(x, constraints, objective_gradient,
                                                           jacobian);
   });
+  const bool finite_jacobian =
+      jacobian == nullptr || Eigen::Map<const Vector>(jacobian, n * m).allFinite();
+  return accept_derivatives(value, x, constraints,
+                            objective_gradient.allFinite() && finite_jacobian);
+}
+
+ConstrainedValue Evaluator::evaluate_constrained_with_sparse_jacobian(ConstVectorRef x,
+                                                                      VectorRef constraints,
+                                                                      VectorRef objective_gradient,
+                                                                      VectorRef values) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  if (remaining() == 0) {
+    constraints.setConstant(inf);
+    objective_gradient.setZero();
+    values.setZero();
+    return {inf, inf};
+  }
+  ++evaluations_;
+  ConstrainedValue value = timed(*this, problem_, x, [&] {
+    return problem_.evaluate_constrained_with_sparse_jacobian(x, constraints, objective_gradient,
+                                                              values);
+  });
+  return accept_derivatives(value, x, constraints,
+                            objective_gradient.allFinite() && values.allFinite());
+}
+
+ConstrainedValue Evaluator::accept_derivatives(ConstrainedValue value, ConstVectorRef x,
+                                               ConstVectorRef constraints,
+                                               bool finite_derivatives) {
   value.cost = checked(value.cost, x);
   value.objective = checked(value.objective, x);
   check_constrained(constraints, x);
-  const bool finite_jacobian =
-      jacobian == nullptr || Eigen::Map<const Vector>(jacobian, n * m).allFinite();
-  if (!objective_gradient.allFinite() || !finite_jacobian)
+  if (!finite_derivatives)
     throw Error(
         "problem '" + problem_.name() +
         "' returned a non-finite derivative of its constrained form at x = " + point_text(x));

@@ -7,9 +7,10 @@
 // the Evaluator times the problem's work (its CostClock is inlined into the planners) and
 // Result carries cost_seconds; a plugin also records the Eigen settings that decide how Eigen
 // allocates and lays out vectors (`columba_eigen_abi`, columba/eigen_abi.hpp), which the registry
-// compares next. Version 5: Random runs eight lanes (its buffer and state grew).
+// compares next. Version 5: Random runs eight lanes (its buffer and state grew). Version 6: Problem
+// gained the sparse constraint Jacobian (three virtuals in its constrained form).
 
-#define COLUMBA_ABI_VERSION 5
+#define COLUMBA_ABI_VERSION 6
 
 namespace columba {
 inline constexpr int kAbiVersion = COLUMBA_ABI_VERSION;

@@ -73,6 +73,12 @@ class Evaluator {
   ConstrainedValue evaluate_constrained_with_derivatives(ConstVectorRef x, VectorRef constraints,
                                                          VectorRef objective_gradient,
                                                          double* jacobian);
+  // The same with the Jacobian's values at the entries of problem().constraint_jacobian_structure()
+  // (values has the structure's size; requires has_constraint_derivatives()).
+  ConstrainedValue evaluate_constrained_with_sparse_jacobian(ConstVectorRef x,
+                                                             VectorRef constraints,
+                                                             VectorRef objective_gradient,
+                                                             VectorRef values);
   // Every column of a D x N population, in parallel like evaluate_batch(): the objectives
   // f and the violations Σ_i max(0, g_i − tolerance) (0 exactly when the column is feasible).
   // Columns beyond the budget get +inf for both.
@@ -135,6 +141,9 @@ class Evaluator {
  private:
   double checked(double cost, ConstVectorRef x) const;
   void check_constrained(ConstVectorRef constraints, ConstVectorRef x) const;
+  // The checks and the best-point update after a constrained evaluation with derivatives.
+  ConstrainedValue accept_derivatives(ConstrainedValue value, ConstVectorRef x,
+                                      ConstVectorRef constraints, bool finite_derivatives);
   void consider(double cost, ConstVectorRef x, bool feasible);
   void consider(double cost, ConstVectorRef x) { consider(cost, x, !std::isinf(cost)); }
   void for_each_column(Eigen::Index k, const std::function<void(std::size_t)>& column);

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "columba/export.hpp"
 #include "columba/types.hpp"
@@ -24,6 +25,13 @@ struct Bounds {
   Eigen::Index dimension() const { return lower.size(); }
   bool contains(ConstVectorRef x) const;
   Vector clamp(ConstVectorRef x) const;
+};
+
+// One entry of a sparse constraint Jacobian: ∂g_row/∂x_column.
+struct JacobianEntry {
+  Eigen::Index row = 0;
+  Eigen::Index column = 0;
+  friend bool operator==(const JacobianEntry&, const JacobianEntry&) = default;
 };
 
 // One evaluation of a constrained form: the objective f(x) and, from the same pass, the problem's
@@ -86,6 +94,29 @@ class COLUMBA_EXPORT Problem {
                                                                  VectorRef constraints,
                                                                  VectorRef objective_gradient,
                                                                  double* jacobian) const;
+  // The sparse Jacobian of g, for large problems whose Jacobian is mostly zeros (uav_path's is
+  // banded: a row touches the waypoints of one or two segments); interior-point refiners (IPOPT)
+  // factorise it as a sparse matrix. Every problem with has_constraint_derivatives() can be asked
+  // for it: the defaults list every entry and copy the dense evaluation, so a solver never needs
+  // two code paths. has_sparse_constraint_jacobian() is true when the problem lists its own
+  // nonzeros (override the two calls below); false, the default, when only the dense defaults
+  // stand behind them, which fill all m·n entries per evaluation.
+  virtual bool has_sparse_constraint_jacobian() const { return false; }
+  // The entries of ∂g/∂x that may be nonzero anywhere in the bounds, sorted by row then column,
+  // without duplicates, rows < constraint_count(), columns < dimension()
+  // (check_jacobian_structure() tests all that). Called once per solve: it fixes the layout of
+  // every values call below. An entry may be zero at some x; a nonzero outside it is a bug in the
+  // problem. The default lists every entry, row-major.
+  virtual std::vector<JacobianEntry> constraint_jacobian_structure() const;
+  // Writes g into constraints, ∇f into objective_gradient (size dimension()) and the Jacobian's
+  // values at the structure's entries, in its order, into values (size: the structure's), and
+  // returns f and the cost. Thread-safe like evaluate(); should not allocate. The default's
+  // structure is the dense row-major layout, so it calls evaluate_constrained_with_derivatives()
+  // with values as the Jacobian buffer.
+  virtual ConstrainedValue evaluate_constrained_with_sparse_jacobian(ConstVectorRef x,
+                                                                     VectorRef constraints,
+                                                                     VectorRef objective_gradient,
+                                                                     VectorRef values) const;
   // A point with the same cost as x in the form a local constrained solve should start from:
   // uav_path sorts its waypoints along the track, so that the order constraints hold at the
   // start. The default returns x.
@@ -107,5 +138,10 @@ class COLUMBA_EXPORT Problem {
   // The best cost known for this instance (a benchmark's optimum, a map's best known path).
   virtual std::optional<double> best_known_cost() const { return std::nullopt; }
 };
+
+// Throws an Error naming the problem and the first offending entry unless structure is sorted by
+// row then column, has no duplicates and lies inside constraint_count() x dimension().
+COLUMBA_EXPORT void check_jacobian_structure(const Problem& problem,
+                                             const std::vector<JacobianEntry>& structure);
 
 }  // namespace columba
