@@ -36,8 +36,64 @@ void add_check_derivative(const Model& m, const Workspace& ws, int check, double
     add_vertex_adjoint(m, ws, b.b, b.weight_b * gx, b.weight_b * gy, b.weight_b * gz, row);
 }
 
-void terrain_rows(const Model& m, Workspace& ws, double* g, double* jacobian) {
-  const int n = m.check_count(), d = m.dimension();
+// Calls emit(column, weight, coordinate) for the band entries of a row on check point `check`
+// that ∂g/∂(check point) reaches through its first `coordinates` of (u, v, h): in column order,
+// which is coordinate-major, then waypoint. Vertex P_j is waypoint j − 1 of a sorted vector; the
+// fixed endpoints have no column.
+template <class Emit>
+void for_each_band_entry(const Model& m, int check, int coordinates, Emit&& emit) {
+  const Blend b = blend_of(m, check);
+  const bool has_a = b.a >= 1 && b.a <= m.waypoints;
+  const bool has_b = b.weight_b != 0 && b.b >= 1 && b.b <= m.waypoints;
+  for (int c = 0; c < coordinates; ++c) {
+    if (has_a) emit(c * m.waypoints + b.a - 1, b.weight_a, c);
+    if (has_b) emit(c * m.waypoints + b.b - 1, b.weight_b, c);
+  }
+}
+
+// Terrain rows depend on (u, v, h) of their check point, threat rows on (u, v) only.
+constexpr int kTerrainCoordinates = 3, kThreatCoordinates = 2;
+
+// Where the derivatives of the terrain and threat rows go: the dense row-major Jacobian.
+struct DenseRows {
+  double* jacobian;
+  int dimension;
+  void add(const Model& m, const Workspace& ws, int row, int check, double gx, double gy, double gz,
+           int) const {
+    add_check_derivative(m, ws, check, gx, gy, gz,
+                         jacobian + static_cast<std::ptrdiff_t>(row) * dimension);
+  }
+  void skip(const Model&, int, int) const {}
+  void order_row(int row, int i) const {
+    jacobian[static_cast<std::ptrdiff_t>(row) * dimension + i] = 1.0;
+    jacobian[static_cast<std::ptrdiff_t>(row) * dimension + i + 1] = -1.0;
+  }
+};
+
+// ... or the band's values, in the order of jacobian_structure(), written as the rows come.
+// Each term is formed as add_vertex_adjoint forms it, so a sorted vector gets the dense bits.
+struct BandValues {
+  double* values;
+  std::ptrdiff_t next = 0;
+  void add(const Model& m, const Workspace&, int, int check, double gx, double gy, double gz,
+           int coordinates) {
+    for_each_band_entry(m, check, coordinates, [&](int, double w, int c) {
+      const double ax = w * gx, ay = w * gy;
+      values[next++] = c == 0 ? ax * m.ex + ay * m.ey : c == 1 ? ax * m.nx + ay * m.ny : w * gz;
+    });
+  }
+  void skip(const Model& m, int check, int coordinates) {
+    for_each_band_entry(m, check, coordinates, [&](int, double, int) { values[next++] = 0.0; });
+  }
+  void order_row(int, int) {
+    values[next++] = 1.0;
+    values[next++] = -1.0;
+  }
+};
+
+template <class Rows>
+void terrain_rows(const Model& m, Workspace& ws, double* g, Rows* rows) {
+  const int n = m.check_count();
   for (int p = 0; p < m.terrain->pieces(); ++p) {
     double* z = ws.piece_z.data() + p * n;
     double* dx = ws.piece_dx.data() + p * n;
@@ -45,37 +101,55 @@ void terrain_rows(const Model& m, Workspace& ws, double* g, double* jacobian) {
     m.terrain->piece_heights(p, static_cast<std::size_t>(n), ws.x.data(), ws.y.data(), z, dx, dy);
     for (int j = 0; j < n; ++j) {
       g[p * n + j] = z[j] + m.clearance - ws.z[j];
-      if (jacobian != nullptr)
-        add_check_derivative(m, ws, j, dx[j], dy[j], -1.0,
-                             jacobian + static_cast<std::ptrdiff_t>(p * n + j) * d);
+      if (rows != nullptr) rows->add(m, ws, p * n + j, j, dx[j], dy[j], -1.0, kTerrainCoordinates);
     }
   }
 }
 
-void threat_rows(const Model& m, const Workspace& ws, double* g, double* jacobian) {
-  const int n = m.check_count(), d = m.dimension();
+template <class Rows>
+void threat_rows(const Model& m, const Workspace& ws, int first_row, double* g, Rows* rows) {
+  const int n = m.check_count();
   for (int k = 0; k < m.threat_count(); ++k) {
     for (int j = 0; j < n; ++j) {
       const double ox = ws.x[j] - m.threat_x[k], oy = ws.y[j] - m.threat_y[k];
       const double distance = std::sqrt(ox * ox + oy * oy);
       const int row = k * n + j;
       g[row] = m.threat_radius[k] - std::max(distance, kMinThreatDistance);
-      if (jacobian != nullptr && distance > kMinThreatDistance)
-        add_check_derivative(m, ws, j, -ox / distance, -oy / distance, 0.0,
-                             jacobian + static_cast<std::ptrdiff_t>(row) * d);
+      if (rows == nullptr) continue;
+      if (distance > kMinThreatDistance)
+        rows->add(m, ws, first_row + row, j, -ox / distance, -oy / distance, 0.0,
+                  kThreatCoordinates);
+      else
+        rows->skip(m, j, kThreatCoordinates);
     }
   }
 }
 
-void order_rows(const Model& m, const double* decision, double* g, double* jacobian) {
-  const int d = m.dimension();
+// g_i = u_i − u_{i+1}, whose entries are (i, i) = 1 and (i, i + 1) = −1.
+template <class Rows>
+void order_rows(const Model& m, const double* decision, int first_row, double* g, Rows* rows) {
   for (int i = 0; i + 1 < m.waypoints; ++i) {
     g[i] = decision[i] - decision[i + 1];
-    if (jacobian != nullptr) {
-      jacobian[static_cast<std::ptrdiff_t>(i) * d + i] = 1.0;
-      jacobian[static_cast<std::ptrdiff_t>(i) * d + i + 1] = -1.0;
-    }
+    if (rows != nullptr) rows->order_row(first_row + i, i);
   }
+}
+
+// f, J and every row of g, with the terrain and threat derivatives into `rows` when not null.
+template <class Rows>
+ConstrainedValue evaluate_rows(const Model& m, const double* decision, bool order, double* g,
+                               double* objective_gradient, Rows* rows) {
+  Workspace& ws = thread_workspace(m);
+  const CostTerms terms = objective_gradient != nullptr
+                              ? terms_and_gradient(m, decision, 0.0, objective_gradient, ws)
+                              : forward(m, decision, ws, false);
+  const int n = m.check_count();
+  const int terrain_end = m.terrain->pieces() * n, threat_end = terrain_end + m.threat_count() * n;
+  terrain_rows(m, ws, g, rows);
+  threat_rows(m, ws, terrain_end, g + terrain_end, rows);
+  if (order) order_rows(m, decision, threat_end, g + threat_end, rows);
+  const double objective =
+      m.c_length * terms.length + m.c_threat * terms.threat + m.c_altitude * terms.altitude;
+  return {objective, terms.total};
 }
 
 }  // namespace
@@ -87,26 +161,41 @@ int constraint_count(const Model& m, bool order) {
 
 ConstrainedValue evaluate_constrained(const Model& m, const double* decision, bool order, double* g,
                                       double* objective_gradient, double* jacobian) {
-  Workspace& ws = thread_workspace(m);
-  const CostTerms terms = objective_gradient != nullptr
-                              ? terms_and_gradient(m, decision, 0.0, objective_gradient, ws)
-                              : forward(m, decision, ws, false);
-  if (jacobian != nullptr)
-    std::fill_n(jacobian, static_cast<std::ptrdiff_t>(constraint_count(m, order)) * m.dimension(),
-                0.0);
-  const int n = m.check_count(), d = m.dimension();
-  const int terrain_end = m.terrain->pieces() * n, threat_end = terrain_end + m.threat_count() * n;
-  terrain_rows(m, ws, g, jacobian);
-  threat_rows(
-      m, ws, g + terrain_end,
-      jacobian == nullptr ? nullptr : jacobian + static_cast<std::ptrdiff_t>(terrain_end) * d);
+  if (jacobian == nullptr)
+    return evaluate_rows<DenseRows>(m, decision, order, g, objective_gradient, nullptr);
+  std::fill_n(jacobian, static_cast<std::ptrdiff_t>(constraint_count(m, order)) * m.dimension(),
+              0.0);
+  DenseRows rows{jacobian, m.dimension()};
+  return evaluate_rows(m, decision, order, g, objective_gradient, &rows);
+}
+
+std::vector<JacobianEntry> jacobian_structure(const Model& m, bool order) {
+  std::vector<JacobianEntry> structure;
+  Eigen::Index row = 0;
+  const auto band_row = [&](int check, int coordinates) {
+    for_each_band_entry(m, check, coordinates, [&](int column, double, int) {
+      structure.push_back({row, column});
+    });
+    ++row;
+  };
+  const int n = m.check_count();
+  for (int p = 0; p < m.terrain->pieces(); ++p)
+    for (int j = 0; j < n; ++j) band_row(j, kTerrainCoordinates);
+  for (int k = 0; k < m.threat_count(); ++k)
+    for (int j = 0; j < n; ++j) band_row(j, kThreatCoordinates);
   if (order)
-    order_rows(
-        m, decision, g + threat_end,
-        jacobian == nullptr ? nullptr : jacobian + static_cast<std::ptrdiff_t>(threat_end) * d);
-  const double objective =
-      m.c_length * terms.length + m.c_threat * terms.threat + m.c_altitude * terms.altitude;
-  return {objective, terms.total};
+    for (int i = 0; i + 1 < m.waypoints; ++i, ++row) {
+      structure.push_back({row, i});
+      structure.push_back({row, i + 1});
+    }
+  return structure;
+}
+
+ConstrainedValue evaluate_constrained_sparse(const Model& m, const double* decision, bool order,
+                                             double* g, double* objective_gradient,
+                                             double* values) {
+  BandValues rows{values};
+  return evaluate_rows(m, decision, order, g, objective_gradient, &rows);
 }
 
 Vector sorted_along_track(const Model& m, ConstVectorRef decision) {

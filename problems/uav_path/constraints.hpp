@@ -17,8 +17,17 @@
 // sorts a start so that they hold there. The rows at P_0 and P_{W+1} are constants (start and goal
 // are feasible by construction) and are kept so that the layout is the violation's.
 //
+// The sparse Jacobian is banded: a terrain row depends on (u, v, h) and a threat row on (u, v) of
+// the one or two waypoints its check point blends (a vertex, or the two ends of a segment), an
+// order row on u_i and u_{i+1}. Vertex P_j is waypoint j − 1 only on a vector sorted along the
+// track; the band is the exact Jacobian there, which is every point where the order rows hold.
+// Elsewhere the values are those at sorted_along_track(x) (the same path, the same g): the
+// waypoints' derivatives relabelled by their place along the track.
+//
 // Every derivative is exact (reverse mode through samples and the frame, as gradient.hpp) and
 // tested against central differences.
+
+#include <vector>
 
 #include "columba/problem.hpp"
 #include "model.hpp"
@@ -32,6 +41,15 @@ int constraint_count(const Model& model, bool order_rows);
 ConstrainedValue evaluate_constrained(const Model& model, const double* decision, bool order_rows,
                                       double* constraints, double* objective_gradient,
                                       double* jacobian);
+
+// The band's entries, sorted by row then column (columba::JacobianEntry's contract).
+std::vector<JacobianEntry> jacobian_structure(const Model& model, bool order_rows);
+
+// Writes g and ∇f as evaluate_constrained does, and the Jacobian's values at the entries of
+// jacobian_structure() (at sorted_along_track(decision); see above) into values.
+ConstrainedValue evaluate_constrained_sparse(const Model& model, const double* decision,
+                                             bool order_rows, double* constraints,
+                                             double* objective_gradient, double* values);
 
 // The decision vector with its waypoints sorted by u (stable): the same path, the same cost.
 Vector sorted_along_track(const Model& model, ConstVectorRef decision);

@@ -90,6 +90,19 @@ ConstrainedValue UavPathProblem::evaluate_constrained_with_derivatives(ConstVect
                                    objective_gradient.data(), jacobian);
 }
 
+std::vector<JacobianEntry> UavPathProblem::constraint_jacobian_structure() const {
+  if (!order_constraints_) return Problem::constraint_jacobian_structure();
+  return jacobian_structure(model_, order_constraints_);
+}
+
+ConstrainedValue UavPathProblem::evaluate_constrained_with_sparse_jacobian(
+    ConstVectorRef x, VectorRef g, VectorRef objective_gradient, VectorRef values) const {
+  if (!order_constraints_)
+    return Problem::evaluate_constrained_with_sparse_jacobian(x, g, objective_gradient, values);
+  return evaluate_constrained_sparse(model_, x.data(), order_constraints_, g.data(),
+                                     objective_gradient.data(), values.data());
+}
+
 Vector UavPathProblem::canonical_point(ConstVectorRef x) const {
   return sorted_along_track(model_, x);
 }

@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "columba/options.hpp"
 #include "columba/problem.hpp"
@@ -45,6 +46,15 @@ class UavPathProblem final : public Problem {
   ConstrainedValue evaluate_constrained_with_derivatives(ConstVectorRef x, VectorRef constraints,
                                                          VectorRef objective_gradient,
                                                          double* jacobian) const override;
+  // The banded sparse Jacobian (constraints.hpp), offered with the order rows, which keep a
+  // constrained solve on sorted vectors where the band is exact; without them the dense
+  // defaults stand in.
+  bool has_sparse_constraint_jacobian() const override { return order_constraints_; }
+  std::vector<JacobianEntry> constraint_jacobian_structure() const override;
+  ConstrainedValue evaluate_constrained_with_sparse_jacobian(ConstVectorRef x,
+                                                             VectorRef constraints,
+                                                             VectorRef objective_gradient,
+                                                             VectorRef values) const override;
   // The waypoints sorted along the track: the same path, and the order rows hold.
   Vector canonical_point(ConstVectorRef x) const override;
 

@@ -253,6 +253,34 @@ TEST_P(EveryConstrainedProblem, DerivativesMatchCentralDifferences) {
   }
 }
 
+// The sparse Jacobian through the Problem defaults: every entry, row-major, with the dense
+// evaluation's values bit for bit, so a sparse solver runs on these problems unchanged.
+TEST_P(EveryConstrainedProblem, SparseJacobianDefaultsToTheDenseEntries) {
+  const Known& known = GetParam();
+  const auto problem = make(known.name);
+  const Eigen::Index n = known.n, m = known.m;
+  EXPECT_FALSE(problem->has_sparse_constraint_jacobian());
+  const std::vector<JacobianEntry> structure = problem->constraint_jacobian_structure();
+  ASSERT_EQ(structure.size(), static_cast<std::size_t>(m * n));
+  EXPECT_NO_THROW(check_jacobian_structure(*problem, structure));
+  for (const Vector& x : sample_points(*problem, 5, 13)) {
+    Vector constraints(m), gradient(n), values(m * n);
+    const ConstrainedValue sparse =
+        problem->evaluate_constrained_with_sparse_jacobian(x, constraints, gradient, values);
+    Vector dense_constraints(m), dense_gradient(n);
+    RowMajorMatrix jacobian(m, n);
+    const ConstrainedValue dense = problem->evaluate_constrained_with_derivatives(
+        x, dense_constraints, dense_gradient, jacobian.data());
+    EXPECT_EQ(sparse.objective, dense.objective);
+    EXPECT_EQ(sparse.cost, dense.cost);
+    EXPECT_EQ(constraints, dense_constraints);
+    EXPECT_EQ(gradient, dense_gradient);
+    for (std::size_t k = 0; k < structure.size(); ++k)
+      EXPECT_EQ(values(static_cast<Eigen::Index>(k)),
+                jacobian(structure[k].row, structure[k].column));
+  }
+}
+
 // Away from the kinks (random points are), the penalised cost's gradient is ∇f + penalty Σ ∇g_i
 // over the violated constraints. A small weight keeps the differences well conditioned.
 TEST_P(EveryConstrainedProblem, PenalisedGradientMatchesCentralDifferences) {
