@@ -24,6 +24,7 @@ option(COLUMBA_WITH_GDAL "Build the raster terrain library (problems/raster) and
 option(COLUMBA_WITH_MPI "Spread campaigns over MPI ranks (framework/campaign)" ON)
 option(COLUMBA_WITH_OMPL "Build the OMPL planners (plugins/ompl)" ON)
 option(COLUMBA_WITH_PAGMO "Build the pagmo 2 algorithms (plugins/pagmo)" ON)
+option(COLUMBA_WITH_IPOPT "Build the IPOPT refiner (plugins/ipopt)" ON)
 
 # Our warnings, linked PRIVATE to every target of this tree (see the end of this file), so that
 # neither a third party building against the SDK nor Eigen's headers inherit them.
@@ -81,6 +82,20 @@ columba_optional_dependency(NLOPT NLopt)
 columba_optional_dependency(GDAL GDAL)
 columba_optional_dependency(OMPL ompl)
 columba_optional_dependency(PAGMO pagmo)
+# IPOPT ships no CMake package on Debian, only a pkg-config file (coinor-libipopt-dev).
+set(COLUMBA_HAVE_IPOPT OFF)
+if(COLUMBA_WITH_IPOPT)
+  find_package(PkgConfig QUIET)
+  if(PkgConfig_FOUND)
+    pkg_check_modules(IPOPT QUIET IMPORTED_TARGET ipopt)
+  endif()
+  if(IPOPT_FOUND)
+    set(COLUMBA_HAVE_IPOPT ON)
+  else()
+    message(STATUS "Columba: ipopt (pkg-config) not found; what needs it is skipped "
+                   "(COLUMBA_WITH_IPOPT=OFF silences this)")
+  endif()
+endif()
 # Only MPI's C interface is used (the project enables no C compiler, hence the CXX component
 # without the deprecated C++ bindings).
 set(MPI_CXX_SKIP_MPICXX ON CACHE BOOL "Skip the MPI C++ bindings")
@@ -95,6 +110,7 @@ add_subdirectory(framework/campaign)
 
 # The folders that need an optional dependency, and which one.
 set(columba_needs_plugins/ceres CERES)
+set(columba_needs_plugins/ipopt IPOPT)
 set(columba_needs_plugins/nlopt NLOPT)
 set(columba_needs_plugins/ompl OMPL)
 set(columba_needs_plugins/pagmo PAGMO)

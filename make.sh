@@ -19,7 +19,7 @@ readonly PACKAGES=(
   libeigen3-dev libnlopt-cxx-dev libceres-dev libboost-dev libboost-filesystem-dev
   nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   libgdal-dev gdal-bin proj-bin gnuplot-nox libopenmpi-dev openmpi-bin libompl-dev ompl-demos
-  libpagmo-dev clang-14 libclang-rt-14-dev
+  libpagmo-dev coinor-libipopt-dev clang-14 libclang-rt-14-dev
 )
 readonly BUILD_DIR=build
 # The sanitizer and fuzzer build: clang 14 (libFuzzer, and ASan's leak checker), -O1 -g so that

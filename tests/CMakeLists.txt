@@ -34,6 +34,7 @@ endfunction()
 # needs what plugins/ceres needs, columba_needs_* in the top-level CMakeLists.txt), and these.
 set(columba_tests_need_plugins/ceres GDAL)  # its UAV case needs uav_path
 set(columba_tests_need_plugins/nlopt GDAL)
+set(columba_tests_need_plugins/ipopt GDAL)  # its pipeline case runs on uav_path
 set(columba_tests_need_plugins/lattice GDAL)  # planned on uav_path
 set(columba_tests_need_plugins/ompl GDAL)  # planned on uav_path
 set(columba_tests_need_mission GDAL)  # missions of uav_path scenarios
