@@ -15,6 +15,7 @@ add_library(columba_framework SHARED
   src/json_text.cpp
   src/feasibility.cpp
   src/options.cpp
+  src/options_summary.cpp
   src/path.cpp
   src/pipeline.cpp
   src/plugin.cpp

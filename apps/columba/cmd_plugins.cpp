@@ -1,5 +1,10 @@
 // `columba plugins` and `columba plugins show NAME`.
 
+#include <sys/ioctl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
 #include <iostream>
 
 #include "cli_support.hpp"
@@ -40,14 +45,56 @@ std::string allowed_text(const OptionSpec& spec) {
   return {};
 }
 
-void list_plugins(const Registry& registry) {
-  TextTable table({"name", "kind", "version", "summary", "file"});
+// The listing's width: the terminal's when stdout is one, else $COLUMNS, else 120 characters.
+std::size_t listing_width() {
+  winsize size{};
+  if (isatty(STDOUT_FILENO) != 0 && ioctl(STDOUT_FILENO, TIOCGWINSZ, &size) == 0 && size.ws_col > 0)
+    return size.ws_col;
+  if (const char* columns = std::getenv("COLUMNS")) {
+    const long value = std::strtol(columns, nullptr, 10);
+    if (value > 0) return static_cast<std::size_t>(value);
+  }
+  return 120;
+}
+
+// `text` in at most `width` characters: cut at the last space that leaves room for "...".
+std::string cut_at_word(const std::string& text, std::size_t width) {
+  if (text.size() <= width) return text;
+  const std::size_t room = width > 3 ? width - 3 : 0;
+  std::size_t cut = text.rfind(' ', room);
+  if (cut == std::string::npos || cut == 0) cut = room;
+  return text.substr(0, cut) + "...";
+}
+
+// One row per component, the summary last and cut to fit the listing's width (at least 16
+// characters of it); `plugins show NAME` prints a whole one.
+void list_components(const Registry& registry) {
+  // The widths of the other four columns (at least their headers') and the four gaps of two.
+  std::size_t name = 4, kind = 4, version = 7, file = 4;
+  for (const auto& c : registry.components()) {
+    name = std::max(name, c.name.size());
+    kind = std::max(kind, std::string(to_string(c.kind)).size());
+    version = std::max(version, c.version.size());
+    file = std::max(file, c.file.filename().string().size());
+  }
+  const std::size_t fixed = name + kind + version + file + 4 * 2;
+  const std::size_t width = listing_width();
+  const std::size_t summary_width = width > fixed + 16 ? width - fixed : 16;
+  TextTable table({"name", "kind", "version", "file", "summary"});
+  bool cut = false;
   for (const auto kind : {ComponentKind::solver, ComponentKind::problem})
-    for (const auto& c : registry.components())
-      if (c.kind == kind)
-        table.add_row(
-            {c.name, to_string(c.kind), c.version, c.summary, c.file.filename().string()});
+    for (const auto& c : registry.components()) {
+      if (c.kind != kind) continue;
+      const std::string summary = cut_at_word(c.summary, summary_width);
+      cut = cut || summary != c.summary;
+      table.add_row({c.name, to_string(c.kind), c.version, c.file.filename().string(), summary});
+    }
   table.print(std::cout);
+  if (cut) std::cout << "\n(summaries cut to fit; `columba plugins show NAME` prints one whole)\n";
+}
+
+void list_plugins(const Registry& registry) {
+  list_components(registry);
   if (!registry.failures().empty()) {
     std::cout << "\nFiles that failed to load:\n";
     TextTable failures({"file", "reason"});

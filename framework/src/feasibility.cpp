@@ -6,14 +6,24 @@
 #include <sstream>
 #include <vector>
 
+#include "columba/choice_names.hpp"
+
 namespace columba {
+namespace {
+
+const ChoiceNames<ConstraintHandling>& handlings() {
+  static const ChoiceNames<ConstraintHandling> names{
+      {"penalty", ConstraintHandling::penalty},
+      {"feasibility", ConstraintHandling::feasibility},
+      {"epsilon", ConstraintHandling::epsilon}};
+  return names;
+}
+
+}  // namespace
 
 OptionSet& declare_constraint_handling(OptionSet& options) {
   return options
-      .choice("constraint_handling", ConstraintHandling::penalty,
-              {{"penalty", ConstraintHandling::penalty},
-               {"feasibility", ConstraintHandling::feasibility},
-               {"epsilon", ConstraintHandling::epsilon}},
+      .choice("constraint_handling", ConstraintHandling::penalty, handlings(),
               "penalty: the problem's cost; feasibility: Deb's rules on f and the violation; "
               "epsilon: Takahama and Sakai's epsilon-level comparison")
       .real("epsilon_cp", 5.0, Range::above(0.0),
@@ -33,10 +43,7 @@ void FeasibilityRule::add_requirements(Requirements& needs) const {
 
 std::string FeasibilityRule::describe() const {
   std::ostringstream out;
-  out << "constraint_handling = "
-      << (handling_ == ConstraintHandling::penalty       ? "penalty"
-          : handling_ == ConstraintHandling::feasibility ? "feasibility"
-                                                         : "epsilon");
+  out << "constraint_handling = " << name_of(handlings(), handling_);
   if (handling_ == ConstraintHandling::epsilon) out << " (cp = " << cp_ << ", tc = " << tc_ << ")";
   return out.str();
 }

@@ -1,22 +1,15 @@
 #include "ceres_solver.hpp"
 
-#include <sstream>
-
 #include "columba/error.hpp"
+#include "columba/options_summary.hpp"
 
 namespace columba::ceres_plugin {
 
+CeresSolver::CeresSolver(const MethodInfo& method, const Options& options)
+    : options_(options), settings_(read_settings(method.method, options)) {}
+
 std::string CeresSolver::extra_info() const {
-  std::ostringstream out;
-  out << name() << ", max_iterations = " << settings_.max_iterations
-      << ", function_tolerance = " << settings_.function_tolerance
-      << ", gradient_tolerance = " << settings_.gradient_tolerance
-      << ", parameter_tolerance = " << settings_.parameter_tolerance;
-  if (is_least_squares(settings_.method))
-    out << ", linear_solver = " << settings_.linear_solver
-        << ", num_threads = " << settings_.num_threads;
-  if (settings_.method == Method::dogleg) out << ", dogleg_type = " << settings_.dogleg_type;
-  return out.str();
+  return describe_options(ceres_plugin::options(settings_.method), options_);
 }
 
 Requirements CeresSolver::requirements() const {

@@ -19,14 +19,18 @@ namespace columba::ceres_plugin {
 
 class CeresSolver final : public Solver {
  public:
-  CeresSolver(Method method, const Options& options) : settings_(read_settings(method, options)) {}
+  static OptionSet options(const MethodInfo& method) {
+    return ceres_plugin::options(method.method);
+  }
+  CeresSolver(const MethodInfo& method, const Options& options);
 
-  std::string name() const override { return std::string("ceres:") + to_string(settings_.method); }
+  std::string name() const override { return "ceres:" + to_string(settings_.method); }
   std::string extra_info() const override;
   Requirements requirements() const override;
   Result solve(const Problem& problem, const std::vector<Vector>& start, Context& context) override;
 
  private:
+  Options options_;
   Settings settings_;
 };
 

@@ -74,7 +74,7 @@ StopReason solve_least_squares(const Settings& settings, const Problem& problem,
   const ceres::Solver::Options options = solver_options(settings, context, monitor);
   std::string invalid;
   if (!options.IsValid(&invalid))
-    throw Error("solver 'ceres:" + std::string(to_string(settings.method)) +
+    throw Error("solver 'ceres:" + to_string(settings.method) +
                 "': Ceres refused its options: " + invalid);
   ceres::Solver::Summary summary;
   ceres::Solve(options, &ceres_problem, &summary);

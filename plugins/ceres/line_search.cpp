@@ -68,7 +68,7 @@ StopReason solve_line_search(const Settings& settings, const Problem& problem, V
   const ceres::GradientProblemSolver::Options options = solver_options(settings, context, monitor);
   std::string invalid;
   if (!options.IsValid(&invalid))
-    throw Error("solver 'ceres:" + std::string(to_string(settings.method)) +
+    throw Error("solver 'ceres:" + to_string(settings.method) +
                 "': Ceres refused its options: " + invalid);
   ceres::GradientProblemSolver::Summary summary;
   ceres::Solve(options, gradient_problem, x.data(), &summary);

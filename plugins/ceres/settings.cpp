@@ -1,21 +1,26 @@
 #include "settings.hpp"
 
+#include <algorithm>
+
 namespace columba::ceres_plugin {
 
-const char* to_string(Method method) {
-  switch (method) {
-    case Method::lm:
-      return "lm";
-    case Method::dogleg:
-      return "dogleg";
-    case Method::lbfgs:
-      return "lbfgs";
-    case Method::bfgs:
-      return "bfgs";
-    case Method::ncg:
-      break;
-  }
-  return "ncg";
+const std::vector<MethodInfo>& methods() {
+  static const std::vector<MethodInfo> all{
+      {Method::lm, "lm", "Ceres Levenberg-Marquardt on the least-squares form, bounded"},
+      {Method::dogleg, "dogleg", "Ceres dogleg trust region on the least-squares form, bounded"},
+      {Method::lbfgs, "lbfgs", "Ceres L-BFGS line search on cost and gradient, result projected"},
+      {Method::bfgs, "bfgs", "Ceres BFGS line search on cost and gradient, result projected"},
+      {Method::ncg, "ncg",
+       "Ceres nonlinear conjugate gradients on cost and gradient, result projected"},
+  };
+  return all;
+}
+
+const std::string& to_string(Method method) {
+  const auto& all = methods();
+  return std::find_if(all.begin(), all.end(),
+                      [method](const MethodInfo& m) { return m.method == method; })
+      ->name;
 }
 
 bool is_least_squares(Method method) { return method == Method::lm || method == Method::dogleg; }

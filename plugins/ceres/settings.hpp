@@ -8,6 +8,7 @@
 //   ceres:ncg                   gradient; unbounded, the result is projected into the bounds
 
 #include <string>
+#include <vector>
 
 #include "columba/options.hpp"
 
@@ -15,7 +16,15 @@ namespace columba::ceres_plugin {
 
 enum class Method { lm, dogleg, lbfgs, bfgs, ncg };
 
-const char* to_string(Method method);  // "lm", ...
+// The methods, one row each: the component's name after "ceres:" and its one-line summary.
+struct MethodInfo {
+  Method method;
+  std::string name;
+  std::string summary;
+};
+const std::vector<MethodInfo>& methods();
+
+const std::string& to_string(Method method);  // "lm", ..., from methods()
 bool is_least_squares(Method method);
 
 struct Settings {

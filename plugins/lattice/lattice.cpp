@@ -62,9 +62,10 @@ class Lattice final : public Solver {
   std::string name() const override { return "lattice"; }
   std::string extra_info() const override {
     std::ostringstream out;
-    out << lateral_cells_ << " x " << vertical_cells_ << " cells, " << levels_
-        << " refinement levels (band " << band_ << "), slopes " << lateral_slope_ << " / "
-        << vertical_slope_;
+    // Said before the workspace is known, so the altitude settings are marked as 3-D only.
+    out << lateral_cells_ << " lateral cells, " << levels_ << " refinement levels (band " << band_
+        << "), lateral slope " << lateral_slope_ << "; in 3-D also " << vertical_cells_
+        << " vertical cells, vertical slope " << vertical_slope_;
     return out.str();
   }
   Requirements requirements() const override {

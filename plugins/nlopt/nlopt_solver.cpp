@@ -3,40 +3,14 @@
 #include <algorithm>
 #include <limits>
 #include <memory>
-#include <sstream>
 
 #include "columba/error.hpp"
+#include "columba/options_summary.hpp"
 
 namespace columba::nlopt {
 namespace {
 
 using OptimizerHandle = std::unique_ptr<nlopt_opt_s, decltype(&nlopt_destroy)>;
-
-const char* to_string(ConstraintChoice choice) {
-  switch (choice) {
-    case ConstraintChoice::explicit_constraints:
-      return "explicit";
-    case ConstraintChoice::penalty:
-      return "penalty";
-    case ConstraintChoice::automatic:
-      break;
-  }
-  return "auto";
-}
-
-const char* to_string(GradientChoice choice) {
-  switch (choice) {
-    case GradientChoice::analytic:
-      return "analytic";
-    case GradientChoice::central:
-      return "central";
-    case GradientChoice::forward:
-      return "forward";
-    case GradientChoice::automatic:
-      break;
-  }
-  return "auto";
-}
 
 // A failed nlopt_set_* call means the plugin passed a bad value (options are validated before),
 // so it is reported with NLopt's own message rather than ignored.
@@ -95,7 +69,7 @@ OptionSet NloptSolver::options(const Algorithm& algorithm) {
 }
 
 NloptSolver::NloptSolver(const Algorithm& algorithm, const Options& options)
-    : algorithm_(algorithm) {
+    : algorithm_(algorithm), options_(options) {
   settings_.xtol_rel = options.real("xtol_rel");
   settings_.ftol_rel = options.real("ftol_rel");
   settings_.ftol_abs = options.real("ftol_abs");
@@ -114,15 +88,7 @@ NloptSolver::NloptSolver(const Algorithm& algorithm, const Options& options)
 }
 
 std::string NloptSolver::extra_info() const {
-  std::ostringstream out;
-  out << name() << ", xtol_rel = " << settings_.xtol_rel << ", ftol_rel = " << settings_.ftol_rel
-      << ", ftol_abs = " << settings_.ftol_abs;
-  if (settings_.maxeval) out << ", maxeval = " << *settings_.maxeval;
-  if (algorithm_.uses_gradient()) out << ", gradient = " << to_string(settings_.gradient);
-  if (settings_.initial_step) out << ", initial_step = " << *settings_.initial_step;
-  if (algorithm_.constrained) out << ", constraints = " << to_string(settings_.constraints);
-  if (algorithm_.global()) out << ", population = " << settings_.population;
-  return out.str();
+  return describe_options(options(algorithm_), options_);
 }
 
 Requirements NloptSolver::requirements() const {

@@ -85,6 +85,7 @@ class NloptSolver final : public Solver {
   StopReason stop_reason(nlopt_result code, nlopt_opt optimizer) const;
 
   Algorithm algorithm_;
+  Options options_;
   Settings settings_;
 };
 

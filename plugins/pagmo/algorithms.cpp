@@ -51,6 +51,15 @@ void swarm(OptionSet& set) {
       .integer("neighb_param", 4, 1, std::nullopt, "topology parameter (lbest: the ring's degree)");
 }
 
+// pagmo's default (false) lets the evolution strategies sample outside the box, where no point
+// may become the run's best: on uav_path every such run ends infeasible. Clipping is the setting
+// that works on a bounded problem, so it is the default here.
+void force_bounds(OptionSet& set) {
+  set.boolean("force_bounds", true,
+              "clip the samples to the box (pagmo's default is false, which lets them out of the "
+              "box, where no point may become the run's best)");
+}
+
 template <class A>
 A swarm_algorithm(const Options& o, const Plan& p) {
   return A(p.length, o.real("omega"), o.real("eta1"), o.real("eta2"), o.real("max_vel"),
@@ -100,9 +109,7 @@ std::vector<Algorithm> table() {
          s.real("sigma0", 0.5, Range::left_open(0.0, 1.0),
                 "initial step size, as a fraction of the box's width");
          tolerances(s);
-         s.boolean("force_bounds", false,
-                   "clip the samples to the box (pagmo's default lets them out; points outside "
-                   "never become the run's best)");
+         force_bounds(s);
        },
        [](const Options& o, const Plan& p) {
          return pg::algorithm(pg::cmaes(p.length, o.real("cc"), o.real("cs"), o.real("c1"),
@@ -118,7 +125,7 @@ std::vector<Algorithm> table() {
          learning_rate(s, "eta_b", "learning rate of the covariance-matrix update");
          learning_rate(s, "sigma0", "initial step size, as a fraction of the box's width");
          tolerances(s);
-         s.boolean("force_bounds", false, "clip the samples to the box");
+         force_bounds(s);
        },
        [](const Options& o, const Plan& p) {
          return pg::algorithm(pg::xnes(p.length, o.real("eta_mu"), o.real("eta_sigma"),

@@ -3,6 +3,7 @@
 #include <optional>
 #include <sstream>
 
+#include "columba/choice_names.hpp"
 #include "columba/error.hpp"
 
 namespace columba::pio {
@@ -10,6 +11,37 @@ namespace columba::pio {
 namespace {
 
 Range open_unit() { return Range::open(0.0, 1.0); }
+
+// Each choice's names, used by its declaration and by describe().
+const ChoiceNames<CenterForm>& centres() {
+  static const ChoiceNames<CenterForm> names{{"weighted_mean", CenterForm::weighted_mean},
+                                             {"paper", CenterForm::paper}};
+  return names;
+}
+const ChoiceNames<SignDraw>& sign_draws() {
+  static const ChoiceNames<SignDraw> names{{"independent", SignDraw::independent},
+                                           {"paper", SignDraw::paper}};
+  return names;
+}
+const ChoiceNames<Init>& inits() {
+  static const ChoiceNames<Init> names{{"chaotic", Init::chaotic}, {"uniform", Init::uniform}};
+  return names;
+}
+const ChoiceNames<LandmarkRule>& landmarks() {
+  static const ChoiceNames<LandmarkRule> names{{"adaptive", LandmarkRule::adaptive},
+                                               {"halving", LandmarkRule::halving}};
+  return names;
+}
+const ChoiceNames<PopulationSchedule>& schedules() {
+  static const ChoiceNames<PopulationSchedule> names{{"geometric", PopulationSchedule::geometric},
+                                                     {"paper", PopulationSchedule::paper}};
+  return names;
+}
+const ChoiceNames<CompressionClock>& clocks() {
+  static const ChoiceNames<CompressionClock> names{{"phase", CompressionClock::phase},
+                                                   {"global", CompressionClock::global}};
+  return names;
+}
 
 }  // namespace
 
@@ -19,8 +51,7 @@ OptionSet& declare_common(OptionSet& set) {
       .integer("Nc2", 200, 2, 1e7,
                "last iteration Nc2 > Nc1; the landmark phase runs Nc1+1..Nc2 (Table 1: 200)")
       .real("R", 0.2, open_unit(), "constant map-and-compass factor in e^(-R t)")
-      .choice("landmark_center", CenterForm::weighted_mean,
-              {{"weighted_mean", CenterForm::weighted_mean}, {"paper", CenterForm::paper}},
+      .choice("landmark_center", CenterForm::weighted_mean, centres(),
               "landmark centre: weighted_mean = sum X F / sum F; paper = Eq. (14) with its extra "
               "1/N_p, which drags the centre to the origin");
   return declare_constraint_handling(set);
@@ -28,14 +59,13 @@ OptionSet& declare_common(OptionSet& set) {
 
 OptionSet& declare_quantum(OptionSet& set) {
   return set.real("q", 0.5, 0.0, 1.0, "epsilon(t) = 1 - q t / Nc1 (Eq. 12; Table 1: 0.5)")
-      .choice("sign_draw", SignDraw::independent,
-              {{"independent", SignDraw::independent}, {"paper", SignDraw::paper}},
+      .choice("sign_draw", SignDraw::independent, sign_draws(),
               "sign of the quantum step: independent fair draw, or paper = from phi > 0.5 (Eq. 9)");
 }
 
 OptionSet& declare_adaptive(OptionSet& set) {
   return set
-      .choice("init", Init::chaotic, {{"chaotic", Init::chaotic}, {"uniform", Init::uniform}},
+      .choice("init", Init::chaotic, inits(),
               "initial population: chaotic = logistic map (Eq. 16-17); uniform = U(bounds)")
       .integer("chaotic_pool", 1, 1, 1000,
                "k: generate k N chaotic vectors and keep the N best (all k N are evaluated)")
@@ -44,16 +74,13 @@ OptionSet& declare_adaptive(OptionSet& set) {
                "R(t) = 1/(a + b e^-tau), tau = -10 + 20 t/Nc1 (Eq. 18-19); false: constant R")
       .real("a", 1.0, Range::above(0.0), "a of Eq. (18); R tends to 1/a")
       .real("b", 100.0, 0.0, std::nullopt, "b of Eq. (18): how late R rises")
-      .choice("landmark", LandmarkRule::adaptive,
-              {{"adaptive", LandmarkRule::adaptive}, {"halving", LandmarkRule::halving}},
+      .choice("landmark", LandmarkRule::adaptive, landmarks(),
               "adaptive = gradual decrease + compression omega (Eq. 20-22); halving = PIO's "
               "N_p/2 (Eq. 13, 15)")
-      .choice("population_schedule", PopulationSchedule::geometric,
-              {{"geometric", PopulationSchedule::geometric}, {"paper", PopulationSchedule::paper}},
+      .choice("population_schedule", PopulationSchedule::geometric, schedules(),
               "adaptive landmark population: geometric = max(N_dec, ceil(w N_p)); paper = the "
               "constant w N - N_dec of Eq. (20)")
-      .choice("compression_clock", CompressionClock::phase,
-              {{"phase", CompressionClock::phase}, {"global", CompressionClock::global}},
+      .choice("compression_clock", CompressionClock::phase, clocks(),
               "omega = s + (1-s) cos(pi x): phase = x = (t-Nc1)/(Nc2-Nc1), omega 1 -> 2s-1; "
               "global = x = t/Nc2 (Eq. 21 literally)")
       .real("w", 0.8, 0.0, 1.0, "population decrease factor w (Eq. 20; Table 1: 0.8)")
@@ -117,24 +144,18 @@ std::string describe(const Settings& settings, Variant variant) {
   else
     out << ", R = " << settings.r;
   if (variant != Variant::pio)
-    out << ", q = " << settings.q
-        << ", sign_draw = " << (settings.sign == SignDraw::paper ? "paper" : "independent");
+    out << ", q = " << settings.q << ", sign_draw = " << name_of(sign_draws(), settings.sign);
   if (variant == Variant::aoqpio) {
+    out << ", init = " << name_of(inits(), settings.init);
     if (settings.init == Init::chaotic)
-      out << ", init = chaotic (mu = " << settings.mu << ", pool " << settings.chaotic_pool << ")";
-    else
-      out << ", init = uniform";
+      out << " (mu = " << settings.mu << ", pool " << settings.chaotic_pool << ")";
+    out << ", landmark = " << name_of(landmarks(), settings.landmark);
     if (settings.landmark == LandmarkRule::adaptive)
-      out << ", landmark = adaptive ("
-          << (settings.schedule == PopulationSchedule::paper ? "paper" : "geometric")
-          << " schedule, w = " << settings.w << ", N_dec = " << settings.n_dec
-          << ", s = " << settings.s << ", "
-          << (settings.clock == CompressionClock::global ? "global" : "phase") << " clock)";
-    else
-      out << ", landmark = halving";
+      out << " (" << name_of(schedules(), settings.schedule) << " schedule, w = " << settings.w
+          << ", N_dec = " << settings.n_dec << ", s = " << settings.s << ", "
+          << name_of(clocks(), settings.clock) << " clock)";
   }
-  out << ", landmark_center = "
-      << (settings.center == CenterForm::paper ? "paper" : "weighted_mean");
+  out << ", landmark_center = " << name_of(centres(), settings.center);
   if (settings.constraints.handling() != ConstraintHandling::penalty)
     out << ", " << settings.constraints.describe();
   return out.str();

@@ -1,6 +1,8 @@
 // `columba plugins` and `columba plugins show`, over the bundled plugins and over the test-plugin
 // cases given through COLUMBA_PLUGIN_PATH (broken files, an ABI mismatch, duplicate names).
 
+#include <cstdlib>
+
 #include "cli_test_support.hpp"
 #include "columba/abi.hpp"
 
@@ -20,15 +22,27 @@ TEST(CliPlugins, ListsPsoAndTheSevenBenchmarksWithKindVersionAndFile) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err, "");
   const std::string header = test::lines_of(r.out).at(0);
-  EXPECT_THAT(header, MatchesRegex("name +kind +version +summary +file *"));
-  EXPECT_THAT(row_of(r.out, "pso"), MatchesRegex("pso +solver +[0-9.]+ +.+ +columba_pso\\.so *"));
+  EXPECT_THAT(header, MatchesRegex("name +kind +version +file +summary *"));
+  EXPECT_THAT(row_of(r.out, "pso"), MatchesRegex("pso +solver +[0-9.]+ +columba_pso\\.so +.+"));
   for (const char* name : kBenchmarks)
-    EXPECT_THAT(
-        row_of(r.out, name),
-        MatchesRegex(std::string(name) + " +problem +[0-9.]+ +.+ +columba_benchmarks\\.so *"))
+    EXPECT_THAT(row_of(r.out, name),
+                MatchesRegex(std::string(name) + " +problem +[0-9.]+ +columba_benchmarks\\.so +.+"))
         << name;
   EXPECT_THAT(r.out, HasSubstr("Searched: " + test::plugin_dir().lexically_normal().string()));
   EXPECT_THAT(r.out, ::testing::Not(HasSubstr("failed to load")));
+}
+
+TEST(CliPlugins, TheListingFitsTheWidthWithSummariesCutAtAWord) {
+  ::setenv("COLUMNS", "120", 1);
+  const auto r = columba("plugins");
+  ::unsetenv("COLUMNS");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const std::string& line : test::lines_of(r.out)) {
+    if (line.empty()) break;  // the components' table ends at the first blank line
+    EXPECT_LE(line.size(), 120u) << line;
+  }
+  EXPECT_THAT(r.out, HasSubstr("...\n"));  // a cut summary ends in "...", at a word boundary
+  EXPECT_THAT(r.out, HasSubstr("`columba plugins show NAME` prints one whole"));
 }
 
 TEST(CliPlugins, ShowPsoGivesEveryOptionWithTypeDefaultAndRange) {
@@ -75,9 +89,9 @@ TEST(CliPlugins, PluginPathAddsFolders) {
   const auto r = columba("plugins", {"probes", "faulty"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(row_of(r.out, "random_search"),
-              MatchesRegex("random_search +solver +0\\.1\\.0 +.+columba_test_probes\\.so *"));
+              MatchesRegex("random_search +solver +0\\.1\\.0 +columba_test_probes\\.so +.+"));
   EXPECT_THAT(row_of(r.out, "nan_cost"),
-              MatchesRegex("nan_cost +problem +.+columba_test_faulty\\.so *"));
+              MatchesRegex("nan_cost +problem +.+columba_test_faulty\\.so +.+"));
   EXPECT_NE(row_of(r.out, "pso"), "");
   EXPECT_THAT(r.out, HasSubstr(test::test_plugin_dir("faulty").string()));
 }
