@@ -3,13 +3,13 @@
 #include "columba/error.hpp"
 #include "columba/options_summary.hpp"
 
-namespace columba::ceres_plugin {
+namespace columba::ceres {
 
 CeresSolver::CeresSolver(const MethodInfo& method, const Options& options)
     : options_(options), settings_(read_settings(method.method, options)) {}
 
 std::string CeresSolver::extra_info() const {
-  return describe_options(ceres_plugin::options(settings_.method), options_);
+  return describe_options(ceres::options(settings_.method), options_);
 }
 
 Requirements CeresSolver::requirements() const {
@@ -35,4 +35,4 @@ Result CeresSolver::solve(const Problem& problem, const std::vector<Vector>& sta
   return context.finish(reason);
 }
 
-}  // namespace columba::ceres_plugin
+}  // namespace columba::ceres

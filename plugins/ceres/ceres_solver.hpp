@@ -15,13 +15,11 @@
 #include "columba/solver.hpp"
 #include "settings.hpp"
 
-namespace columba::ceres_plugin {
+namespace columba::ceres {
 
 class CeresSolver final : public Solver {
  public:
-  static OptionSet options(const MethodInfo& method) {
-    return ceres_plugin::options(method.method);
-  }
+  static OptionSet options(const MethodInfo& method) { return ceres::options(method.method); }
   CeresSolver(const MethodInfo& method, const Options& options);
 
   std::string name() const override { return "ceres:" + to_string(settings_.method); }
@@ -41,4 +39,4 @@ StopReason solve_least_squares(const Settings& settings, const Problem& problem,
 StopReason solve_line_search(const Settings& settings, const Problem& problem, Vector x,
                              Context& context);
 
-}  // namespace columba::ceres_plugin
+}  // namespace columba::ceres

@@ -9,12 +9,12 @@
 #include "columba/error.hpp"
 #include "monitor.hpp"
 
-namespace columba::ceres_plugin {
+namespace columba::ceres {
 namespace {
 
 // Problem::residuals writes its Jacobian row-major, residual_count() x dimension(): exactly the
 // layout Ceres asks of a single parameter block, so Ceres' buffer is passed straight through.
-class ResidualCost final : public ceres::CostFunction {
+class ResidualCost final : public ::ceres::CostFunction {
  public:
   ResidualCost(const Problem& problem, Evaluator& evaluator, RunMonitor& monitor)
       : dimension_(problem.dimension()), evaluator_(evaluator), monitor_(monitor) {
@@ -39,16 +39,16 @@ class ResidualCost final : public ceres::CostFunction {
   RunMonitor& monitor_;
 };
 
-ceres::Solver::Options solver_options(const Settings& settings, Context& context,
-                                      RunMonitor& monitor) {
-  ceres::Solver::Options options;
+::ceres::Solver::Options solver_options(const Settings& settings, Context& context,
+                                        RunMonitor& monitor) {
+  ::ceres::Solver::Options options;
   apply_common(settings, context, monitor, options);
-  options.minimizer_type = ceres::TRUST_REGION;
+  options.minimizer_type = ::ceres::TRUST_REGION;
   options.trust_region_strategy_type =
-      settings.method == Method::lm ? ceres::LEVENBERG_MARQUARDT : ceres::DOGLEG;
+      settings.method == Method::lm ? ::ceres::LEVENBERG_MARQUARDT : ::ceres::DOGLEG;
   // The names come from a validated choice, spelled as Ceres spells its enums.
-  ceres::StringToLinearSolverType(settings.linear_solver, &options.linear_solver_type);
-  ceres::StringToDoglegType(settings.dogleg_type, &options.dogleg_type);
+  ::ceres::StringToLinearSolverType(settings.linear_solver, &options.linear_solver_type);
+  ::ceres::StringToDoglegType(settings.dogleg_type, &options.dogleg_type);
   options.num_threads = settings.num_threads;
   return options;
 }
@@ -64,23 +64,23 @@ StopReason solve_least_squares(const Settings& settings, const Problem& problem,
   // when the least-squares form is only a surrogate of the cost.
   monitor.evaluate_state();
 
-  ceres::Problem ceres_problem;
+  ::ceres::Problem ceres_problem;
   ceres_problem.AddResidualBlock(new ResidualCost(problem, evaluator, monitor), nullptr, x.data());
   const Bounds& bounds = problem.bounds();
   for (Eigen::Index i = 0; i < x.size(); ++i) {
     ceres_problem.SetParameterLowerBound(x.data(), static_cast<int>(i), bounds.lower[i]);
     ceres_problem.SetParameterUpperBound(x.data(), static_cast<int>(i), bounds.upper[i]);
   }
-  const ceres::Solver::Options options = solver_options(settings, context, monitor);
+  const ::ceres::Solver::Options options = solver_options(settings, context, monitor);
   std::string invalid;
   if (!options.IsValid(&invalid))
     throw Error("solver 'ceres:" + to_string(settings.method) +
                 "': Ceres refused its options: " + invalid);
-  ceres::Solver::Summary summary;
-  ceres::Solve(options, &ceres_problem, &summary);
+  ::ceres::Solver::Summary summary;
+  ::ceres::Solve(options, &ceres_problem, &summary);
   monitor.evaluate_state();
   monitor.rethrow_if_failed();
   return stop_reason(summary.termination_type);
 }
 
-}  // namespace columba::ceres_plugin
+}  // namespace columba::ceres

@@ -11,10 +11,10 @@
 #include "columba/error.hpp"
 #include "monitor.hpp"
 
-namespace columba::ceres_plugin {
+namespace columba::ceres {
 namespace {
 
-class GradientCost final : public ceres::FirstOrderFunction {
+class GradientCost final : public ::ceres::FirstOrderFunction {
  public:
   GradientCost(Eigen::Index dimension, Evaluator& evaluator, RunMonitor& monitor)
       : dimension_(dimension), evaluator_(evaluator), monitor_(monitor) {}
@@ -38,19 +38,19 @@ class GradientCost final : public ceres::FirstOrderFunction {
   RunMonitor& monitor_;
 };
 
-ceres::GradientProblemSolver::Options solver_options(const Settings& settings, Context& context,
-                                                     RunMonitor& monitor) {
-  ceres::GradientProblemSolver::Options options;
+::ceres::GradientProblemSolver::Options solver_options(const Settings& settings, Context& context,
+                                                       RunMonitor& monitor) {
+  ::ceres::GradientProblemSolver::Options options;
   apply_common(settings, context, monitor, options);
   switch (settings.method) {
     case Method::bfgs:
-      options.line_search_direction_type = ceres::BFGS;
+      options.line_search_direction_type = ::ceres::BFGS;
       break;
     case Method::ncg:
-      options.line_search_direction_type = ceres::NONLINEAR_CONJUGATE_GRADIENT;
+      options.line_search_direction_type = ::ceres::NONLINEAR_CONJUGATE_GRADIENT;
       break;
     default:
-      options.line_search_direction_type = ceres::LBFGS;
+      options.line_search_direction_type = ::ceres::LBFGS;
       break;
   }
   return options;
@@ -64,18 +64,19 @@ StopReason solve_line_search(const Settings& settings, const Problem& problem, V
   Evaluator& evaluator = context.evaluator();
   // Ceres' evaluations are true costs already: the monitor has no state to evaluate.
   RunMonitor monitor(context, nullptr, x.size());
-  const ceres::GradientProblem gradient_problem(new GradientCost(x.size(), evaluator, monitor));
-  const ceres::GradientProblemSolver::Options options = solver_options(settings, context, monitor);
+  const ::ceres::GradientProblem gradient_problem(new GradientCost(x.size(), evaluator, monitor));
+  const ::ceres::GradientProblemSolver::Options options =
+      solver_options(settings, context, monitor);
   std::string invalid;
   if (!options.IsValid(&invalid))
     throw Error("solver 'ceres:" + to_string(settings.method) +
                 "': Ceres refused its options: " + invalid);
-  ceres::GradientProblemSolver::Summary summary;
-  ceres::Solve(options, gradient_problem, x.data(), &summary);
+  ::ceres::GradientProblemSolver::Summary summary;
+  ::ceres::Solve(options, gradient_problem, x.data(), &summary);
   if (!problem.bounds().contains(x))
     monitor.guard([&] { evaluator.evaluate(ConstVectorRef(problem.bounds().clamp(x))); });
   monitor.rethrow_if_failed();
   return stop_reason(summary.termination_type);
 }
 
-}  // namespace columba::ceres_plugin
+}  // namespace columba::ceres

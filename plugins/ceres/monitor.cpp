@@ -4,13 +4,13 @@
 
 #include <mutex>
 
-namespace columba::ceres_plugin {
+namespace columba::ceres {
 
-ceres::CallbackReturnType RunMonitor::operator()(const ceres::IterationSummary& summary) {
+::ceres::CallbackReturnType RunMonitor::operator()(const ::ceres::IterationSummary& summary) {
   if (summary.iteration > 0 && summary.step_is_successful) evaluate_state();
   context_.end_iteration();
-  if (error_ || !context_.next_iteration_allowed()) return ceres::SOLVER_ABORT;
-  return ceres::SOLVER_CONTINUE;
+  if (error_ || !context_.next_iteration_allowed()) return ::ceres::SOLVER_ABORT;
+  return ::ceres::SOLVER_CONTINUE;
 }
 
 void RunMonitor::evaluate_state() {
@@ -21,16 +21,16 @@ void RunMonitor::evaluate_state() {
   guard([&] { context_.evaluator().evaluate(ConstVectorRef(last_evaluated_)); });
 }
 
-StopReason stop_reason(ceres::TerminationType type) {
+StopReason stop_reason(::ceres::TerminationType type) {
   switch (type) {
-    case ceres::CONVERGENCE:
-    case ceres::USER_SUCCESS:
+    case ::ceres::CONVERGENCE:
+    case ::ceres::USER_SUCCESS:
       return StopReason::converged;
-    case ceres::NO_CONVERGENCE:
+    case ::ceres::NO_CONVERGENCE:
       return StopReason::finished;
-    case ceres::USER_FAILURE:
+    case ::ceres::USER_FAILURE:
       return StopReason::observer;
-    case ceres::FAILURE:
+    case ::ceres::FAILURE:
       break;
   }
   return StopReason::failure;
@@ -43,4 +43,4 @@ void quiet_logging() {
   });
 }
 
-}  // namespace columba::ceres_plugin
+}  // namespace columba::ceres

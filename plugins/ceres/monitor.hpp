@@ -23,16 +23,16 @@
 #include "columba/result.hpp"
 #include "settings.hpp"
 
-namespace columba::ceres_plugin {
+namespace columba::ceres {
 
-class RunMonitor final : public ceres::IterationCallback {
+class RunMonitor final : public ::ceres::IterationCallback {
  public:
   // state: Ceres' parameter memory, whose true cost is evaluated after successful steps; null
   // when Ceres' own evaluations are already true costs (the line-search methods).
   RunMonitor(Context& context, const double* state, Eigen::Index dimension)
       : context_(context), state_(state), dimension_(dimension) {}
 
-  ceres::CallbackReturnType operator()(const ceres::IterationSummary& summary) override;
+  ::ceres::CallbackReturnType operator()(const ::ceres::IterationSummary& summary) override;
 
   // Runs `call` (a call into the evaluator) for Ceres; false tells Ceres the point could not be
   // evaluated.
@@ -65,7 +65,7 @@ class RunMonitor final : public ceres::IterationCallback {
 // CONVERGENCE -> converged; NO_CONVERGENCE (max_iterations or the time limit) -> finished, with
 // Context::finish naming a spent time budget; FAILURE -> failure; a callback abort (USER_FAILURE,
 // only ever the monitor's) -> observer, which finish() replaces by the budget that was spent.
-StopReason stop_reason(ceres::TerminationType type);
+StopReason stop_reason(::ceres::TerminationType type);
 
 // Ceres' INFO and WARNING lines off, once per process, unless the host program set glog up
 // itself (then its settings stand).
@@ -81,7 +81,7 @@ void apply_common(const Settings& settings, Context& context, RunMonitor& monito
   options.gradient_tolerance = settings.gradient_tolerance;
   options.parameter_tolerance = settings.parameter_tolerance;
   options.minimizer_progress_to_stdout = settings.verbose;
-  options.logging_type = settings.verbose ? ceres::PER_MINIMIZER_ITERATION : ceres::SILENT;
+  options.logging_type = settings.verbose ? ::ceres::PER_MINIMIZER_ITERATION : ::ceres::SILENT;
   if (context.budget().seconds)
     options.max_solver_time_in_seconds =
         std::max(0.0, *context.budget().seconds - context.evaluator().elapsed_seconds());
@@ -89,4 +89,4 @@ void apply_common(const Settings& settings, Context& context, RunMonitor& monito
   options.callbacks.push_back(&monitor);
 }
 
-}  // namespace columba::ceres_plugin
+}  // namespace columba::ceres

@@ -6,7 +6,7 @@
 #include "ceres_solver.hpp"
 #include "settings.hpp"
 
-COLUMBA_PLUGIN(columba::solver_family<columba::ceres_plugin::CeresSolver>(
-    columba::ceres_plugin::methods(), "1.0.0",
-    [](const columba::ceres_plugin::MethodInfo& m) { return "ceres:" + m.name; },
-    [](const columba::ceres_plugin::MethodInfo& m) { return m.summary; }))
+COLUMBA_PLUGIN(columba::solver_family<columba::ceres::CeresSolver>(
+    columba::ceres::methods(), "1.0.0",
+    [](const columba::ceres::MethodInfo& m) { return "ceres:" + m.name; },
+    [](const columba::ceres::MethodInfo& m) { return m.summary; }))

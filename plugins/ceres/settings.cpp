@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace columba::ceres_plugin {
+namespace columba::ceres {
 
 const std::vector<MethodInfo>& methods() {
   static const std::vector<MethodInfo> all{
@@ -66,4 +66,4 @@ Settings read_settings(Method method, const Options& options) {
   return s;
 }
 
-}  // namespace columba::ceres_plugin
+}  // namespace columba::ceres

@@ -2,9 +2,9 @@
 // The five Ceres methods and their options. Kept free of Ceres' headers: plugin.cpp declares the
 // options from here, and only the two solver files translate them into Ceres' own structs.
 //
-//   ceres:lm, ceres:dogleg      trust-region least squares (ceres::Solve) on the problem's
+//   ceres:lm, ceres:dogleg      trust-region least squares (::ceres::Solve) on the problem's
 //                               residuals, bounds set on the parameter block
-//   ceres:lbfgs, ceres:bfgs,    line search (ceres::GradientProblemSolver) on the cost and
+//   ceres:lbfgs, ceres:bfgs,    line search (::ceres::GradientProblemSolver) on the cost and
 //   ceres:ncg                   gradient; unbounded, the result is projected into the bounds
 
 #include <string>
@@ -12,7 +12,7 @@
 
 #include "columba/options.hpp"
 
-namespace columba::ceres_plugin {
+namespace columba::ceres {
 
 enum class Method { lm, dogleg, lbfgs, bfgs, ncg };
 
@@ -45,4 +45,4 @@ struct Settings {
 OptionSet options(Method method);
 Settings read_settings(Method method, const Options& options);
 
-}  // namespace columba::ceres_plugin
+}  // namespace columba::ceres

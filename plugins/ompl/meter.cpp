@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace columba::ompl_plugin {
+namespace columba::ompl {
 
 Meter::Meter(Evaluator& evaluator, const Budget& budget, std::int64_t calls_per_evaluation,
              double default_seconds)
@@ -36,4 +36,4 @@ std::int64_t Meter::calls() const {
   return calls_;
 }
 
-}  // namespace columba::ompl_plugin
+}  // namespace columba::ompl

@@ -17,7 +17,7 @@
 
 #include "columba/evaluator.hpp"
 
-namespace columba::ompl_plugin {
+namespace columba::ompl {
 
 class Meter {
  public:
@@ -43,4 +43,4 @@ class Meter {
   std::optional<std::chrono::steady_clock::time_point> deadline_;
 };
 
-}  // namespace columba::ompl_plugin
+}  // namespace columba::ompl

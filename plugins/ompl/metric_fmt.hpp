@@ -21,7 +21,7 @@
 
 #include <ompl/geometric/planners/fmt/FMT.h>
 
-namespace columba::ompl_plugin {
+namespace columba::ompl {
 
 class MetricFmt final : public ::ompl::geometric::FMT {
  public:
@@ -36,4 +36,4 @@ class MetricFmt final : public ::ompl::geometric::FMT {
   }
 };
 
-}  // namespace columba::ompl_plugin
+}  // namespace columba::ompl

@@ -10,7 +10,7 @@
 #include "resample.hpp"
 #include "session.hpp"
 
-namespace columba::ompl_plugin {
+namespace columba::ompl {
 
 namespace {
 
@@ -146,4 +146,4 @@ Result OmplSolver::solve(const Problem& problem, const std::vector<Vector>& star
                                                                  : StopReason::failure);
 }
 
-}  // namespace columba::ompl_plugin
+}  // namespace columba::ompl

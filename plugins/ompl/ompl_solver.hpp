@@ -19,7 +19,7 @@
 #include "planners.hpp"
 #include "planning.hpp"
 
-namespace columba::ompl_plugin {
+namespace columba::ompl {
 
 class OmplSolver final : public Solver {
  public:
@@ -39,4 +39,4 @@ class OmplSolver final : public Solver {
   std::string summary_;    // the options that differ from OMPL's defaults
 };
 
-}  // namespace columba::ompl_plugin
+}  // namespace columba::ompl

@@ -15,7 +15,7 @@
 
 #include "metric_fmt.hpp"
 
-namespace columba::ompl_plugin {
+namespace columba::ompl {
 
 namespace {
 
@@ -207,4 +207,4 @@ const std::vector<Planner>& planners() {
   return table;
 }
 
-}  // namespace columba::ompl_plugin
+}  // namespace columba::ompl

@@ -1,7 +1,7 @@
 #pragma once
 // The OMPL planners this plugin offers, one table row each: OMPL's class name, a summary, the
 // class's page in OMPL's documentation, an allocator, and the planner's own parameters (the names
-// of its ompl::base::ParamSet, with OMPL 1.5.2's defaults) that become the component's options.
+// of its ::ompl::base::ParamSet, with OMPL 1.5.2's defaults) that become the component's options.
 //
 // All are OMPL's asymptotically (near-)optimal geometric planners. Left out of the parameters on
 // purpose: BIT*'s delay_rewiring_to_first_solution and use_strict_queue_ordering, which OMPL 1.5
@@ -16,7 +16,7 @@
 
 #include "columba/options.hpp"
 
-namespace columba::ompl_plugin {
+namespace columba::ompl {
 
 // One parameter of a planner's ParamSet. Booleans are set as "1" / "0", numbers in full precision.
 struct Parameter {
@@ -39,4 +39,4 @@ struct Planner {
 
 const std::vector<Planner>& planners();
 
-}  // namespace columba::ompl_plugin
+}  // namespace columba::ompl

@@ -11,7 +11,7 @@
 
 #include "columba/error.hpp"
 
-namespace columba::ompl_plugin {
+namespace columba::ompl {
 
 namespace {
 
@@ -179,4 +179,4 @@ PlannedPath plan(const PathForm& form, const Planner& planner, const PlanSetting
   return solution(*pdef, form);
 }
 
-}  // namespace columba::ompl_plugin
+}  // namespace columba::ompl

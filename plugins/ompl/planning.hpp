@@ -27,7 +27,7 @@
 #include "meter.hpp"
 #include "planners.hpp"
 
-namespace columba::ompl_plugin {
+namespace columba::ompl {
 
 enum class Objective { segments, length };
 
@@ -47,4 +47,4 @@ struct PlannedPath {
 PlannedPath plan(const PathForm& form, const Planner& planner, const PlanSettings& settings,
                  Meter& meter);
 
-}  // namespace columba::ompl_plugin
+}  // namespace columba::ompl

@@ -5,9 +5,9 @@
 #include "ompl_solver.hpp"
 #include "planners.hpp"
 
-COLUMBA_PLUGIN(columba::solver_family<columba::ompl_plugin::OmplSolver>(
-    columba::ompl_plugin::planners(), "1.0.0",
-    [](const columba::ompl_plugin::Planner& p) { return "ompl:" + p.name; },
-    [](const columba::ompl_plugin::Planner& p) {
+COLUMBA_PLUGIN(columba::solver_family<columba::ompl::OmplSolver>(
+    columba::ompl::planners(), "1.0.0",
+    [](const columba::ompl::Planner& p) { return "ompl:" + p.name; },
+    [](const columba::ompl::Planner& p) {
       return "OMPL 1.5 " + p.summary + " on the problem's path form (" + p.url() + ")";
     }))

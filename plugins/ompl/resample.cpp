@@ -4,7 +4,7 @@
 
 #include "columba/error.hpp"
 
-namespace columba::ompl_plugin {
+namespace columba::ompl {
 
 std::vector<Vector> resample(const std::vector<Vector>& polyline, int waypoints) {
   if (polyline.size() < 2) throw Error("ompl: a path needs a start and a goal to be resampled");
@@ -25,4 +25,4 @@ std::vector<Vector> resample(const std::vector<Vector>& polyline, int waypoints)
   return points;
 }
 
-}  // namespace columba::ompl_plugin
+}  // namespace columba::ompl

@@ -9,9 +9,9 @@
 
 #include "columba/types.hpp"
 
-namespace columba::ompl_plugin {
+namespace columba::ompl {
 
 // polyline: at least two vertices. A path of length 0 puts every waypoint at its start.
 std::vector<Vector> resample(const std::vector<Vector>& polyline, int waypoints);
 
-}  // namespace columba::ompl_plugin
+}  // namespace columba::ompl

@@ -5,7 +5,7 @@
 
 #include "columba/random.hpp"
 
-namespace columba::ompl_plugin {
+namespace columba::ompl {
 
 namespace {
 
@@ -26,4 +26,4 @@ Session::Session(std::uint64_t seed) : lock_(ompl_mutex()) {
   ::ompl::RNG::setSeed(ompl_seed(seed));
 }
 
-}  // namespace columba::ompl_plugin
+}  // namespace columba::ompl

@@ -1,7 +1,7 @@
 #pragma once
 // OMPL's process-wide state, handled here and nowhere else: its seed and its console.
 //
-// Seeds. Every ompl::RNG draws its own seed, when it is constructed, from one process-wide seed
+// Seeds. Every ::ompl::RNG draws its own seed, when it is constructed, from one process-wide seed
 // generator (RandomNumbers.cpp); the planners own their RNGs (the planner's, its samplers', its
 // nearest-neighbour structure's), created while the planner is built, set up and run. OMPL's
 // RNG::setSeed() is meant to be called once, before any RNG exists; in OMPL 1.5 a later call still
@@ -21,7 +21,7 @@
 #include <cstdint>
 #include <mutex>
 
-namespace columba::ompl_plugin {
+namespace columba::ompl {
 
 class Session {
  public:
@@ -37,4 +37,4 @@ class Session {
 // modulo 2147483563 and refusing 0, so seeds live in [1, 2147483562].
 std::uint32_t ompl_seed(std::uint64_t seed);
 
-}  // namespace columba::ompl_plugin
+}  // namespace columba::ompl

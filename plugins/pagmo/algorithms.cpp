@@ -18,7 +18,7 @@
 
 #include "columba/error.hpp"
 
-namespace columba::pagmo_plugin {
+namespace columba::pagmo {
 
 namespace {
 
@@ -331,4 +331,4 @@ const std::vector<Algorithm>& algorithms() {
   return all;
 }
 
-}  // namespace columba::pagmo_plugin
+}  // namespace columba::pagmo

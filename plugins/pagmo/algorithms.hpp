@@ -1,7 +1,7 @@
 #pragma once
 // The pagmo algorithms this plugin offers, one table row each: pagmo's name, a summary, the page
 // of pagmo's documentation, how its evaluations relate to its length parameter, and a maker that
-// builds the pagmo::algorithm from the component's options.
+// builds the ::pagmo::algorithm from the component's options.
 //
 // Each row declares pagmo's own parameters under pagmo's names with pagmo 2.18's defaults. Left
 // out on purpose: `memory` (it keeps an algorithm's state between evolve() calls, and a run makes
@@ -16,7 +16,7 @@
 
 #include "columba/options.hpp"
 
-namespace columba::pagmo_plugin {
+namespace columba::pagmo {
 
 // How an algorithm spends evaluations over its length parameter (`gen`, `bin_size`,
 // `max_fevals`), which sizes the run to its budget, and where the trace rows fall.
@@ -61,4 +61,4 @@ struct Algorithm {
 
 const std::vector<Algorithm>& algorithms();
 
-}  // namespace columba::pagmo_plugin
+}  // namespace columba::pagmo

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace columba::pagmo_plugin {
+namespace columba::pagmo {
 
 namespace pg = ::pagmo;
 
@@ -122,4 +122,4 @@ pg::vector_double Bfe::operator()(const pg::problem& problem, const pg::vector_d
   return all;
 }
 
-}  // namespace columba::pagmo_plugin
+}  // namespace columba::pagmo

@@ -26,7 +26,7 @@
 #include "columba/context.hpp"
 #include "columba/problem.hpp"
 
-namespace columba::pagmo_plugin {
+namespace columba::pagmo {
 
 // Thrown through pagmo's evolve() to end it; never reaches the user.
 struct Interrupt {};
@@ -106,4 +106,4 @@ class Bfe {
   ::pagmo::thread_safety get_thread_safety() const { return ::pagmo::thread_safety::none; }
 };
 
-}  // namespace columba::pagmo_plugin
+}  // namespace columba::pagmo

@@ -12,7 +12,7 @@
 #include "columba/error.hpp"
 #include "link.hpp"
 
-namespace columba::pagmo_plugin {
+namespace columba::pagmo {
 
 namespace {
 
@@ -174,4 +174,4 @@ Result PagmoSolver::solve(const Problem& problem, const std::vector<Vector>& sta
   return context.finish(reason);
 }
 
-}  // namespace columba::pagmo_plugin
+}  // namespace columba::pagmo

@@ -21,7 +21,7 @@
 #include "algorithms.hpp"
 #include "columba/solver.hpp"
 
-namespace columba::pagmo_plugin {
+namespace columba::pagmo {
 
 enum class Constraints { penalty, native, self_adaptive };
 
@@ -46,4 +46,4 @@ class PagmoSolver final : public Solver {
   Constraints constraints_;
 };
 
-}  // namespace columba::pagmo_plugin
+}  // namespace columba::pagmo

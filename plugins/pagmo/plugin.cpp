@@ -5,9 +5,9 @@
 #include "algorithms.hpp"
 #include "pagmo_solver.hpp"
 
-COLUMBA_PLUGIN(columba::solver_family<columba::pagmo_plugin::PagmoSolver>(
-    columba::pagmo_plugin::algorithms(), "1.0.0",
-    [](const columba::pagmo_plugin::Algorithm& a) { return "pagmo:" + a.name; },
-    [](const columba::pagmo_plugin::Algorithm& a) {
+COLUMBA_PLUGIN(columba::solver_family<columba::pagmo::PagmoSolver>(
+    columba::pagmo::algorithms(), "1.0.0",
+    [](const columba::pagmo::Algorithm& a) { return "pagmo:" + a.name; },
+    [](const columba::pagmo::Algorithm& a) {
       return "pagmo 2.18 " + a.summary + " (" + a.url() + ")";
     }))

@@ -21,7 +21,7 @@
 #include "columba/plugin.hpp"
 #include "columba/vector_math.hpp"
 
-namespace columba {
+namespace columba::pso {
 namespace {
 
 class Pso final : public Solver {
@@ -227,7 +227,7 @@ class Pso final : public Solver {
 };
 
 }  // namespace
-}  // namespace columba
+}  // namespace columba::pso
 
-COLUMBA_PLUGIN(columba::solver_component<columba::Pso>(
+COLUMBA_PLUGIN(columba::solver_component<columba::pso::Pso>(
     "pso", "1.0.0", "Global-best particle swarm with Clerc's constriction (docs/spec.md §1.1)"))

@@ -26,8 +26,8 @@
 namespace columba::test {
 namespace {
 
-using ompl_plugin::planners;
-using ompl_plugin::resample;
+using ompl::planners;
+using ompl::resample;
 
 // --- The planner table ---
 
