@@ -125,6 +125,7 @@ class HalfPlane final : public Problem {
 // The tolerances are ten times the worst best cost measured over seeds 1 to 5 at pagmo's defaults
 // (N = 150, 1 for the single-point methods), rounded up: honest for each method, from CMA-ES's
 // 1e-7 to simulated annealing's 0.2 (its default schedule cools too fast for ten dimensions).
+// cmaes and xnes, which clip their samples to the box by default here, meet the same ones.
 // compass_search stops at its stop_range (0.01 by default, 550 evaluations), so it is given 1e-9.
 struct Expected {
   std::string algorithm;
