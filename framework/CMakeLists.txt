@@ -16,6 +16,7 @@ add_library(columba_framework SHARED
   src/feasibility.cpp
   src/finite_difference.cpp
   src/options.cpp
+  src/options_summary.cpp
   src/path.cpp
   src/pipeline_run.cpp
   src/pipeline_spec.cpp
