@@ -13,6 +13,7 @@ add_library(columba_framework SHARED
   src/evaluator.cpp
   src/gradient_check.cpp
   src/json_text.cpp
+  src/memory.cpp
   src/feasibility.cpp
   src/options.cpp
   src/path.cpp

@@ -1,5 +1,7 @@
 // `columba plot DIR/results.jsonl`: the campaign's figures (gnuplot, PNG and SVG).
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -62,14 +64,32 @@ void check_labels(const PlotData& data, const std::map<std::string, World>& worl
   }
 }
 
+// Whether a convergence curve of the problem has a finite point: runs that all ended at +inf
+// (null costs) leave gnuplot an empty range.
+bool has_finite_cost(const ProblemPlots& problem) {
+  for (const auto& curve : problem.curves)
+    for (const double mean : curve.mean)
+      if (std::isfinite(mean)) return true;
+  return false;
+}
+
 void plot(const PlotArguments& args) {
   require_gnuplot();
   const auto worlds = read_worlds(args.worlds);
   const PlotData data = collect_plot_data(read_results(args.results), worlds);
   check_labels(data, worlds);
+  const bool any_finite = std::any_of(data.problems.begin(), data.problems.end(), has_finite_cost);
+  if (!any_finite)
+    throw usage_error(args.results + ": nothing to plot: no run found a finite cost (every " +
+                      "\"best_cost\" and trace cost is null)");
   const fs::path folder = args.folder();
   fs::create_directories(folder);
   for (const auto& problem : data.problems) {
+    if (!has_finite_cost(problem)) {
+      std::cerr << "columba: note: " << problem.label
+                << ": no run found a finite cost; no figures for it\n";
+      continue;
+    }
     std::vector<std::string> names{plot_convergence(data, problem, folder)};
     if (!problem.paths.empty()) {
       if (!problem.world.terrain && problem.world.threats.empty())

@@ -1,8 +1,10 @@
 #include "columba/evaluator.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 #include "columba/error.hpp"
 
@@ -40,6 +42,41 @@ auto timed(Evaluator& evaluator, const Problem& problem, ConstVectorRef x, Call&
     return call();
   });
 }
+
+// A batch's columns under a time budget: a column whose turn comes once the time is up is
+// skipped (left +inf and not counted), so that a batch, however large, outlasts the budget by a
+// few evaluations per thread. The clock is read every kClockStride columns, as a cheap problem's
+// cost is comparable to a clock read.
+class ColumnGate {
+ public:
+  // A run's first evaluation always runs, so that a run has a point however short its time.
+  ColumnGate(const Evaluator& evaluator, bool timed, Eigen::Index k)
+      : evaluator_(evaluator),
+        timed_(timed),
+        first_(evaluator.evaluations() == 0),
+        ran_(static_cast<std::size_t>(k), 1) {}
+
+  // False, and the column marked as skipped, once the time is up.
+  bool open(std::size_t j) {
+    if (!timed_ || (first_ && j == 0)) return true;
+    if (late_.load(std::memory_order_relaxed) || (j % kClockStride == 0 && evaluator_.time_up())) {
+      late_.store(true, std::memory_order_relaxed);
+      ran_[j] = 0;
+      return false;
+    }
+    return true;
+  }
+  bool ran(Eigen::Index j) const { return ran_[static_cast<std::size_t>(j)] != 0; }
+  std::int64_t count() const { return std::count(ran_.begin(), ran_.end(), char{1}); }
+
+ private:
+  static constexpr std::size_t kClockStride = 16;
+  const Evaluator& evaluator_;
+  bool timed_;
+  bool first_;
+  std::vector<char> ran_;
+  std::atomic<bool> late_{false};
+};
 
 }  // namespace
 
@@ -160,7 +197,9 @@ void Evaluator::evaluate_constrained_batch(const Population& population, VectorR
   Vector costs = Vector::Constant(n, std::numeric_limits<double>::infinity());
   objectives.setConstant(std::numeric_limits<double>::infinity());
   violations.setConstant(std::numeric_limits<double>::infinity());
+  ColumnGate gate(*this, budget_.seconds.has_value(), k);
   auto evaluate_column = [&](std::size_t jj) {
+    if (!gate.open(jj)) return;
     const auto j = static_cast<Eigen::Index>(jj);
     const auto column = population.col(j);
     auto g = constraint_scratch_.col(j);
@@ -172,8 +211,9 @@ void Evaluator::evaluate_constrained_batch(const Population& population, VectorR
     violations[j] = violation(g);
   };
   for_each_column(k, evaluate_column);
-  evaluations_ += k;
-  for (Eigen::Index j = 0; j < k; ++j) consider(costs[j], population.col(j), violations[j] == 0.0);
+  evaluations_ += gate.count();
+  for (Eigen::Index j = 0; j < k; ++j)
+    if (gate.ran(j)) consider(costs[j], population.col(j), violations[j] == 0.0);
 }
 
 // The columns 0..k-1 of a batch, on the pool when there is one, timed as one call.
@@ -204,14 +244,17 @@ void Evaluator::evaluate_batch(const Population& population, VectorRef costs) {
   const auto n = population.cols();
   const auto k = static_cast<Eigen::Index>(std::min<std::int64_t>(n, remaining()));
   costs.setConstant(std::numeric_limits<double>::infinity());
+  ColumnGate gate(*this, budget_.seconds.has_value(), k);
   auto evaluate_column = [&](std::size_t j) {
+    if (!gate.open(j)) return;
     const auto column = population.col(static_cast<Eigen::Index>(j));
     costs[static_cast<Eigen::Index>(j)] =
         checked(guarded(problem_, column, [&] { return problem_.evaluate(column); }), column);
   };
   for_each_column(k, evaluate_column);
-  evaluations_ += k;
-  for (Eigen::Index j = 0; j < k; ++j) consider(costs[j], population.col(j));
+  evaluations_ += gate.count();
+  for (Eigen::Index j = 0; j < k; ++j)
+    if (gate.ran(j)) consider(costs[j], population.col(j));
 }
 
 Vector Evaluator::evaluate_batch(const Population& population) {

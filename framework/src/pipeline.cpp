@@ -268,6 +268,9 @@ std::string why_not_run(const Budget& left, const Budget& total, double best_cos
   }
   if (left.seconds && *left.seconds <= 0) {
     reason = StopReason::seconds;
+    if (k == 0)
+      return "no time left: the time budget of " + nlohmann::json(*total.seconds).dump() +
+             " s ran out while the pipeline was set up, before its first stage; give more time";
     return "no time left: the stages before it spent the " + nlohmann::json(*total.seconds).dump() +
            " s of the budget";
   }
@@ -301,6 +304,7 @@ PipelineResult run_pipeline(const Registry& registry, const Problem& problem,
     StageResult record = describe_stage(registry, spec.stages[k], *solvers[k], result.best_cost);
     record.not_run = why_not_run(left, total, result.best_cost, k, record.stop_reason);
     if (!record.not_run.empty()) {
+      if (k == 0) result.stop_reason = record.stop_reason;  // nothing ran: the budget stopped it
       out.stages.push_back(std::move(record));
       continue;
     }

@@ -16,18 +16,22 @@
 // goes, keeping one in reserve; each level's path is then scored through the evaluator (one
 // evaluation), which also writes the trace row. When the budget runs out during a level, the best
 // path of the levels before it is the result (the straight line, if the first level could not
-// finish). Deterministic:
-// no random numbers, and the search does not depend on the thread count.
+// finish). The time budget is read before each station's nodes are built and before each node is
+// relaxed, so a level too large for the time left ends the same way; the memory of the largest
+// level is estimated before the first is built (a lattice beyond the machine is a usage error).
+// Deterministic: no random numbers, and the search does not depend on the thread count.
 //
 // Timing the cost (RunSettings::time_cost): each level's validity tests and its search are
 // timed as two batches of the problem's work (evaluator.hpp's CostClock).
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <sstream>
 
 #include "columba/error.hpp"
 #include "columba/evaluator.hpp"
+#include "columba/memory.hpp"
 #include "columba/plugin.hpp"
 #include "search.hpp"
 #include "station_grid.hpp"
@@ -95,6 +99,11 @@ class Lattice final : public Solver {
       return due <= affordable && !evaluator.time_up();
     };
 
+    require_memory(level_bytes(grid, form),
+                   "lateral_cells = " + std::to_string(lateral_cells_) + ", vertical_cells = " +
+                       std::to_string(vertical_cells_) + ", band = " + std::to_string(band_) +
+                       " on " + std::to_string(grid.stations()) + " stations");
+    const auto out_of_time = [&evaluator] { return evaluator.time_up(); };
     double dl = (grid.lateral_max() - grid.lateral_min()) / lateral_cells_;
     double dz = (grid.altitude_max() - grid.altitude_min()) / vertical_cells_;
     LatticePath best;
@@ -103,8 +112,9 @@ class Lattice final : public Solver {
       std::vector<std::vector<Node>> layers;
       {
         const Evaluator::CostClock validity_tests(evaluator);  // each node asks valid()
-        layers = level_layers(grid, level, best, dl, dz);
+        layers = level_layers(grid, level, best, dl, dz, out_of_time);
       }
+      if (layers.empty()) break;  // the time ran out while the level's nodes were tested
       std::int64_t nodes = 0;
       for (const auto& layer : layers) nodes += static_cast<std::int64_t>(layer.size());
       // The slopes bound the steps, but a level may always move by one of its cells.
@@ -117,7 +127,8 @@ class Lattice final : public Solver {
         // costs, beside which its comparisons (a few ns per segment) are not worth two clock
         // reads each.
         const Evaluator::CostClock segment_costs(evaluator);
-        searched = find_path(form, layers, from, to, bounds, evaluator.pool(), charge, path);
+        searched =
+            find_path(form, layers, from, to, bounds, evaluator.pool(), charge, out_of_time, path);
       }
       if (!searched) break;
       if (!found || path.cost <= best.cost) best = std::move(path);
@@ -136,16 +147,31 @@ class Lattice final : public Solver {
     return grid.has_altitude() ? p[2] : 0.0;
   }
 
+  // The memory of the largest level, before any is built: each node (two coordinates and a
+  // point of its own, some 40 + 8 D bytes) is held up to four times (the valid and all nodes of
+  // a station, the layers, the search's copy), with its best cost, parent and segment count.
+  double level_bytes(const StationGrid& grid, const PathForm& form) const {
+    const double per_node = 4 * (40.0 + 8.0 * static_cast<double>(form.start().size())) + 20;
+    const double altitudes = grid.has_altitude() ? 1.0 : 0.0;
+    const double first = (lateral_cells_ + 1.0) * (altitudes * vertical_cells_ + 1.0);
+    const double window = (2.0 * band_ + 1) * (altitudes * 2.0 * band_ + 1);
+    const double nodes = std::max(first, levels_ > 0 ? window : 0.0);
+    return per_node * nodes * grid.stations();
+  }
+
   // The valid nodes of every station: the whole grid at level 0, then windows around the best
-  // path.
+  // path. Empty when out_of_time() said so before a station.
   std::vector<std::vector<Node>> level_layers(const StationGrid& grid, int level,
-                                              const LatticePath& best, double dl, double dz) const {
+                                              const LatticePath& best, double dl, double dz,
+                                              const std::function<bool()>& out_of_time) const {
     std::vector<std::vector<Node>> layers;
-    for (int s = 1; s <= grid.stations(); ++s)
+    for (int s = 1; s <= grid.stations(); ++s) {
+      if (out_of_time()) return {};
       layers.push_back(
           level == 0 ? grid.nodes(s, grid.lateral_min(), dl, lateral_cells_ + 1,
                                   grid.altitude_min(), dz, vertical_cells_ + 1)
                      : window(grid, best.waypoints[static_cast<std::size_t>(s - 1)], s, dl, dz));
+    }
     return layers;
   }
 

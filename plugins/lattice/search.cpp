@@ -1,5 +1,6 @@
 #include "search.hpp"
 
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -21,14 +22,19 @@ bool within(const Node& a, const Node& b, StepBounds bounds) {
 }
 
 // Fills `next` for the nodes `to`, from the layer `from` over the nodes `previous`. Returns the
-// number of segment costs taken.
+// number of segment costs taken, or -1 when out_of_time() stopped it.
 std::int64_t relax(const PathForm& form, const std::vector<Node>& previous, const Layer& from,
                    const std::vector<Node>& to, const StepBounds* bounds, ThreadPool* pool,
-                   Layer& next) {
+                   const std::function<bool()>& out_of_time, Layer& next) {
   next.best.assign(to.size(), kInfinity);
   next.parent.assign(to.size(), -1);
   std::vector<std::int64_t> segments(to.size(), 0);
+  std::atomic<bool> stopped{false};
   auto relax_node = [&](std::size_t b) {
+    if (stopped.load(std::memory_order_relaxed) || out_of_time()) {
+      stopped.store(true, std::memory_order_relaxed);
+      return;
+    }
     double best = kInfinity;
     int parent = -1;
     for (std::size_t a = 0; a < previous.size(); ++a) {
@@ -51,6 +57,7 @@ std::int64_t relax(const PathForm& form, const std::vector<Node>& previous, cons
   } else {
     for (std::size_t b = 0; b < to.size(); ++b) relax_node(b);
   }
+  if (stopped.load()) return -1;
   std::int64_t total = 0;
   for (const std::int64_t count : segments) total += count;
   return total;
@@ -66,7 +73,8 @@ bool any_reached(const Layer& layer) {
 
 bool find_path(const PathForm& form, const std::vector<std::vector<Node>>& layers,
                const Node& start, const Node& goal, StepBounds bounds, ThreadPool* pool,
-               const std::function<bool(std::int64_t)>& charge, LatticePath& path) {
+               const std::function<bool(std::int64_t)>& charge,
+               const std::function<bool()>& out_of_time, LatticePath& path) {
   std::vector<std::vector<Node>> stations;
   stations.reserve(layers.size() + 2);
   stations.push_back({start});
@@ -78,9 +86,14 @@ bool find_path(const PathForm& form, const std::vector<std::vector<Node>>& layer
   dp[0].parent = {-1};
   for (std::size_t s = 1; s < stations.size(); ++s) {
     std::int64_t segments =
-        relax(form, stations[s - 1], dp[s - 1], stations[s], &bounds, pool, dp[s]);
-    if (!any_reached(dp[s]))
-      segments += relax(form, stations[s - 1], dp[s - 1], stations[s], nullptr, pool, dp[s]);
+        relax(form, stations[s - 1], dp[s - 1], stations[s], &bounds, pool, out_of_time, dp[s]);
+    if (segments < 0) return false;
+    if (!any_reached(dp[s])) {
+      const std::int64_t unbounded =
+          relax(form, stations[s - 1], dp[s - 1], stations[s], nullptr, pool, out_of_time, dp[s]);
+      if (unbounded < 0) return false;
+      segments += unbounded;
+    }
     if (!charge(segments)) return false;
   }
 

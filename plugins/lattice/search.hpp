@@ -34,9 +34,12 @@ struct LatticePath {
 
 // layers[s − 1] holds the nodes of station s = 1..W; start and goal are nodes too. After each
 // station, charge(segments) is told how many segment costs it took; when it returns false the
-// search stops and find_path returns false (path untouched).
+// search stops and find_path returns false (path untouched). out_of_time() is asked before each
+// node's relaxation, so that a station of many nodes cannot outlast the run's time budget; once
+// it says true the search stops the same way.
 bool find_path(const PathForm& form, const std::vector<std::vector<Node>>& layers,
                const Node& start, const Node& goal, StepBounds bounds, ThreadPool* pool,
-               const std::function<bool(std::int64_t)>& charge, LatticePath& path);
+               const std::function<bool(std::int64_t)>& charge,
+               const std::function<bool()>& out_of_time, LatticePath& path);
 
 }  // namespace columba::lattice

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "columba/error.hpp"
+#include "columba/memory.hpp"
 
 namespace columba::nlopt {
 namespace {
@@ -48,6 +49,19 @@ void expect_success(nlopt_result code, nlopt_opt optimizer, const std::string& s
               (message != nullptr ? std::string(": ") + message : std::string()) + ")");
 }
 
+// screen selects rows of explicit constraints; on the penalised cost it would do nothing.
+Error screen_without_constraints(const std::string& why) {
+  return usage_error("option 'screen' applies to explicit constraints only, and " + why +
+                     ": drop 'screen' or set 'constraints' = explicit");
+}
+
+// The largest constraint_margin. The margin stands in for NLopt's own accuracy on a row (its
+// iterates meet g <= 0 to about xtol_rel of the scale), and it is added to g and to the
+// tolerance NLopt judges by: far above that accuracy it stops meaning a margin, and past the
+// rows' own magnitude it swamps g (g + 1e300 is 1e300 for every g), leaving NLopt no constraint
+// to follow.
+constexpr double kMaxMargin = 1e-2;
+
 }  // namespace
 
 OptionSet NloptSolver::options(const Algorithm& algorithm) {
@@ -81,9 +95,10 @@ OptionSet NloptSolver::options(const Algorithm& algorithm) {
                 {"penalty", ConstraintChoice::penalty}},
                "explicit: f and g <= 0 to NLopt; penalty: the penalised cost; auto: explicit "
                "when the problem has a constrained form")
-        .real("constraint_margin", 1e-6, 0.0, std::nullopt,
+        .real("constraint_margin", 1e-6, 0.0, kMaxMargin,
               "explicit constraints reach NLopt as g + margin <= 0, so its answers pass the "
-              "problem's exact feasibility test")
+              "problem's exact feasibility test; an allowance for NLopt's accuracy, not a "
+              "clearance")
         .optional_real("screen", Range::at_least(0.0),
                        "explicit constraints: only rows with g >= -screen at the start reach "
                        "NLopt; violated rows join later (unset: every row)");
@@ -109,6 +124,8 @@ NloptSolver::NloptSolver(const Algorithm& algorithm, const Options& options)
     settings_.constraints = options.choice<ConstraintChoice>("constraints");
     settings_.constraint_margin = options.real("constraint_margin");
     if (options.has("screen")) settings_.screen = options.real("screen");
+    if (settings_.screen && settings_.constraints == ConstraintChoice::penalty)
+      throw screen_without_constraints("'constraints' = penalty");
   }
   if (algorithm_.global()) settings_.population = options.integer("population");
 }
@@ -216,10 +233,10 @@ void NloptSolver::configure(nlopt_opt optimizer, const Problem& problem, Context
   if (context.budget().evaluations)
     calls =
         std::min(calls.value_or(context.evaluator().remaining()), context.evaluator().remaining());
+  std::optional<int> limit;
   if (calls) {
-    const auto limit = std::clamp<std::int64_t>(*calls, 1, std::numeric_limits<int>::max());
-    expect_success(nlopt_set_maxeval(optimizer, static_cast<int>(limit)), optimizer, solver,
-                   "maxeval");
+    limit = static_cast<int>(std::clamp<std::int64_t>(*calls, 1, std::numeric_limits<int>::max()));
+    expect_success(nlopt_set_maxeval(optimizer, *limit), optimizer, solver, "maxeval");
   }
   if (context.budget().seconds) {
     const double left = *context.budget().seconds - context.evaluator().elapsed_seconds();
@@ -255,6 +272,10 @@ void NloptSolver::configure(nlopt_opt optimizer, const Problem& problem, Context
                    "local xtol_rel");
     expect_success(nlopt_set_ftol_rel(local.get(), settings_.ftol_rel), local.get(), solver,
                    "local ftol_rel");
+    // AUGLAG checks its own maxeval only between subproblems, each of which runs to the local
+    // method's limit: the same limit keeps the first subproblem within the run's.
+    if (limit)
+      expect_success(nlopt_set_maxeval(local.get(), *limit), local.get(), solver, "local maxeval");
     expect_success(nlopt_set_local_optimizer(optimizer, local.get()), optimizer, solver,
                    "local optimiser");
   }
@@ -331,7 +352,18 @@ nlopt_result NloptSolver::optimize(nlopt_opt optimizer, const Problem& problem, 
 Result NloptSolver::solve(const Problem& problem, const std::vector<Vector>& start,
                           Context& context) {
   const bool constrained = explicit_constraints(problem);
+  if (settings_.screen && !constrained)
+    throw screen_without_constraints(
+        "'constraints' = auto on problem '" + problem.name() + "', which has no " +
+        (problem.has_constraints() ? "constraint derivatives for this method"
+                                   : "constrained form") +
+        ", hands NLopt the penalised cost");
   const GradientSource source = constrained ? GradientSource::analytic : gradient_source(problem);
+  if (algorithm_.global() && settings_.population > 0)  // ISRES: positions and steps, D each
+    require_memory(static_cast<double>(settings_.population) *
+                       (16.0 * static_cast<double>(problem.dimension()) + 20),
+                   "population = " + std::to_string(settings_.population) +
+                       " (D = " + std::to_string(problem.dimension()) + ")");
   Vector x = initial_point(problem, start, context, constrained);
   OptimizerHandle optimizer(nlopt_create(algorithm_.id, static_cast<unsigned>(x.size())),
                             &nlopt_destroy);

@@ -6,11 +6,10 @@ namespace columba::ompl_plugin {
 
 Meter::Meter(Evaluator& evaluator, const Budget& budget, std::int64_t calls_per_evaluation,
              double default_seconds)
-    : evaluator_(evaluator), per_evaluation_(std::max<std::int64_t>(calls_per_evaluation, 1)) {
-  if (!budget.seconds && !budget.evaluations)
-    deadline_ = std::chrono::steady_clock::now() +
-                std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                    std::chrono::duration<double>(default_seconds));
+    : evaluator_(evaluator),
+      per_evaluation_(std::max<std::int64_t>(calls_per_evaluation, 1)),
+      start_(std::chrono::steady_clock::now()) {
+  if (!budget.seconds && !budget.evaluations) default_seconds_ = default_seconds;
 }
 
 void Meter::charge(std::int64_t calls) {
@@ -28,7 +27,9 @@ void Meter::charge(std::int64_t calls) {
 bool Meter::stop() {
   const std::lock_guard<std::mutex> lock(mutex_);
   if (spent_ || evaluator_.exhausted() || evaluator_.remaining() <= 1) return true;
-  return deadline_ && std::chrono::steady_clock::now() >= *deadline_;
+  return default_seconds_ &&
+         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() >=
+             *default_seconds_;
 }
 
 std::int64_t Meter::calls() const {

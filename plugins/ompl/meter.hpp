@@ -40,7 +40,11 @@ class Meter {
   std::int64_t calls_ = 0;
   std::int64_t unpaid_ = 0;  // calls not yet charged as a whole evaluation
   bool spent_ = false;       // the reserve was reached
-  std::optional<std::chrono::steady_clock::time_point> deadline_;
+  // The default planning time, in seconds from start_: compared as a double, so that any
+  // positive value means what it says (1e308 s: no limit in practice), where a deadline
+  // time_point would overflow the clock's integer ticks.
+  std::chrono::steady_clock::time_point start_;
+  std::optional<double> default_seconds_;
 };
 
 }  // namespace columba::ompl_plugin

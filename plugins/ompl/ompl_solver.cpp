@@ -5,6 +5,7 @@
 
 #include "columba/context.hpp"
 #include "columba/error.hpp"
+#include "columba/memory.hpp"
 #include "columba/path.hpp"
 #include "meter.hpp"
 #include "resample.hpp"
@@ -43,6 +44,11 @@ double value_of(const Parameter& parameter, const Options& options) {
   }
 }
 
+// A batch planner's memory per sample: its state, its vertex (BIT*'s holds the edge queues'
+// bookkeeping, FMT's the neighbour cache) and its place in the nearest-neighbour structure,
+// measured at some 600 bytes on 3-D workspaces, rounded up.
+constexpr double kBytesPerSample = 1024;
+
 std::vector<Vector> straight_line(const PathForm& form) { return {form.start(), form.goal()}; }
 
 const char* phase_of(PlannedPath::Kind kind) {
@@ -80,8 +86,9 @@ OptionSet OmplSolver::options(const Planner& planner) {
       .real("longest_valid_segment_fraction", 0.01, Range::left_open(0.0, 1.0),
             "motion validation resolution: states are tested every this fraction of the "
             "workspace's largest extent along each motion (OMPL's StateSpace setting)")
-      .real("default_seconds", 1.0, Range::above(0.0),
-            "planning time when the run has neither a time nor an evaluation budget");
+      .real("default_seconds", 1.0, Range::left_open(0.0, 1e9),
+            "planning time when the run has neither a time nor an evaluation budget (at most "
+            "1e9 s, some 30 years)");
 }
 
 OmplSolver::OmplSolver(const Planner& planner, const Options& options)
@@ -93,6 +100,10 @@ OmplSolver::OmplSolver(const Planner& planner, const Options& options)
   // Only what differs from OMPL's defaults is set: some setters set others (RRT*'s
   // focus_search), and a default left alone is OMPL's own however the setters interact.
   for (const Parameter& p : planner.parameters) {
+    if (p.name == "samples_per_batch" || p.name == "num_samples") {
+      batch_option_ = p.name;
+      batch_samples_ = options.integer(p.name);
+    }
     if (value_of(p, options) == p.default_value) continue;
     settings_.parameters.emplace_back(p.name, value_text(p, options));
     summary << ", " << p.name << " = " << settings_.parameters.back().second;
@@ -121,6 +132,9 @@ Result OmplSolver::solve(const Problem& problem, const std::vector<Vector>& star
   if (dimension != 2 && dimension != 3)
     throw usage_error(name() + " plans in 2-D or 3-D workspaces; problem '" + problem.name() +
                       "' has " + std::to_string(dimension) + " coordinates");
+  if (!batch_option_.empty())
+    require_memory(kBytesPerSample * static_cast<double>(batch_samples_),
+                   batch_option_ + " = " + std::to_string(batch_samples_));
   Evaluator& evaluator = context.evaluator();
   for (const Vector& point : start) evaluator.evaluate(point);  // a given start competes too
   if (!context.next_iteration_allowed()) return context.finish(StopReason::finished);

@@ -11,6 +11,7 @@
 // planner's approximate path, when it has one); the trace row's phase says which, and the stop
 // reason is `failure` unless a budget ran out first.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -36,7 +37,10 @@ class OmplSolver final : public Solver {
   std::string objective_;  // "auto", "segments" or "length"
   double default_seconds_;
   PlanSettings settings_;  // all but the objective, settled per problem
-  std::string summary_;    // the options that differ from OMPL's defaults
+  // The batch option (samples_per_batch, num_samples) and its value, when the planner has one.
+  std::string batch_option_;
+  std::int64_t batch_samples_ = 0;
+  std::string summary_;  // the options that differ from OMPL's defaults
 };
 
 }  // namespace columba::ompl_plugin

@@ -67,8 +67,15 @@ Parameter prune_threshold(const char* name) {
   return real(name, 0.05, Range::closed(0.0, 1.0),
               "prune the tree when the best cost improves by at least this fraction");
 }
-Parameter samples_per_batch(double max) {
-  return integer("samples_per_batch", 100, 1, max, "samples added to the graph per batch");
+// OMPL draws a whole batch (up to twice its size in attempts) before it next asks the
+// termination condition, so the batch's size bounds how far a run can overrun its time budget:
+// 100 000 attempts take a few tenths of a second.
+constexpr double kMaxBatch = 1e5;
+
+Parameter samples_per_batch() {
+  return integer("samples_per_batch", 100, 1, kMaxBatch,
+                 "samples added to the graph per batch (at most 100 000: a batch is drawn whole "
+                 "before the planner next looks at the clock)");
 }
 Parameter use_graph_pruning() {
   return boolean("use_graph_pruning", true,
@@ -115,7 +122,7 @@ std::vector<Parameter> rrt_star_parameters() {
 
 std::vector<Parameter> bit_star_family() {
   return {rewire_factor(1.1, 3.0),
-          samples_per_batch(kBig),
+          samples_per_batch(),
           use_k_nearest(),
           use_graph_pruning(),
           prune_threshold("prune_threshold_as_fractional_cost_change"),
@@ -188,7 +195,7 @@ const std::vector<Planner>& planners() {
        "Strub and Gammell's Adaptively Informed Trees: BIT* with a learnt heuristic",
        "classompl_1_1geometric_1_1AITstar.html",
        allocator<og::AITstar>(),
-       {rewire_factor(1.0, 3.0), samples_per_batch(kBig), use_k_nearest(), use_graph_pruning(),
+       {rewire_factor(1.0, 3.0), samples_per_batch(), use_k_nearest(), use_graph_pruning(),
         find_approximate_solutions(true)}},
       {"PRMstar",
        "Karaman and Frazzoli's PRM*: a roadmap connecting each state to ~log n others",

@@ -39,8 +39,15 @@ class FormValidity final : public ob::StateValidityChecker {
     return isValid(state, clearance);
   }
   bool isValid(const ob::State* state, double& dist) const override {
-    meter_.charge();
     const auto p = point(state, dimension_);
+    // Once the budget is spent every other state is refused unseen: a planner that draws a
+    // whole batch of samples before it next asks its termination condition (BIT*'s
+    // samples_per_batch) then files none of them, and returns within the budget.
+    if (meter_.stop()) {
+      dist = 0;
+      return p == start_ || p == goal_;
+    }
+    meter_.charge();
     bool valid = false;
     {
       const Evaluator::CostClock clock(meter_.evaluator());

@@ -48,7 +48,10 @@ void swarm(OptionSet& set) {
       .integer("variant", 5, 1, 6, "pagmo's PSO variant (5: canonical with constriction)")
       .integer("neighb_type", 2, 1, 4,
                "swarm topology: 1 gbest, 2 lbest (ring), 3 von Neumann, 4 adaptive random")
-      .integer("neighb_param", 4, 1, std::nullopt, "topology parameter (lbest: the ring's degree)");
+      .integer("neighb_param", 4, 1, std::nullopt,
+               "topology parameter: lbest, the ring's degree, 2 to 2 N + 1 (a radius "
+               "neighb_param / 2 of at most N); adaptive random, the most particles each informs, "
+               "1 to N; unused by gbest and von Neumann");
 }
 
 template <class A>
@@ -175,7 +178,8 @@ std::vector<Algorithm> table() {
       {"gaco", "extended ant colony optimisation (GACO), with an oracle penalty for constraints",
        "gaco.html", Schedule::generations, 2, 150, true,
        [](OptionSet& s) {
-         s.integer("ker", 63, 1, std::nullopt, "solution archive size (at most the population)")
+         s.integer("ker", 63, 2, std::nullopt,
+                   "solution archive size, 2 to the population (pagmo reads its first two rows)")
              .real("q", 1.0, Range::at_least(0.0), "convergence speed")
              .real("oracle", 0.0, Range{}, "oracle parameter of the penalty method")
              .real("acc", 0.01, Range::at_least(0.0), "accuracy of the oracle's residuals")

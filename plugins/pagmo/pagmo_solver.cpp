@@ -10,6 +10,7 @@
 
 #include "columba/context.hpp"
 #include "columba/error.hpp"
+#include "columba/memory.hpp"
 #include "link.hpp"
 
 namespace columba::pagmo_plugin {
@@ -41,6 +42,52 @@ std::string pagmo_message(const std::exception& e) {
   const std::string text = e.what();
   const auto what = text.rfind("what: ");
   return what == std::string::npos ? text : text.substr(what + 6);
+}
+
+std::string related(const char* option, std::int64_t value, std::int64_t population) {
+  return "options '" + std::string(option) + "' = " + std::to_string(value) +
+         " and 'population' = " + std::to_string(population) + ": ";
+}
+
+// The ranges that depend on the population, checked before any run: outside them pagmo reads
+// past its vectors (a crash without a message) or builds a topology larger than the swarm.
+void check_related_options(const Algorithm& algorithm, const Options& options,
+                           std::int64_t population) {
+  if (algorithm.name == "gaco" && options.integer("ker") > population)
+    throw usage_error(related("ker", options.integer("ker"), population) + "ker must be in [2, " +
+                      std::to_string(population) + "] (gaco's archive is part of the population)");
+  if (algorithm.name != "pso" && algorithm.name != "pso_gen") return;
+  const std::int64_t param = options.integer("neighb_param");
+  const std::int64_t type = options.integer("neighb_type");
+  if (type == 2 && (param < 2 || param / 2 > population))
+    throw usage_error(related("neighb_param", param, population) +
+                      "with neighb_type = 2 (lbest) neighb_param must be in [2, " +
+                      std::to_string(2 * population + 1) +
+                      "] (the ring's radius neighb_param / 2 is at most the swarm)");
+  if (type == 4 && param > population)
+    throw usage_error(related("neighb_param", param, population) +
+                      "with neighb_type = 4 (adaptive random) neighb_param must be in [1, " +
+                      std::to_string(population) + "] (each particle informs at most the swarm)");
+}
+
+// The bytes a run's population takes in pagmo, before it is built: the population's decision
+// and fitness vectors (each a heap block of its own), the batch the evaluator receives and the
+// copies the algorithms keep (the sampled individuals, the previous generation), four in all,
+// and a swarm's topology (pso, pso_gen: indices of each particle's neighbours).
+double population_bytes(const Algorithm& algorithm, const Options& options, std::int64_t population,
+                        std::int64_t dimension, std::int64_t fitness) {
+  constexpr double kVectorOverhead = 2 * (24 + 16);  // two std::vectors: header and heap block
+  const auto n = static_cast<double>(population);
+  double bytes = 4 * n * (8.0 * static_cast<double>(dimension + fitness) + kVectorOverhead);
+  if (algorithm.name == "pso" || algorithm.name == "pso_gen") {
+    const std::int64_t type = options.integer("neighb_type");
+    const auto param = static_cast<double>(options.integer("neighb_param"));
+    double links = 4 * n;                                                // von Neumann
+    if (type == 1) links = options.integer("variant") == 6 ? n * n : 0;  // FIPS: everyone
+    if (type == 2 || type == 4) links = n * (param + 1);
+    bytes += 8 * links + n * kVectorOverhead / 2;
+  }
+  return bytes;
 }
 
 }  // namespace
@@ -75,10 +122,7 @@ PagmoSolver::PagmoSolver(const Algorithm& algorithm, const Options& options)
     throw usage_error(name() +
                       ": constraints = native needs an algorithm that handles constraints "
                       "itself (pagmo:gaco, pagmo:ihs); use constraints = self_adaptive or penalty");
-  if (algorithm.name == "gaco" && options.integer("ker") > population_)
-    throw usage_error(name() + ": option 'ker' = " + std::to_string(options.integer("ker")) +
-                      " exceeds 'population' = " + std::to_string(population_) +
-                      " (gaco's archive is part of the population)");
+  check_related_options(algorithm, options, population_);
   try {  // pagmo's constructors check relations between parameters (Tf < Ts, stop_range, ...)
     make(static_cast<unsigned>(length_.value_or(static_cast<std::int64_t>(kMaxLength))), 0,
          nullptr);
@@ -118,6 +162,22 @@ pg::algorithm PagmoSolver::make(unsigned length, unsigned seed, const pg::bfe* b
       pg::cstrs_self_adaptive(length, algorithm_.make(options_, {1, seed, bfe}), seed));
 }
 
+// Before pagmo builds the population: it must fit in memory, and an evaluation budget must pay
+// for it, since pagmo evaluates the whole of it before anything else (and an evolve() after a
+// spent budget would still do a generation's work before its first evaluation).
+void PagmoSolver::check_population_fits(const Problem& problem, Context& context,
+                                        bool constrained) const {
+  const std::string sizes = "population = " + std::to_string(population_) +
+                            " (D = " + std::to_string(problem.dimension()) + ")";
+  require_memory(population_bytes(algorithm_, options_, population_, problem.dimension(),
+                                  1 + (constrained ? problem.constraint_count() : 0)),
+                 sizes);
+  if (context.budget().evaluations && population_ > context.evaluator().remaining())
+    throw usage_error(sizes + " exceeds the " + std::to_string(context.evaluator().remaining()) +
+                      " evaluations the budget leaves: pagmo evaluates the whole initial "
+                      "population first; lower 'population' or raise the budget");
+}
+
 unsigned PagmoSolver::planned_length(const Problem& problem, Context& context) const {
   const std::int64_t left =
       context.budget().evaluations
@@ -140,9 +200,13 @@ Result PagmoSolver::solve(const Problem& problem, const std::vector<Vector>& sta
   const auto population_seed = static_cast<unsigned>(context.random().bits() >> 32);
   const auto algorithm_seed = static_cast<unsigned>(context.random().bits() >> 32);
   StopReason reason = StopReason::finished;
+  check_population_fits(problem, context, link.constrained());
   try {
     pg::population population(udp, bfe, static_cast<pg::population::size_type>(population_),
                               population_seed);
+    // An initial population that spent the budget leaves nothing to evolve; evolve() would
+    // still run the work before its first evaluation (cmaes samples N points at D^3 each).
+    if (!context.next_iteration_allowed()) return context.finish(reason);
     // A pipeline's start points take the places of the worst individuals, as in our swarms.
     for (std::size_t k = 0; k < std::min(start.size(), population.size()); ++k) {
       const Vector x = problem.bounds().clamp(start[k]);

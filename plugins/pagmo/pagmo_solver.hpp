@@ -36,6 +36,7 @@ class PagmoSolver final : public Solver {
   Result solve(const Problem& problem, const std::vector<Vector>& start, Context& context) override;
 
  private:
+  void check_population_fits(const Problem& problem, Context& context, bool constrained) const;
   unsigned planned_length(const Problem& problem, Context& context) const;
   ::pagmo::algorithm make(unsigned length, unsigned seed, const ::pagmo::bfe* bfe) const;
 

@@ -19,6 +19,7 @@ double PigeonSolver::map_compass_factor(std::int64_t t) const {
 Result PigeonSolver::solve(const Problem& problem, const std::vector<Vector>& start,
                            Context& context) {
   check_inputs(problem, name_);
+  check_memory(settings_, problem);
   Swarm swarm = initial_swarm(settings_, start, context);
   prepare(swarm);
   for (std::int64_t t = 1; t <= settings_.nc2 && context.next_iteration_allowed(); ++t) {

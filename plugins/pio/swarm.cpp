@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "columba/error.hpp"
+#include "columba/memory.hpp"
 #include "columba/vector_math.hpp"
 
 namespace columba::pio {
@@ -77,6 +78,19 @@ void check_inputs(const Problem& problem, const std::string& solver) {
   if (!bounds.lower.allFinite() || !bounds.upper.allFinite())
     throw usage_error("solver '" + solver + "' draws its swarm inside the bounds, but problem '" +
                       problem.name() + "' has an infinite bound");
+}
+
+void check_memory(const Settings& settings, const Problem& problem) {
+  // The chaotic pool's points exist three times while they are drawn (the logistic sequence, the
+  // bounds' image, the swarm), then the swarm keeps positions, personal bests and velocities.
+  const double n = static_cast<double>(settings.population);
+  const double pool =
+      settings.init == Init::chaotic ? static_cast<double>(settings.chaotic_pool) : 1;
+  const double column = 8.0 * static_cast<double>(problem.dimension()) + 24;
+  require_memory(column * n * (3 * pool + 3),
+                 "population = " + std::to_string(settings.population) +
+                     (pool > 1 ? ", chaotic_pool = " + std::to_string(settings.chaotic_pool) : "") +
+                     " (D = " + std::to_string(problem.dimension()) + ")");
 }
 
 Swarm initial_swarm(const Settings& settings, const std::vector<Vector>& start, Context& context) {

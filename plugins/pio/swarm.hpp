@@ -52,6 +52,9 @@ Population chaotic_population(const Bounds& bounds, Eigen::Index count, double m
 // Throws a usage error naming the solver and the problem when a bound is not finite (a swarm
 // draws its start inside the box). The framework has checked the start points' dimension.
 void check_inputs(const Problem& problem, const std::string& solver);
+// Throws a usage error naming the options when the swarm (with its chaotic pool) would need more
+// memory than this machine can give (columba/memory.hpp), before any of it is allocated.
+void check_memory(const Settings& settings, const Problem& problem);
 
 // The evaluated initial swarm: N uniform points, or the best N of chaotic_pool·N chaotic ones;
 // then each start point (clipped to the bounds) replaces the worst member left, one by one.

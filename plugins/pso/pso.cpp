@@ -18,6 +18,7 @@
 
 #include "columba/error.hpp"
 #include "columba/feasibility.hpp"
+#include "columba/memory.hpp"
 #include "columba/plugin.hpp"
 #include "columba/vector_math.hpp"
 
@@ -69,6 +70,10 @@ class Pso final : public Solver {
   Result solve(const Problem& problem, const std::vector<Vector>& start,
                Context& context) override {
     const Bounds& bounds = problem.bounds();
+    // Positions, velocities and personal bests: three D x N matrices, and six vectors of N.
+    require_memory(static_cast<double>(population_) * (24.0 * bounds.dimension() + 48),
+                   "population = " + std::to_string(population_) +
+                       " (D = " + std::to_string(bounds.dimension()) + ")");
     const Vector vmax = vmax_fraction_ * (bounds.upper - bounds.lower);
     FeasibilityRule rule = rule_;
     Swarm swarm = initial_swarm(bounds, vmax, context.random());

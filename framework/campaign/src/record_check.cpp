@@ -16,6 +16,7 @@ using Test = std::function<bool(const Json&)>;
 bool is_integer(const Json& v) { return v.is_number_integer(); }
 bool is_count(const Json& v) { return v.is_number_integer() && !(v.get<std::int64_t>() < 0); }
 bool is_number(const Json& v) { return v.is_number(); }
+bool is_duration(const Json& v) { return v.is_number() && v.get<double>() >= 0; }
 bool is_cost(const Json& v) { return v.is_number() || v.is_null(); }
 bool is_text(const Json& v) { return v.is_string(); }
 bool is_vertex(const Json& v) {
@@ -93,10 +94,16 @@ void check_record(const Json& record, const std::string& where) {
       {"best_known_cost", is_number, "a number"},
       {"evaluations", is_count, "a non-negative integer"},
       {"iterations", is_count, "a non-negative integer"},
-      {"seconds", is_number, "a number"},
-      {"cost_seconds", is_number, "a number"},
+      {"seconds", is_duration, "a non-negative number"},
+      {"cost_seconds", is_duration, "a non-negative number"},
       {"stop_reason", is_text, "a string"},
       {"stages", [](const Json& v) { return v.is_array(); }, "an array"}};
+  // The one field without which a line is no run: a run that found no finite cost says so with
+  // null, and a missing cost must not be read as one (+inf).
+  if (!record.contains("best_cost"))
+    throw usage_error(where +
+                      ": the record has no \"best_cost\" (null when a run found no "
+                      "finite cost); it is not a run record");
   check_fields(record, top, where, "");
   if (const auto trace = record.find("trace"); trace != record.end()) check_trace(*trace, where);
   if (const auto report = record.find("report"); report != record.end())

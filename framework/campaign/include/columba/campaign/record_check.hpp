@@ -4,8 +4,9 @@
 // line instead of being read as a wrong number ("best_cost": "abc" as +inf) or reaching gnuplot.
 //
 // Only the fields a reader uses are checked, each only when present (a record of an older Columba
-// may lack some): the labels and run index, the costs, counts and times, the trace, the stages,
-// and the vertices of a reported path.
+// may lack some) except best_cost, which every run record has: the labels and run index, the
+// costs, counts and times (never negative), the trace, the stages, and the vertices of a
+// reported path.
 
 #include <nlohmann/json.hpp>
 #include <string>
