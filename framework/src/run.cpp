@@ -1,11 +1,27 @@
 #include "columba/run.hpp"
 
+#include <sstream>
+
 #include "columba/context.hpp"
 #include "columba/error.hpp"
 #include "columba/evaluator.hpp"
 #include "columba/random.hpp"
 
 namespace columba {
+
+namespace {
+
+std::string seconds_ran_out(const Solver& solver, const Problem& problem, double seconds) {
+  std::ostringstream out;
+  out.precision(3);
+  out << "solver '" << solver.name() << "' on problem '" << problem.name()
+      << "': the time budget of " << seconds
+      << " s ran out before its first evaluation (its set-up took longer); give more time or "
+         "lower its sizes";
+  return out.str();
+}
+
+}  // namespace
 
 Result run_solver(const Problem& problem, Solver& solver, const std::vector<Vector>& start,
                   const RunSettings& settings) {
@@ -29,6 +45,8 @@ Result run_solver(const Problem& problem, Solver& solver, const std::vector<Vect
     throw Error("solver '" + solver.name() + "' on problem '" + problem.name() +
                 "' failed: " + e.what());
   }
+  if (result.best_x.size() == 0 && result.evaluations == 0 && evaluator.time_up())
+    throw usage_error(seconds_ran_out(solver, problem, *settings.budget.seconds));
   if (result.best_x.size() == 0)
     throw Error("solver '" + solver.name() + "' found no point inside the bounds of problem '" +
                 problem.name() + "' (" + std::to_string(result.evaluations) + " evaluations)");

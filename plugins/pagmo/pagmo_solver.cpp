@@ -90,6 +90,39 @@ double population_bytes(const Algorithm& algorithm, const Options& options, std:
   return bytes;
 }
 
+// What pagmo computes per generation between two of its evaluations, in elementary operations,
+// where no budget can stop it, and what that work is: cmaes samples each individual with the
+// product sigma B D z, whose matrices pagmo multiplies first (2 D^3 each); xnes sums N outer
+// products (2 N D^2); gaco compares every pair of its archive in every coordinate (ker^2 D / 2);
+// a pso topology of K links per particle is built and scanned (N K). The rest is O(N D).
+struct Work {
+  double operations = 0;
+  const char* why = "";
+};
+
+Work work_between_evaluations(const Algorithm& algorithm, const Options& options, double n,
+                              double d) {
+  const std::string& name = algorithm.name;
+  if (name == "cmaes") return {2 * n * d * d * d, "each sample is a D x D x D product"};
+  if (name == "xnes") return {2 * n * d * d, "each generation sums N outer products"};
+  if (name == "gaco") {
+    const auto ker = static_cast<double>(options.integer("ker"));
+    return {ker * ker * d / 2, "each generation compares every pair of the archive"};
+  }
+  if (name == "pso" || name == "pso_gen") {
+    const std::int64_t type = options.integer("neighb_type");
+    const auto param = static_cast<double>(options.integer("neighb_param"));
+    if (type == 1 && options.integer("variant") == 6)
+      return {n * n, "the fully informed swarm links every particle to all"};
+    if (type == 2 || type == 4) return {n * param, "each particle's neighbours are scanned"};
+  }
+  return {n * d, "each generation handles the N x D population"};
+}
+
+// A budget of S seconds may be overrun by 10 % of S + 0.5 s; pagmo's work between two
+// evaluations, at the 1e9 simple operations a second of a loaded core, must fit in it.
+constexpr double kOperationsPerSecond = 1e9;
+
 }  // namespace
 
 OptionSet PagmoSolver::options(const Algorithm& algorithm) {
@@ -172,6 +205,22 @@ void PagmoSolver::check_population_fits(const Problem& problem, Context& context
   require_memory(population_bytes(algorithm_, options_, population_, problem.dimension(),
                                   1 + (constrained ? problem.constraint_count() : 0)),
                  sizes);
+  if (const auto seconds = context.budget().seconds) {
+    const Work work =
+        work_between_evaluations(algorithm_, options_, static_cast<double>(population_),
+                                 static_cast<double>(problem.dimension()));
+    const double absorbed = (0.1 * *seconds + 0.5) * kOperationsPerSecond;
+    if (work.operations > absorbed) {
+      std::ostringstream out;
+      out.precision(2);
+      out << sizes << ": " << name() << " would compute about " << work.operations
+          << " operations per generation between two evaluations (" << work.why
+          << "), which no budget can interrupt; a time budget of " << *seconds
+          << " s absorbs at most " << absorbed
+          << ": lower 'population' (or 'ker', 'neighb_param') or give more time";
+      throw usage_error(out.str());
+    }
+  }
   if (context.budget().evaluations && population_ > context.evaluator().remaining())
     throw usage_error(sizes + " exceeds the " + std::to_string(context.evaluator().remaining()) +
                       " evaluations the budget leaves: pagmo evaluates the whole initial "

@@ -24,9 +24,10 @@ if(TARGET columba_plugin_uav_path AND TARGET columba_mission)
 endif()
 
 # The bad-input suite (issue 15): a table of bad inputs across every command and file the CLI
-# reads. Cases on uav_path, pio or nlopt are skipped when that plugin is not built.
+# reads. Cases on uav_path, pio, nlopt, pagmo, lattice or ompl are skipped when that plugin is not
+# built.
 set(bad_input_plugins columba columba_plugin_pso columba_plugin_benchmarks columba_test_plugins)
-foreach(plugin pio uav_path nlopt)
+foreach(plugin pio uav_path nlopt pagmo lattice ompl)
   if(TARGET columba_plugin_${plugin})
     list(APPEND bad_input_plugins columba_plugin_${plugin})
   endif()
@@ -37,4 +38,20 @@ columba_add_test(cli_bad_input_test
   DEPENDS ${bad_input_plugins})
 target_include_directories(cli_bad_input_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/test_plugins)
 target_compile_definitions(cli_bad_input_test PRIVATE
+  COLUMBA_TEST_PLUGINS_ROOT="${PROJECT_BINARY_DIR}/tests/plugins")
+
+# The time budget as a property of every solver family with an extreme setting (families whose
+# plugin is not built are skipped).
+set(budget_plugins columba columba_plugin_pso)
+foreach(plugin pio uav_path nlopt ceres lattice ompl pagmo constrained)
+  if(TARGET columba_plugin_${plugin})
+    list(APPEND budget_plugins columba_plugin_${plugin})
+  endif()
+endforeach()
+columba_add_test(cli_budget_test
+  SOURCES cli_budget_test.cpp
+  LIBRARIES GTest::gmock
+  DEPENDS ${budget_plugins})
+target_include_directories(cli_budget_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/test_plugins)
+target_compile_definitions(cli_budget_test PRIVATE
   COLUMBA_TEST_PLUGINS_ROOT="${PROJECT_BINARY_DIR}/tests/plugins")
