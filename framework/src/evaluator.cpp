@@ -58,13 +58,11 @@ class ColumnGate {
 
   // False, and the column marked as skipped, once the time is up.
   bool open(std::size_t j) {
-    if (!timed_ || (first_ && j == 0)) return true;
-    if (late_.load(std::memory_order_relaxed) || (j % kClockStride == 0 && evaluator_.time_up())) {
-      late_.store(true, std::memory_order_relaxed);
-      ran_[j] = 0;
-      return false;
-    }
-    return true;
+    if (!timed_) return true;
+    if (j % kClockStride == 0 && evaluator_.time_up()) late_.store(true, std::memory_order_relaxed);
+    if ((first_ && j == 0) || !late_.load(std::memory_order_relaxed)) return true;
+    ran_[j] = 0;
+    return false;
   }
   bool ran(Eigen::Index j) const { return ran_[static_cast<std::size_t>(j)] != 0; }
   std::int64_t count() const { return std::count(ran_.begin(), ran_.end(), char{1}); }

@@ -45,8 +45,8 @@ double value_of(const Parameter& parameter, const Options& options) {
 }
 
 // A batch planner's memory per sample: its state, its vertex (BIT*'s holds the edge queues'
-// bookkeeping, FMT's the neighbour cache) and its place in the nearest-neighbour structure,
-// measured at some 600 bytes on 3-D workspaces, rounded up.
+// bookkeeping, FMT's the neighbour cache) and its place in the nearest-neighbour structure:
+// BIT* on uav_path grows by some 350 bytes a sample, rounded up here for the edges to come.
 constexpr double kBytesPerSample = 1024;
 
 std::vector<Vector> straight_line(const PathForm& form) { return {form.start(), form.goal()}; }

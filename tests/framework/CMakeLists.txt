@@ -1,6 +1,6 @@
 # The framework's own contracts, tested through its public headers: registry (with the test-only
 # plugins of tests/test_plugins), options, budgets, random engine, thread pool, evaluator,
-# context, pipelines and run records.
+# context, pipelines, run records and the memory check.
 columba_add_test(framework_test
   SOURCES
     registry_test.cpp
@@ -18,6 +18,7 @@ columba_add_test(framework_test
     pipeline_run_test.cpp
     record_test.cpp
     json_text_test.cpp
+    memory_test.cpp
   LIBRARIES GTest::gmock
   DEPENDS columba_plugin_pso columba_plugin_benchmarks columba_test_plugins)
 target_include_directories(framework_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/test_plugins)

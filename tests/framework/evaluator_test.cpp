@@ -76,6 +76,34 @@ TEST(Evaluator, BatchBeyondTheBudgetEvaluatesOnlyWhatIsLeftAndGivesInfinityToThe
   EXPECT_EQ(evaluator.evaluations(), 5);
 }
 
+// A batch is gated by the time budget column by column: once the time is up the rest are +inf,
+// uncounted and never the best; a run's very first evaluation runs however late it comes.
+TEST(Evaluator, BatchStopsEvaluatingOnceTheTimeIsUp) {
+  FunctionProblem problem("slow", 2, [](ConstVectorRef x) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    return x.squaredNorm();
+  });
+  Budget budget;
+  budget.seconds = 0.1;
+  for (const bool threaded : {false, true}) {
+    ThreadPool pool(2);
+    Evaluator evaluator(problem, budget, threaded ? &pool : nullptr);
+    const Vector costs = evaluator.evaluate(random_population(2, 200, 3));
+    const auto evaluated = (costs.array() < kInf).count();
+    EXPECT_GE(evaluated, 1);
+    EXPECT_LT(evaluated, 200);
+    EXPECT_EQ(evaluator.evaluations(), evaluated);
+    EXPECT_TRUE(evaluator.time_up());
+  }
+  Budget none;
+  none.seconds = 0.0;
+  Evaluator late(problem, none, nullptr);
+  const Vector costs = late.evaluate(random_population(2, 40, 4));
+  EXPECT_LT(costs[0], kInf);
+  EXPECT_TRUE((costs.tail(39).array() == kInf).all());
+  EXPECT_EQ(late.evaluations(), 1);
+}
+
 // Sphere with its gradient and least-squares form; `broken_gradient` makes the gradient NaN.
 class SmoothProblem final : public Problem {
  public:
