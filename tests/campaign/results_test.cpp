@@ -45,13 +45,13 @@ TEST(ResultsFile, TornLastLineWithoutNewlineIsDropped) {
 TEST(ResultsFile, InvalidLastLineIsTornButInvalidEarlierLineIsCorruption) {
   test::TempDir dir("results_invalid");
   const auto file = dir / "results.jsonl";
-  test::write_file(file, "{\"run\":0}\n{\"run\":\n");
+  test::write_file(file, "{\"run\":0,\"best_cost\":1}\n{\"run\":\n");
   const ResultsScan scan = scan_results(file);
   EXPECT_EQ(scan.records.size(), 1u);
   EXPECT_NE(scan.torn.find("line 2 is not a complete record (column 8: JSON syntax error: "),
             std::string::npos)
       << scan.torn;
-  test::write_file(file, "{\"run\":0}\n{\"run\":\n{\"run\":2}\n");
+  test::write_file(file, "{\"run\":0,\"best_cost\":1}\n{\"run\":\n{\"run\":2,\"best_cost\":1}\n");
   try {
     scan_results(file);
     FAIL() << "a corrupt middle line was accepted";

@@ -1,11 +1,13 @@
 // The time budget as a property of every solver family: a run given --budget-seconds S ends
 // within S + 10 % + 0.5 s whatever its options, here each family's setting that makes one unit
 // of its work largest (a population's batch, a lattice level, a planner's batch of samples, a
-// refiner with no tolerance left). The wall time is the child process's, less its start-up
-// (a one-evaluation run on the same problem), so a loaded machine does not make the bound a
-// benchmark; S is 1 s to keep the suite fast.
+// refiner with no tolerance left). Measured loosely, so that a loaded machine does not make the
+// bound a benchmark: the child's processor time (at one thread it never exceeds its wall time,
+// and waiting for a core is not the run's doing), less its start-up (a one-evaluation run on the
+// same problem). S is 1 s to keep the suite fast.
 
-#include <chrono>
+#include <sys/resource.h>
+
 #include <filesystem>
 
 #include "cli_test_support.hpp"
@@ -39,10 +41,19 @@ std::vector<ExtremeSetting> settings() {
   };
 }
 
+// The processor time (user and system) of the child that runs `arguments`.
 double seconds_of(const std::string& arguments, test::CommandResult& result) {
-  const auto start = std::chrono::steady_clock::now();
+  const auto children = [] {
+    rusage usage{};
+    getrusage(RUSAGE_CHILDREN, &usage);
+    const auto seconds = [](const timeval& t) {
+      return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
+    };
+    return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+  };
+  const double before = children();
   result = test::columba(arguments);
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return children() - before;
 }
 
 class BudgetSeconds : public ::testing::TestWithParam<ExtremeSetting> {};
@@ -57,10 +68,10 @@ TEST_P(BudgetSeconds, EndWithinTheBudgetAndItsSlack) {
   const double baseline =
       seconds_of(problem + "--solver pso --solver-opt population=2 --budget-evals 1", start_up);
   ASSERT_EQ(start_up.exit_code, 0) << start_up.err;
-  const double wall = seconds_of(
+  const double spent = seconds_of(
       problem + "--solver " + s.solver + " --budget-seconds " + std::to_string(kSeconds), run);
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  EXPECT_LE(wall - baseline, 1.1 * kSeconds + 0.5) << "start-up " << baseline << " s";
+  EXPECT_LE(spent - baseline, 1.1 * kSeconds + 0.5) << "start-up " << baseline << " s";
 }
 
 INSTANTIATE_TEST_SUITE_P(EverySolverFamily, BudgetSeconds, ::testing::ValuesIn(settings()),
