@@ -31,7 +31,7 @@ TEST(ResultsFile, AppendedRecordsReadBack) {
 TEST(ResultsFile, TornLastLineWithoutNewlineIsDropped) {
   test::TempDir dir("results_torn");
   const auto file = dir / "results.jsonl";
-  const std::string good = "{\"run\":0}\n{\"run\":1}\n";
+  const std::string good = "{\"run\":0,\"best_cost\":1}\n{\"run\":1,\"best_cost\":1}\n";
   test::write_file(file, good + "{\"run\":2,\"best_co");
   const ResultsScan scan = scan_results(file);
   EXPECT_EQ(scan.records.size(), 2u);
