@@ -13,6 +13,7 @@ add_library(columba_framework SHARED
   src/evaluator.cpp
   src/gradient_check.cpp
   src/json_text.cpp
+  src/memory.cpp
   src/feasibility.cpp
   src/finite_difference.cpp
   src/options.cpp
