@@ -8,7 +8,7 @@
 namespace columba::cli {
 
 void MissionArguments::add_to(CLI::App& command) {
-  using mission::names_of;
+  using columba::names_of;
   command.add_option("--format", format,
                      "Mission format: " + names_of(mission::kFormats) +
                          ", or all (default: from the file's extension)");

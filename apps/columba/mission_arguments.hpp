@@ -2,7 +2,7 @@
 // The options `run --mission-out` and `export` share: the format and what the writers need
 // (columba/mission/formats.hpp, ExportOptions), and the write of one report as a mission file.
 // Each list of names in --help comes from the mission library's tables
-// (columba/mission/choices.hpp).
+// (columba/choice_names.hpp).
 
 #include <CLI/CLI.hpp>
 #include <filesystem>

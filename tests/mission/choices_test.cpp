@@ -1,13 +1,12 @@
-// The names of mission settings (columba/mission/choices.hpp): each is read back to its value,
+// The names of mission settings (columba/choice_names.hpp): each is read back to its value,
 // printed as itself, and an unknown one is refused with every valid name in the table's order.
-
-#include "columba/mission/choices.hpp"
 
 #include <gmock/gmock.h>
 
 #include <functional>
 #include <string>
 
+#include "columba/choice_names.hpp"
 #include "columba/error.hpp"
 #include "columba/mission/formats.hpp"
 

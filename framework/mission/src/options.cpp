@@ -1,6 +1,7 @@
-// What the command line names in missions, read through the tables of choices.hpp, and the export
-// options' checks. No PROJ or GDAL here: the CLI links this file, while the writers and readers
-// live in libcolumba_mission_io, opened on first use (loader.hpp).
+// What the command line names in missions, read through the tables of formats.hpp and
+// mission.hpp (columba/choice_names.hpp), and the export options' checks. No PROJ or GDAL here:
+// the CLI links this file, while the writers and readers live in libcolumba_mission_io, opened
+// on first use (loader.hpp).
 
 #include <charconv>
 #include <string>

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "columba/mission/choices.hpp"
+#include "columba/choice_names.hpp"
 #include "columba/mission/geodesy.hpp"
 
 namespace columba::mission {
