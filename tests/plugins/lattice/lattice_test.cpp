@@ -59,7 +59,8 @@ TEST(LatticeSearch, FindsTheCheapestPathOfTheLatticeExactly) {
   const lattice::StepBounds bounds{2.0, 0.0};
   lattice::LatticePath path;
   ASSERT_TRUE(lattice::find_path(
-      form, layers, start, goal, bounds, nullptr, [](std::int64_t) { return true; }, path));
+      form, layers, start, goal, bounds, nullptr, [](std::int64_t) { return true; },
+      [] { return false; }, path));
   // Brute force over every pair of nodes whose steps keep within the bounds.
   double best = std::numeric_limits<double>::infinity();
   for (const Node& a : layers[0]) {
@@ -94,8 +95,20 @@ TEST(LatticeSearch, StopsWhenTheChargeIsRefused) {
   int calls = 0;
   EXPECT_FALSE(lattice::find_path(
       form, layers, {0, 0, form.start()}, {0, 0, form.goal()}, {9.0, 0.0}, nullptr,
-      [&](std::int64_t) { return ++calls < 2; }, path));
+      [&](std::int64_t) { return ++calls < 2; }, [] { return false; }, path));
   EXPECT_EQ(calls, 2);
+}
+
+TEST(LatticeSearch, StopsWhenOutOfTimeBeforeAnyStationIsCharged) {
+  const Corridor form;
+  const lattice::StationGrid grid(form);
+  std::vector<std::vector<Node>> layers = {grid.nodes(1, -3.0, 1.0, 7, 0, 0, 1),
+                                           grid.nodes(2, -3.0, 1.0, 7, 0, 0, 1)};
+  lattice::LatticePath path;
+  EXPECT_FALSE(lattice::find_path(
+      form, layers, {0, 0, form.start()}, {0, 0, form.goal()}, {9.0, 0.0}, nullptr,
+      [](std::int64_t) { return true; }, [] { return true; }, path));
+  EXPECT_TRUE(path.waypoints.empty());
 }
 
 std::shared_ptr<Problem> uav(const std::string& map) {
