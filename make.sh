@@ -3,6 +3,10 @@
 #
 #   ./make.sh build   install missing Debian packages, configure and build into build/
 #   ./make.sh run     build, then run the paper's experiment (table and figures into results/)
+#   ./make.sh results [NAME...]  build, run each named campaign (default: every campaigns/*.json
+#                     but smoke) into results/NAME/ (resumable), and write its page
+#                     docs/results/NAME.md (figures in docs/results/figures/NAME/) and the index
+#                     docs/results/README.md
 #   ./make.sh test    build, then run the whole test suite
 #   ./make.sh sanitize  build with clang, AddressSanitizer and UBSan into build-asan/, then run the
 #                     whole suite there with leak detection on; any sanitizer report fails
@@ -69,6 +73,58 @@ run_main_job() {
   "$columba" table results/results.jsonl --reference AOQPIO --format md | tee results/table.md
   "$columba" plot results/results.jsonl --out results/figures
   echo "make.sh: table in results/table.md, figures in results/figures/"
+}
+
+readonly RESULTS_DOCS=docs/results
+
+campaign_names() {
+  local file
+  for file in campaigns/*.json; do basename "$file" .json; done
+}
+
+# docs/results/README.md: each page with its provenance line.
+write_results_index() {
+  local index=$RESULTS_DOCS/README.md page name provenance
+  {
+    echo "# Results"
+    echo
+    echo "One page per campaign of campaigns/, written by \`./make.sh results NAME\` (\`columba report\`)"
+    echo "from the campaign's results alone: its table, figures and what the statistics say."
+    echo
+    local listed=0
+    for page in "$RESULTS_DOCS"/*.md; do
+      [ -e "$page" ] || continue
+      name=$(basename "$page" .md)
+      [ "$name" = README ] && continue
+      provenance=$(grep -m1 '^Provenance: ' "$page" | sed 's/^Provenance: //')
+      echo "- [$name]($name.md): $provenance"
+      listed=1
+    done
+    [ "$listed" -eq 1 ] || echo "No page yet: \`./make.sh results\` runs the campaigns and writes them."
+  } >"$index"
+  echo "make.sh: index in $index"
+}
+
+run_results() {
+  local names=("$@") name
+  if [ ${#names[@]} -eq 0 ]; then
+    for name in $(campaign_names); do [ "$name" = smoke ] || names+=("$name"); done
+  fi
+  for name in "${names[@]}"; do
+    if [ ! -f "campaigns/$name.json" ]; then
+      echo "make.sh: no campaign '$name' (campaigns/$name.json); campaigns: $(campaign_names | paste -sd " ")" >&2
+      exit 2
+    fi
+  done
+  build
+  local columba="$BUILD_DIR/bin/columba"
+  mkdir -p "$RESULTS_DOCS"
+  for name in "${names[@]}"; do
+    "$columba" bench "campaigns/$name.json" --out "results/$name"
+    "$columba" report "results/$name/results.jsonl" --campaign "campaigns/$name.json" \
+      --out "$RESULTS_DOCS/$name.md" --command "./make.sh results $name"
+  done
+  write_results_index
 }
 
 run_tests() {
@@ -190,11 +246,15 @@ run_fuzzers() {
 case "${1:-}" in
   build) build ;;
   run) run_main_job ;;
+  results)
+    shift
+    run_results "$@"
+    ;;
   test) run_tests ;;
   sanitize) run_sanitized_tests ;;
   fuzz) run_fuzzers "${2:-}" ;;
   *)
-    echo "usage: ./make.sh build | run | test | sanitize | fuzz [N | Ss]" >&2
+    echo "usage: ./make.sh build | run | results [NAME...] | test | sanitize | fuzz [N | Ss]" >&2
     exit 2
     ;;
 esac

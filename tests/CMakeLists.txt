@@ -13,6 +13,7 @@ target_compile_definitions(columba_test_support PUBLIC
   COLUMBA_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   COLUMBA_TEST_BINARY_DIR="${PROJECT_BINARY_DIR}"
   COLUMBA_CLI="${PROJECT_BINARY_DIR}/bin/columba"
+  COLUMBA_TEST_PLUGINS_ROOT="${PROJECT_BINARY_DIR}/tests/plugins"
   $<$<BOOL:${COLUMBA_SANITIZE}>:COLUMBA_TEST_SANITIZED>)
 
 # columba_add_test(NAME SOURCES src... [LIBRARIES lib...] [DEPENDS target...])

@@ -8,12 +8,14 @@ add_library(columba_cli STATIC
   cmd_evaluate.cpp
   cmd_plot.cpp
   cmd_plugins.cpp
+  cmd_report.cpp
   cmd_run.cpp
   cmd_table.cpp
   decision_vector.cpp
   path_output.cpp
   plot/convergence.cpp
   plot/data.cpp
+  plot/figures.cpp
   plot/gnuplot.cpp
   plot/paths.cpp
   plot/world.cpp)

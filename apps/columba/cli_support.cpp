@@ -72,6 +72,16 @@ std::shared_ptr<Problem> ProblemArguments::make(const Registry& registry) const 
   return registry.make_problem(name, option_json());
 }
 
+void add_input_file_argument(CLI::App& command, const std::string& name, std::string& file,
+                             const std::string& description) {
+  command.add_option(name, file, description)->required()->check(CLI::ExistingFile);
+}
+
+void add_results_argument(CLI::App& command, std::string& results) {
+  add_input_file_argument(command, "results", results,
+                          "DIR/results.jsonl written by `columba bench`");
+}
+
 CLI::Validator thread_count_check() {
   const std::string limit = std::to_string(ThreadPool::kMaxThreads);
   return CLI::Validator(

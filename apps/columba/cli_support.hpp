@@ -39,6 +39,12 @@ struct ProblemArguments {
   std::shared_ptr<Problem> make(const Registry& registry) const;
 };
 
+// A required positional argument naming a file that must exist.
+void add_input_file_argument(CLI::App& command, const std::string& name, std::string& file,
+                             const std::string& description);
+// The one of the commands that read a campaign's results (table, plot, report): DIR/results.jsonl.
+void add_results_argument(CLI::App& command, std::string& results);
+
 // The check of a thread-count option: 0 (every core) up to ThreadPool::kMaxThreads; beyond it a
 // usage error naming the option and the limit.
 CLI::Validator thread_count_check();

@@ -213,9 +213,7 @@ void add_bench_command(CLI::App& app) {
       "bench",
       "Run a campaign (problems x pipelines x runs) into DIR/results.jsonl, resuming "
       "where an earlier invocation stopped; under mpirun the runs are spread over the ranks");
-  cmd->add_option("campaign", args->campaign_file, "Campaign JSON file")
-      ->required()
-      ->check(CLI::ExistingFile);
+  add_input_file_argument(*cmd, "campaign", args->campaign_file, "Campaign JSON file");
   cmd->add_option("--out", args->out, "Results directory (default: results-NAME)");
   cmd->add_option("--jobs", args->jobs,
                   "Runs at once per process (0: one per core, or as many as there are runs)")

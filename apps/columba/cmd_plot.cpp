@@ -69,19 +69,9 @@ void plot(const PlotArguments& args) {
   check_labels(data, worlds);
   const fs::path folder = args.folder();
   fs::create_directories(folder);
-  for (const auto& problem : data.problems) {
-    std::vector<std::string> names{plot_convergence(data, problem, folder)};
-    if (!problem.paths.empty()) {
-      if (!problem.world.terrain && problem.world.threats.empty())
-        std::cerr << "columba: note: " << problem.label << ": no world (terrain, threats) in the "
-                  << "reports; give one with --world " << problem.label << "=FILE.json\n";
-      names.push_back(plot_top_view(data, problem, folder));
-      names.push_back(plot_3d_view(data, problem, folder));
-      names.push_back(plot_altitude(data, problem, folder));
-    }
-    for (const auto& name : names)
+  for (const auto& problem : data.problems)
+    for (const auto& name : plot_problem(data, problem, folder))
       std::cout << (folder / name).string() << ".png  " << (folder / name).string() << ".svg\n";
-  }
 }
 
 }  // namespace
@@ -92,9 +82,7 @@ void add_plot_command(CLI::App& app) {
       "plot",
       "Figures of a campaign (gnuplot, PNG and SVG): convergence per problem; for path "
       "problems the best paths from above and in 3-D, and their altitude profiles");
-  cmd->add_option("results", args->results, "DIR/results.jsonl written by `columba bench`")
-      ->required()
-      ->check(CLI::ExistingFile);
+  add_results_argument(*cmd, args->results);
   cmd->add_option("--out", args->out,
                   "Folder for the figures, scripts and data (default: DIR/figures)");
   cmd->add_option("--world", args->worlds,

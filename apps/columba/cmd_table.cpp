@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <iostream>
 
+#include "cli_support.hpp"
 #include "columba/campaign/ompl_log.hpp"
 #include "columba/campaign/results.hpp"
 #include "columba/campaign/table.hpp"
@@ -62,9 +63,7 @@ void add_table_command(CLI::App& app) {
   auto args = std::make_shared<TableArguments>();
   auto* cmd =
       app.add_subcommand("table", "Statistics of a campaign's results per problem and pipeline");
-  cmd->add_option("results", args->results, "DIR/results.jsonl written by `columba bench`")
-      ->required()
-      ->check(CLI::ExistingFile);
+  add_results_argument(*cmd, args->results);
   cmd->add_option("--reference", args->reference,
                   "Pipeline label the others are tested against (default: the first in the file)");
   cmd->add_option("--format", args->format,

@@ -3,10 +3,12 @@
 add_library(columba_campaign SHARED
   src/cluster.cpp
   src/diff.cpp
+  src/findings.cpp
   src/folder_lock.cpp
   src/ompl_log.cpp
   src/parallel_runs.cpp
   src/progress.cpp
+  src/provenance.cpp
   src/record_check.cpp
   src/results.cpp
   src/runner.cpp

@@ -157,21 +157,6 @@ TEST_P(BenchKill, ResumesAfterSigkillWithoutLosingOrDuplicatingRuns) {
 
 INSTANTIATE_TEST_SUITE_P(Jobs, BenchKill, ::testing::Values("1", "2"));
 
-// identity -> record without what depends on the schedule: wall times and the pool size.
-std::map<std::string, nlohmann::json> records_without_times(const std::filesystem::path& file) {
-  std::map<std::string, nlohmann::json> records;
-  for (auto r : lines_of(file)) {
-    r.erase("seconds");
-    r.erase("threads");
-    for (auto& stage : r["stages"]) stage.erase("seconds");
-    const auto id = r["problem_label"].get<std::string>() + "/" +
-                    r["pipeline_label"].get<std::string>() + "/" +
-                    std::to_string(r["run"].get<int>());
-    EXPECT_TRUE(records.emplace(id, r).second) << "duplicated run " << id;
-  }
-  return records;
-}
-
 // `columba table --format csv` without its time column.
 std::string table_without_times(const std::filesystem::path& results) {
   const auto table =

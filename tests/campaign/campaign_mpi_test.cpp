@@ -11,22 +11,6 @@
 namespace columba::test {
 namespace {
 
-// identity -> record without its wall times.
-std::map<std::string, nlohmann::json> records_without_times(const std::filesystem::path& file) {
-  std::map<std::string, nlohmann::json> records;
-  std::istringstream text(read_file(file));
-  for (std::string line; std::getline(text, line);) {
-    auto r = nlohmann::json::parse(line);
-    r.erase("seconds");
-    for (auto& stage : r["stages"]) stage.erase("seconds");
-    const auto id = r["problem_label"].get<std::string>() + "/" +
-                    r["pipeline_label"].get<std::string>() + "/" +
-                    std::to_string(r["run"].get<int>());
-    EXPECT_TRUE(records.emplace(id, r).second) << "duplicated run " << id;
-  }
-  return records;
-}
-
 TEST(BenchMpi, TwoRanksGiveTheSingleProcessResults) {
   TempDir dir("bench_mpi");
   const auto campaign = (source_dir() / "campaigns" / "smoke.json").string();

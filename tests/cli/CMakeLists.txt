@@ -8,9 +8,6 @@ columba_add_test(cli_test
     cli_evaluate_test.cpp
   LIBRARIES GTest::gmock
   DEPENDS columba columba_plugin_pso columba_plugin_benchmarks columba_test_plugins)
-target_include_directories(cli_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/test_plugins)
-target_compile_definitions(cli_test PRIVATE
-  COLUMBA_TEST_PLUGINS_ROOT="${PROJECT_BINARY_DIR}/tests/plugins")
 
 # Which libraries a command loads (GDAL and PROJ only when it needs them), on uav_path scenarios.
 if(TARGET columba_plugin_uav_path AND TARGET columba_mission)
@@ -18,12 +15,9 @@ if(TARGET columba_plugin_uav_path AND TARGET columba_mission)
     SOURCES cli_start_up_test.cpp
     LIBRARIES GTest::gmock
     DEPENDS columba columba_plugin_uav_path columba_plugin_pso columba_mission)
-  target_include_directories(cli_start_up_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/test_plugins)
-  target_compile_definitions(cli_start_up_test PRIVATE
-    COLUMBA_TEST_PLUGINS_ROOT="${PROJECT_BINARY_DIR}/tests/plugins")
 endif()
 
-# The bad-input suite (issue 15): a table of bad inputs across every command and file the CLI
+# The bad-input suite: a table of bad inputs across every command and file the CLI
 # reads. Cases on uav_path, pio or nlopt are skipped when that plugin is not built.
 set(bad_input_plugins columba columba_plugin_pso columba_plugin_benchmarks columba_test_plugins)
 foreach(plugin pio uav_path nlopt)
@@ -35,6 +29,3 @@ columba_add_test(cli_bad_input_test
   SOURCES cli_bad_input_test.cpp
   LIBRARIES GTest::gmock
   DEPENDS ${bad_input_plugins})
-target_include_directories(cli_bad_input_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/test_plugins)
-target_compile_definitions(cli_bad_input_test PRIVATE
-  COLUMBA_TEST_PLUGINS_ROOT="${PROJECT_BINARY_DIR}/tests/plugins")

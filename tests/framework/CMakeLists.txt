@@ -20,6 +20,3 @@ columba_add_test(framework_test
     json_text_test.cpp
   LIBRARIES GTest::gmock
   DEPENDS columba_plugin_pso columba_plugin_benchmarks columba_test_plugins)
-target_include_directories(framework_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/test_plugins)
-target_compile_definitions(framework_test PRIVATE
-  COLUMBA_TEST_PLUGINS_ROOT="${PROJECT_BINARY_DIR}/tests/plugins")

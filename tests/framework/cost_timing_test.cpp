@@ -110,10 +110,7 @@ TEST(CostTiming, IsOffByDefault) {
   EXPECT_EQ(evaluator.cost_seconds(), 0.0);
 }
 
-const Registry& probes() {
-  static const Registry r({test::plugin_dir(), test::test_plugin_dir("probes")});
-  return r;
-}
+const Registry& probes() { return test::registry_with_probes(); }
 
 PipelineSpec two_random_searches() {
   PipelineSpec spec = parse_pipeline("random_search -> random_search");

@@ -19,10 +19,7 @@ namespace {
 
 using ::testing::HasSubstr;
 
-const Registry& registry() {
-  static const Registry r({test::plugin_dir(), test::test_plugin_dir("probes")});
-  return r;
-}
+const Registry& registry() { return test::registry_with_probes(); }
 
 struct Recorded {
   nlohmann::json record;

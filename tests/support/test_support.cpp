@@ -1,5 +1,7 @@
 #include "test_support.hpp"
 
+#include <gtest/gtest.h>
+
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -7,10 +9,17 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "test_plugin_dirs.hpp"
+
 namespace columba::test {
 
 const Registry& bundled_registry() {
   static const Registry registry({plugin_dir()});
+  return registry;
+}
+
+const Registry& registry_with_probes() {
+  static const Registry registry({plugin_dir(), test_plugin_dir("probes")});
   return registry;
 }
 
@@ -54,6 +63,22 @@ std::string read_file(const std::filesystem::path& path) {
 void write_file(const std::filesystem::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   out << text;
+}
+
+std::map<std::string, nlohmann::json> records_without_times(const std::filesystem::path& results) {
+  std::map<std::string, nlohmann::json> records;
+  std::istringstream text(read_file(results));
+  for (std::string line; std::getline(text, line);) {
+    auto r = nlohmann::json::parse(line);
+    r.erase("seconds");
+    r.erase("threads");
+    for (auto& stage : r["stages"]) stage.erase("seconds");
+    const auto id = r["problem_label"].get<std::string>() + "/" +
+                    r["pipeline_label"].get<std::string>() + "/" +
+                    std::to_string(r["run"].get<int>());
+    EXPECT_TRUE(records.emplace(id, r).second) << "duplicated run " << id;
+  }
+  return records;
 }
 
 }  // namespace columba::test

@@ -3,6 +3,8 @@
 // command to check its output and exit code.
 
 #include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -25,6 +27,9 @@ inline constexpr double kWallTimeScale = 1;
 
 // A registry over the bundled plugins only (not COLUMBA_PLUGIN_PATH), shared by a test program.
 const Registry& bundled_registry();
+// The bundled plugins and the test-only probes (random_search, far_corner; test_plugin_dirs.hpp),
+// shared by a test program whose target depends on columba_test_plugins.
+const Registry& registry_with_probes();
 
 struct CommandResult {
   int exit_code = 0;
@@ -51,5 +56,10 @@ class TempDir {
 
 std::string read_file(const std::filesystem::path& path);
 void write_file(const std::filesystem::path& path, const std::string& text);
+
+// The records of a results.jsonl by run ("problem/pipeline/run"), without what depends on the
+// schedule (wall times and the pool size), for comparing campaigns run differently; a run found
+// twice fails the test.
+std::map<std::string, nlohmann::json> records_without_times(const std::filesystem::path& results);
 
 }  // namespace columba::test

@@ -10,9 +10,11 @@
 //   altitude_LABEL     the altitude of each best path against along-track distance, the terrain
 //                      under it filled (Figs. 3b-5b)
 // The path figures need paths: problems whose reports have none get only the convergence figure.
+// plot_problem draws every figure a problem has, in the order above.
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "plot/data.hpp"
 
@@ -26,5 +28,10 @@ std::string plot_3d_view(const PlotData& data, const ProblemPlots& problem,
                          const std::filesystem::path& folder);
 std::string plot_altitude(const PlotData& data, const ProblemPlots& problem,
                           const std::filesystem::path& folder);
+
+// Every figure of the problem; their names. A problem with paths but no world (terrain, threats)
+// is noted on stderr, with the --world option that gives one.
+std::vector<std::string> plot_problem(const PlotData& data, const ProblemPlots& problem,
+                                      const std::filesystem::path& folder);
 
 }  // namespace columba::cli

@@ -62,6 +62,9 @@ std::vector<std::string> json_differences(const nlohmann::json& before,
 void check_resumable(const nlohmann::json& stored, const nlohmann::json& current,
                      const std::string& directory) {
   nlohmann::json stored_rest = stored, current_rest = current;
+  // Prose: editing it changes no run.
+  if (stored_rest.is_object()) stored_rest.erase("description");
+  if (current_rest.is_object()) current_rest.erase("description");
   if (runs_grew(stored, current)) {
     stored_rest.erase("runs");
     current_rest.erase("runs");

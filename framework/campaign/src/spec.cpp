@@ -116,6 +116,14 @@ std::vector<Entry> labelled_list(const nlohmann::json& json, const std::string& 
   return entries;
 }
 
+// One paragraph of prose: a results page prints it as it is.
+std::string description_of(const nlohmann::json& json, const std::string& where) {
+  const std::string text = required_string(json, "description", where);
+  if (text.find('\n') != std::string::npos)
+    throw usage_error(where + ": \"description\" must be one paragraph, without line breaks");
+  return text;
+}
+
 }  // namespace
 
 std::vector<RunKey> Campaign::all_runs() const {
@@ -134,6 +142,7 @@ std::uint64_t Campaign::seed_of(const RunKey& key) const {
 std::string Campaign::hash() const {
   nlohmann::json content = source;
   content.erase("runs");
+  content.erase("description");
   char text[17];
   std::snprintf(text, sizeof text, "%016llx",
                 static_cast<unsigned long long>(hash_text(content.dump())));
@@ -141,10 +150,13 @@ std::string Campaign::hash() const {
 }
 
 Campaign campaign_from_json(const nlohmann::json& json, const std::string& where) {
-  check_keys(json, {"name", "runs", "seed", "problems", "pipelines", "budget", "time_cost"}, where);
+  check_keys(
+      json, {"name", "description", "runs", "seed", "problems", "pipelines", "budget", "time_cost"},
+      where);
   Campaign campaign;
   campaign.source = json;
   campaign.name = required_string(json, "name", where);
+  if (json.contains("description")) campaign.description = description_of(json, where);
   const auto& runs = required(json, "runs", where);
   if (!runs.is_number_integer() || runs.get<std::int64_t>() < 1 ||
       runs.get<std::int64_t>() > kMaxRunsPerCell)

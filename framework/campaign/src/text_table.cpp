@@ -5,6 +5,8 @@
 #include <ostream>
 #include <sstream>
 
+#include "columba/error.hpp"
+
 namespace columba::campaign {
 
 namespace {
@@ -17,6 +19,36 @@ std::string csv_field(const std::string& text) {
 }
 
 }  // namespace
+
+TextTable TextTable::with_columns(const std::vector<std::string>& names) const {
+  std::vector<std::size_t> picked;
+  for (const auto& name : names) {
+    const auto it = std::find(header_.begin(), header_.end(), name);
+    if (it == header_.end()) {
+      std::string known;
+      for (const auto& column : header_) known += (known.empty() ? "" : ", ") + column;
+      throw usage_error("no column '" + name + "'; columns: " + known);
+    }
+    picked.push_back(static_cast<std::size_t>(it - header_.begin()));
+  }
+  auto pick = [&](const std::vector<std::string>& row) {
+    std::vector<std::string> cells;
+    for (const std::size_t i : picked) cells.push_back(i < row.size() ? row[i] : std::string());
+    return cells;
+  };
+  TextTable out(pick(header_));
+  for (const auto& row : rows_) out.add_row(pick(row));
+  return out;
+}
+
+TextTable TextTable::without_empty_columns() const {
+  std::vector<std::string> kept;
+  for (std::size_t i = 0; i < header_.size(); ++i)
+    if (std::any_of(rows_.begin(), rows_.end(),
+                    [i](const auto& row) { return i < row.size() && row[i] != "-"; }))
+      kept.push_back(header_[i]);
+  return with_columns(kept);
+}
 
 void TextTable::print(std::ostream& out, bool with_header) const {
   std::vector<std::size_t> width(header_.size(), 0);

@@ -15,7 +15,8 @@ std::vector<std::string> json_differences(const nlohmann::json& before,
                                           const nlohmann::json& after);
 
 // Whether results written under `stored` may be continued under `current`: they must be equal
-// except that "runs" may grow (the new runs get seeds of their own; the old ones keep theirs).
+// except that "runs" may grow (the new runs get seeds of their own; the old ones keep theirs) and
+// "description" (prose) may change.
 // Otherwise a usage error naming `directory` and listing every difference.
 void check_resumable(const nlohmann::json& stored, const nlohmann::json& current,
                      const std::string& directory);

@@ -1,7 +1,7 @@
 #pragma once
 // A campaign: problems x pipelines x runs, with one master seed. The file format:
 //
-//   {"name": "paper", "runs": 40, "seed": 2019,
+//   {"name": "paper", "description": "The paper's experiment: ...", "runs": 40, "seed": 2019,
 //    "problems":  [{"label": "map1", "problem": "uav_path", "options": {"map": "map1"}}],
 //    "pipelines": [{"label": "AOQPIO", "solver": "aoqpio", "options": {"Nc1": 150}},
 //                  {"label": "AOQPIO+BOBYQA", "solver": "aoqpio -> nlopt:LN_BOBYQA",
@@ -18,7 +18,9 @@
 // for the pipeline's total. The campaign's "budget" applies to every run. "time_cost" (false by
 // default) times the problem's own work in every run (RunSettings::time_cost), so that each
 // record carries cost_seconds and `columba table` the share of time outside the cost. Labels
-// must be unique and non-empty; unknown keys are usage errors.
+// must be unique and non-empty; unknown keys are usage errors. "description" (optional) is one
+// paragraph saying what the campaign tests, for its results page (`columba report`); being prose,
+// it takes no part in the hash or in the check on resume.
 //
 // Sizes: "runs" is at most kMaxRunsPerCell, and problems x pipelines x runs at most kMaxRuns (each
 // run's key is held in memory from the start; a million runs of even 0.1 s is more than a day).
@@ -57,6 +59,7 @@ struct RunKey {
 
 struct Campaign {
   std::string name;
+  std::string description;  // empty when the file has none
   std::int64_t runs = 1;
   std::uint64_t seed = 1;
   std::vector<CampaignProblem> problems;
@@ -70,8 +73,8 @@ struct Campaign {
   // derive_seed(seed, {problem label, pipeline label}, run): adding a problem or a pipeline
   // never changes the seeds of the others.
   std::uint64_t seed_of(const RunKey& key) const;
-  // A 16-hex-digit hash of the content without "runs", so that records written before the run
-  // count was raised keep the campaign's hash.
+  // A 16-hex-digit hash of the content without "runs" and "description", so that records written
+  // before the run count was raised or the prose was edited keep the campaign's hash.
   std::string hash() const;
 };
 

@@ -13,6 +13,13 @@ class TextTable {
   explicit TextTable(std::vector<std::string> header) : header_(std::move(header)) {}
   void add_row(std::vector<std::string> row) { rows_.push_back(std::move(row)); }
   bool empty() const { return rows_.empty(); }
+  const std::vector<std::string>& header() const { return header_; }
+
+  // The same rows with only the named columns, in the order named; a name the header lacks is a
+  // usage error listing the columns.
+  TextTable with_columns(const std::vector<std::string>& names) const;
+  // The same without the columns whose every row reads "-" (nothing to show).
+  TextTable without_empty_columns() const;
 
   void print(std::ostream& out, bool with_header = true) const;  // aligned columns
   void print_markdown(std::ostream& out) const;                  // | a | b |

@@ -1,0 +1,20 @@
+#include "plot/figures.hpp"
+
+#include <iostream>
+
+namespace columba::cli {
+
+std::vector<std::string> plot_problem(const PlotData& data, const ProblemPlots& problem,
+                                      const std::filesystem::path& folder) {
+  std::vector<std::string> names{plot_convergence(data, problem, folder)};
+  if (problem.paths.empty()) return names;
+  if (!problem.world.terrain && problem.world.threats.empty())
+    std::cerr << "columba: note: " << problem.label << ": no world (terrain, threats) in the "
+              << "reports; give one with --world " << problem.label << "=FILE.json\n";
+  names.push_back(plot_top_view(data, problem, folder));
+  names.push_back(plot_3d_view(data, problem, folder));
+  names.push_back(plot_altitude(data, problem, folder));
+  return names;
+}
+
+}  // namespace columba::cli
