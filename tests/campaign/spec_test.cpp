@@ -121,6 +121,22 @@ TEST(CampaignSpec, BadFilesAreUsageErrorsNamingTheKey) {
   EXPECT_NE(usage_message(json).find("exactly one of \"solver\""), std::string::npos);
 }
 
+TEST(CampaignSpec, DescriptionIsOneParagraphOutsideTheHash) {
+  auto json = campaign_json();
+  const Campaign plain = campaign_from_json(json, "c.json");
+  EXPECT_TRUE(plain.description.empty());
+  json["description"] = "Two swarms on a bowl.";
+  const Campaign described = campaign_from_json(json, "c.json");
+  EXPECT_EQ(described.description, "Two swarms on a bowl.");
+  EXPECT_EQ(described.hash(), plain.hash());
+  EXPECT_NO_THROW(check_resumable(campaign_json(), json, "dir"));
+  json["description"] = 3;
+  EXPECT_NE(usage_message(json).find("\"description\" must be a non-empty string"),
+            std::string::npos);
+  json["description"] = "One line.\nAnother.";
+  EXPECT_NE(usage_message(json).find("\"description\" must be one paragraph"), std::string::npos);
+}
+
 TEST(CampaignDiff, NamesEveryChangedLeaf) {
   auto before = campaign_json(), after = campaign_json();
   after["pipelines"][1]["options"]["iterations"] = 25;
