@@ -20,6 +20,9 @@ if(NOT COLUMBA_ABI_VERSION MATCHES "^[0-9]+$")
                       "framework/include/columba/abi.hpp")
 endif()
 
+# The optimisation a plugin gets when its project sets no build type (ColumbaPlugin.cmake).
+set(COLUMBA_RELEASE_FLAGS "${CMAKE_CXX_FLAGS_RELEASE}")
+
 install(EXPORT ColumbaTargets
   NAMESPACE Columba::
   FILE ColumbaTargets.cmake

@@ -15,6 +15,12 @@
 #                ${Columba_PLUGIN_DIR} to install beside the bundled plugins.
 # OUTPUT_DIRECTORY overrides where it is written; NO_INSTALL skips the install rule.
 #
+# Optimisation: a single-configuration build without CMAKE_BUILD_TYPE compiles with no -O flag
+# at all (-O0), which makes a plugin's cost, called millions of times a run, many times slower.
+# There the plugin gets the flags of the framework's Release build (COLUMBA_PLUGIN_DEFAULT_FLAGS,
+# set by ColumbaConfig.cmake: -O3 -DNDEBUG with GCC and Clang); a build type the project sets,
+# Debug included, is left alone.
+#
 # The plugin index: after each link, `columba plugins index` writes columba_<NAME>.so.index.json
 # beside the plugin (the names it provides, its size and time), and the install rule writes the
 # installed file's entry beside it, so that a command opens only the plugins it uses (a file
@@ -29,6 +35,10 @@ function(columba_add_plugin name)
   set(target columba_plugin_${name})
   add_library(${target} MODULE ${arg_SOURCES})
   target_link_libraries(${target} PRIVATE Columba::framework ${arg_LIBRARIES})
+  if(NOT CMAKE_CONFIGURATION_TYPES AND NOT CMAKE_BUILD_TYPE AND COLUMBA_PLUGIN_DEFAULT_FLAGS)
+    separate_arguments(default_flags UNIX_COMMAND "${COLUMBA_PLUGIN_DEFAULT_FLAGS}")
+    target_compile_options(${target} PRIVATE ${default_flags})
+  endif()
   if(NOT arg_OUTPUT_DIRECTORY)
     if(DEFINED COLUMBA_PLUGIN_OUTPUT_DIR)
       set(arg_OUTPUT_DIRECTORY ${COLUMBA_PLUGIN_OUTPUT_DIR})

@@ -43,7 +43,9 @@ Vector point_of(const EvaluateArguments& args, const Problem& problem) {
   if (!args.waypoints_file.empty()) {
     if (!problem.can_import())
       throw usage_error("problem '" + problem.name() + "' does not take --waypoints; use --x");
-    return problem.import_point({{"waypoints", read_points_csv(args.waypoints_file)}});
+    const auto points = read_points_csv(args.waypoints_file);
+    return problem.import_point(
+        {{"waypoints", waypoints_for_import(points, problem, args.waypoints_file)}});
   }
   Vector x = read_decision_vector(args.x_file);
   if (x.size() != problem.dimension())
@@ -71,7 +73,9 @@ void add_evaluate_command(CLI::App& app) {
   cmd->add_option("--x", args->x_file, "File of the decision values, whitespace-separated")
       ->check(CLI::ExistingFile);
   cmd->add_option("--waypoints", args->waypoints_file,
-                  "CSV of x,y,z waypoints in world coordinates (start and goal excluded)")
+                  "CSV of x,y,z waypoints in world coordinates: the problem's W waypoints, or "
+                  "W + 2 points with its start first and its goal last (as run --path-out "
+                  "writes them)")
       ->check(CLI::ExistingFile);
 #ifdef COLUMBA_HAVE_MISSIONS
   cmd->add_option("--mission", args->mission_file,

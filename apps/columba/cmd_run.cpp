@@ -146,7 +146,10 @@ void add_run_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("run", "Run a solver or a pipeline on a problem");
   args->problem.add_to(*cmd);
   cmd->add_option("--solver", args->solver,
-                  "Solver, or a pipeline \"aoqpio -> nlopt:LN_BOBYQA -> ceres:lm\"");
+                  "Solver, or a pipeline \"aoqpio -> nlopt:LN_BOBYQA -> ceres:lm\"; a stage may "
+                  "carry its own budget and start count: \"lattice[seconds=0.3] -> "
+                  "nlopt:LD_SLSQP[evaluations=5000,starts=4]\" (keys evaluations, iterations, "
+                  "seconds, target, starts)");
   cmd->add_option("--pipeline", args->pipeline_file,
                   "Pipeline JSON file with per-stage options and budgets")
       ->check(CLI::ExistingFile);
@@ -159,7 +162,11 @@ void add_run_command(CLI::App& app) {
       ->check(integer_at_least(1));
   cmd->add_option("--budget-iters", args->budget_iterations, "Stop each stage after N iterations")
       ->check(integer_at_least(1));
-  cmd->add_option("--budget-seconds", args->budget_seconds, "Stop after T seconds of wall time")
+  cmd->add_option("--budget-seconds", args->budget_seconds,
+                  "Stop after T seconds of wall time (the pipeline's total). A stage without "
+                  "seconds of its own gets an equal share of the time left among itself and the "
+                  "later stages without theirs, after those stages' own seconds; what it leaves "
+                  "unused carries on to the next stage")
       ->check(positive_finite());
   cmd->add_option("--target", args->target, "Stop once a cost <= F is found")->check(finite());
   cmd->add_option("--threads", args->threads, "Evaluation threads (0: all cores)")

@@ -27,7 +27,8 @@ struct TableArguments {
   std::string reference;
   std::string format = "text";
   std::string layout = "long";
-  std::string problem;  // --format ompl: the one problem label to write
+  std::string problem;               // --format ompl: the one problem label to write
+  std::vector<std::string> columns;  // empty: every column of the layout
 };
 
 void print(const TextTable& table, const std::string& format) {
@@ -46,7 +47,8 @@ void tabulate(const TableArguments& args) {
     return;
   }
   const CampaignTable table = build_table(read_results(args.results), args.reference);
-  print(args.layout == "paper" ? paper_layout(table) : long_layout(table), args.format);
+  const TextTable laid_out = args.layout == "paper" ? paper_layout(table) : long_layout(table);
+  print(args.columns.empty() ? laid_out : laid_out.with_columns(args.columns), args.format);
   if (args.layout == "long" && args.format != "csv")
     std::cout << "\np: two-sided Wilcoxon rank-sum test of the best costs against "
               << table.reference
@@ -78,6 +80,10 @@ void add_table_command(CLI::App& app) {
                   "paper (mean path length, cost and time per problem)")
       ->check(CLI::IsMember({"long", "paper"}))
       ->capture_default_str();
+  cmd->add_option("--columns", args->columns,
+                  "Only these columns, in this order, comma-separated as the header names them "
+                  "(\"pipeline,mean cost,p (Holm)\")")
+      ->delimiter(',');
   cmd->callback([args] { tabulate(*args); });
 }
 

@@ -1,6 +1,9 @@
 #include "path_output.hpp"
 
+#include <algorithm>
 #include <charconv>
+#include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "cli_support.hpp"
@@ -48,6 +51,55 @@ void write_path_csv(const nlohmann::json& report, const std::string& problem,
   for (const auto& p : path_from_report(report, problem))
     csv << p[0].get<double>() << ',' << p[1].get<double>() << ',' << p[2].get<double>() << '\n';
   write_text(file, csv.str());
+}
+
+namespace {
+
+// The problem's own path at the middle of its bounds, or nothing when its report has none.
+std::optional<nlohmann::json> reference_path(const Problem& problem) {
+  const Bounds& bounds = problem.bounds();
+  const Vector middle = 0.5 * (bounds.lower + bounds.upper);
+  try {
+    return path_from_report(problem.report(middle), problem.name());
+  } catch (const Error&) {
+    return std::nullopt;
+  }
+}
+
+bool same_point(const nlohmann::json& a, const nlohmann::json& b) {
+  for (std::size_t i = 0; i < 3; ++i) {
+    const double x = a[i].get<double>(), y = b[i].get<double>();
+    if (!(std::abs(x - y) <= kEndpointTolerance * std::max({1.0, std::abs(x), std::abs(y)})))
+      return false;
+  }
+  return true;
+}
+
+std::string point_text(const nlohmann::json& p) {
+  std::ostringstream text;
+  text.precision(10);
+  text << '(' << p[0].get<double>() << ", " << p[1].get<double>() << ", " << p[2].get<double>()
+       << ')';
+  return text.str();
+}
+
+}  // namespace
+
+nlohmann::json waypoints_for_import(const nlohmann::json& points, const Problem& problem,
+                                    const std::string& source) {
+  const auto path = reference_path(problem);
+  if (!path || path->size() < 2) return points;
+  const std::size_t w = path->size() - 2;
+  if (points.size() == w) return points;
+  const nlohmann::json &start = path->front(), &goal = path->back();
+  if (points.size() == w + 2 && same_point(points.front(), start) &&
+      same_point(points.back(), goal))
+    return nlohmann::json(points.begin() + 1, points.end() - 1);
+  throw usage_error(source + ": " + std::to_string(points.size()) + " points, but problem '" +
+                    problem.name() + "' takes its " + std::to_string(w) +
+                    " waypoints (start and goal excluded), or " + std::to_string(w + 2) +
+                    " points whose first is its start " + point_text(start) +
+                    " and last its goal " + point_text(goal) + " (as `run --path-out` writes)");
 }
 
 namespace {

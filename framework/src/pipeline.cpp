@@ -5,6 +5,7 @@
 #include <limits>
 #include <numeric>
 #include <optional>
+#include <sstream>
 
 #include "columba/error.hpp"
 #include "columba/random.hpp"
@@ -66,6 +67,42 @@ StageSpec stage_from_json(const nlohmann::json& json, const std::string& where) 
   return stage;
 }
 
+// The settings a stage of the text form may carry: the JSON form's budget keys and "starts".
+const char* const kStageSettings = "evaluations, iterations, seconds, target, starts";
+
+bool is_stage_setting(const std::string& key) {
+  return key == "evaluations" || key == "iterations" || key == "seconds" || key == "target" ||
+         key == "starts";
+}
+
+// "NAME" or "NAME[KEY=VALUE,...]", read as the JSON form's stage {"solver": NAME, "budget":
+// {...}, "starts": k}.
+StageSpec stage_from_text(const std::string& text, const std::string& pipeline) {
+  const std::string where = "pipeline '" + pipeline + "'";
+  const auto open = text.find('[');
+  if (open == std::string::npos && text.find(']') == std::string::npos)
+    return {text, nlohmann::json::object(), {}, 1};
+  const std::string name = trim(text.substr(0, open));
+  if (open == std::string::npos || open == 0 || text.back() != ']' ||
+      text.find_first_of("[]", open + 1) != text.size() - 1)
+    throw usage_error(where + ": stage '" + text +
+                      "': write its settings once, after the solver name: NAME[KEY=VALUE,...]");
+  nlohmann::json stage = {{"solver", name}}, budget = nlohmann::json::object();
+  std::istringstream items(text.substr(open + 1, text.size() - open - 2));
+  for (std::string item; std::getline(items, item, ',');) {
+    const auto equals = item.find('=');
+    const std::string key = trim(item.substr(0, equals));
+    const std::string value = equals == std::string::npos ? "" : trim(item.substr(equals + 1));
+    const auto number = nlohmann::json::parse(value, nullptr, false);
+    if (!is_stage_setting(key) || number.is_discarded() || !number.is_number())
+      throw usage_error(where + ": stage '" + name + "': '" + trim(item) +
+                        "' is not KEY=NUMBER with KEY one of " + kStageSettings);
+    (key == "starts" ? stage["starts"] : budget[key]) = number;
+  }
+  if (!budget.empty()) stage["budget"] = budget;
+  return stage_from_json(stage, where);
+}
+
 }  // namespace
 
 std::string PipelineSpec::text() const {
@@ -82,7 +119,7 @@ PipelineSpec parse_pipeline(const std::string& text) {
     const std::string name =
         trim(text.substr(begin, arrow == std::string::npos ? std::string::npos : arrow - begin));
     if (name.empty()) throw usage_error("pipeline '" + text + "' has an empty stage");
-    spec.stages.push_back({name, nlohmann::json::object(), {}, 1});
+    spec.stages.push_back(stage_from_text(name, text));
     if (arrow == std::string::npos) break;
     begin = arrow + 2;
   }
@@ -280,6 +317,26 @@ std::string why_not_run(const Budget& left, const Budget& total, double best_cos
 
 }  // namespace
 
+// When the later stages' own seconds take all that is left, each stage left gets an equal share.
+Budget stage_budget(const PipelineSpec& spec, std::size_t k, const Budget& left) {
+  Budget budget = spec.stages[k].budget.tightened_by(left);
+  if (!left.seconds || spec.stages[k].budget.seconds) return budget;
+  double reserved = 0.0;
+  int sharing = 1;
+  for (std::size_t later = k + 1; later < spec.stages.size(); ++later) {
+    const auto& own = spec.stages[later].budget.seconds;
+    if (own) {
+      reserved += *own;
+    } else {
+      ++sharing;
+    }
+  }
+  const double unreserved = *left.seconds - reserved;
+  const double stages_left = static_cast<double>(spec.stages.size() - k);
+  budget.seconds = unreserved > 0.0 ? unreserved / sharing : *left.seconds / stages_left;
+  return budget;
+}
+
 PipelineResult run_pipeline(const Registry& registry, const Problem& problem,
                             const PipelineSpec& spec, const RunSettings& settings) {
   if (spec.stages.empty()) throw usage_error("empty pipeline");
@@ -306,7 +363,7 @@ PipelineResult run_pipeline(const Registry& registry, const Problem& problem,
     }
     RunSettings stage_settings = settings;
     stage_settings.seed = k == 0 ? settings.seed : derive_seed(settings.seed, {"stage"}, k);
-    stage_settings.budget = spec.stages[k].budget.tightened_by(left);
+    stage_settings.budget = stage_budget(spec, k, left);
     std::vector<Vector> start;
     std::vector<double> start_costs;
     if (k > 0) {

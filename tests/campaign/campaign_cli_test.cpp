@@ -231,6 +231,15 @@ TEST(TableCli, FormatsAndReference) {
   const auto bad = run_command(cli() + " table " + results + " --reference AOQPIO");
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("known: PSO, PSO-small"), std::string::npos) << bad.err;
+  const auto picked = run_command(cli() + " table " + results +
+                                  " --format csv --columns 'pipeline,p (Holm),mean cost'");
+  ASSERT_EQ(picked.exit_code, 0) << picked.err;
+  EXPECT_EQ(picked.out.substr(0, picked.out.find('\n')), "pipeline,p (Holm),mean cost");
+  const auto unknown = run_command(cli() + " table " + results + " --columns 'pipeline,speed'");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.err.find("no column 'speed'; columns: problem, pipeline, runs"),
+            std::string::npos)
+      << unknown.err;
 }
 
 // "time_cost": every record carries cost_seconds, and the table its share outside the cost.

@@ -8,6 +8,10 @@ columba_add_test(cli_test
     cli_evaluate_test.cpp
   LIBRARIES GTest::gmock
   DEPENDS columba columba_plugin_pso columba_plugin_benchmarks columba_test_plugins)
+# The path round trip of cli_evaluate_test.cpp runs on uav_path where it is built.
+if(TARGET columba_plugin_uav_path)
+  add_dependencies(cli_test columba_plugin_uav_path)
+endif()
 
 # Which libraries a command loads (GDAL and PROJ only when it needs them), on uav_path scenarios.
 if(TARGET columba_plugin_uav_path AND TARGET columba_mission)

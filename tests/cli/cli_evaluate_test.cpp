@@ -72,5 +72,71 @@ TEST_F(CliEvaluate, AProblemThatThrowsExits1NamingIt) {
   EXPECT_THAT(r.err, HasSubstr("deliberate failure in evaluate"));
 }
 
+// A path problem's cost from `run --path-out` fed back to `evaluate --waypoints`, with the
+// endpoints the file carries and without them.
+class CliPathRoundTrip : public CliEvaluate {
+ protected:
+  void SetUp() override {
+    if (!std::filesystem::exists(test::plugin_dir() / "columba_uav_path.so"))
+      GTEST_SKIP() << "columba_uav_path.so is not built";
+  }
+  static constexpr const char* kProblem = "--problem uav_path --problem-opt map=map1 ";
+
+  // The best cost and path file of a short seeded PSO run.
+  double run_to(const std::filesystem::path& path) {
+    const auto record = dir_ / "run.json";
+    const auto r =
+        columba(std::string("run ") + kProblem +
+                "--solver pso --solver-opt population=10 --solver-opt iterations=5 "
+                "--seed 3 --threads 1 --path-out " +
+                shell_quoted(path.string()) + " --json " + shell_quoted(record.string()));
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return nlohmann::json::parse(test::read_file(record))["best_cost"].get<double>();
+  }
+  CommandResult evaluate(const std::filesystem::path& csv) {
+    return columba(std::string("evaluate ") + kProblem + "--waypoints " +
+                   shell_quoted(csv.string()));
+  }
+};
+
+TEST_F(CliPathRoundTrip, APathWrittenByRunEvaluatesToTheSameCost) {
+  const auto path = dir_ / "path.csv";
+  const double cost = run_to(path);
+  const auto with_endpoints = evaluate(path);
+  ASSERT_EQ(with_endpoints.exit_code, 0) << with_endpoints.err;
+  EXPECT_DOUBLE_EQ(nlohmann::json::parse(with_endpoints.out)["cost"].get<double>(), cost);
+  // The same without its first and last line: the waypoints alone.
+  auto lines = test::lines_of(test::read_file(path));
+  std::string inner = lines.front() + "\n";
+  for (std::size_t i = 2; i + 1 < lines.size(); ++i) inner += lines[i] + "\n";
+  test::write_file(dir_ / "inner.csv", inner);
+  const auto without = evaluate(dir_ / "inner.csv");
+  ASSERT_EQ(without.exit_code, 0) << without.err;
+  EXPECT_DOUBLE_EQ(nlohmann::json::parse(without.out)["cost"].get<double>(), cost);
+}
+
+TEST_F(CliPathRoundTrip, OtherCountsOrEndpointsExit2SayingWhatIsExpected) {
+  const auto path = dir_ / "path.csv";
+  run_to(path);
+  auto lines = test::lines_of(test::read_file(path));
+  const auto points = lines.size() - 1;  // after the header
+  // The start moved by a metre: W + 2 points, but not the problem's endpoints.
+  std::string moved = lines[0] + "\n";
+  const auto comma = lines[1].find(',');
+  moved += std::to_string(std::stod(lines[1].substr(0, comma)) + 1.0) + lines[1].substr(comma);
+  for (std::size_t i = 2; i < lines.size(); ++i) moved += "\n" + lines[i];
+  test::write_file(dir_ / "moved.csv", moved + "\n");
+  expect_usage_error(evaluate(dir_ / "moved.csv"),
+                     {"moved.csv: " + std::to_string(points) +
+                          " points, but problem 'uav_path' "
+                          "takes its " +
+                          std::to_string(points - 2) + " waypoints (start and goal excluded), or " +
+                          std::to_string(points) + " points whose first is its start (",
+                      "and last its goal ("});
+  std::string short_path = lines[0] + "\n" + lines[1] + "\n";
+  test::write_file(dir_ / "short.csv", short_path);
+  expect_usage_error(evaluate(dir_ / "short.csv"), {"short.csv: 1 points, but problem"});
+}
+
 }  // namespace
 }  // namespace columba

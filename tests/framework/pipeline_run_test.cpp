@@ -183,6 +183,43 @@ TEST(RunPipeline, AStageWithNoBudgetLeftIsListedAsNotRun) {
   EXPECT_EQ(out.result.evaluations, 30);
 }
 
+TEST(StageBudget, WallTimeIsSharedSoThatNoStageIsStarved) {
+  Budget left;
+  left.seconds = 1.0;
+  left.evaluations = 600;
+  const PipelineSpec two = parse_pipeline("a -> b");
+  EXPECT_EQ(stage_budget(two, 0, left).seconds, 0.5);
+  EXPECT_EQ(stage_budget(two, 0, left).evaluations, 600);  // evaluations are not shared out
+  EXPECT_EQ(stage_budget(two, 1, left).seconds, 1.0);      // the last stage gets what is left
+  EXPECT_EQ(stage_budget(parse_pipeline("a"), 0, left).seconds, 1.0);
+  EXPECT_DOUBLE_EQ(*stage_budget(parse_pipeline("a -> b -> c"), 0, left).seconds, 1.0 / 3);
+  // Own seconds are set aside for their stage, and kept by it.
+  const PipelineSpec reserved = parse_pipeline("a -> b[seconds=0.2]");
+  EXPECT_DOUBLE_EQ(*stage_budget(reserved, 0, left).seconds, 0.8);
+  EXPECT_EQ(stage_budget(reserved, 1, left).seconds, 0.2);
+  EXPECT_EQ(stage_budget(parse_pipeline("a[seconds=0.3] -> b"), 0, left).seconds, 0.3);
+  // Later stages asking for more than is left: every stage left gets an equal share.
+  EXPECT_EQ(stage_budget(parse_pipeline("a -> b[seconds=5]"), 0, left).seconds, 0.5);
+  // Without a wall-time budget nothing is shared out.
+  Budget evaluations_only;
+  evaluations_only.evaluations = 600;
+  EXPECT_FALSE(stage_budget(two, 0, evaluations_only).seconds.has_value());
+}
+
+TEST(RunPipeline, AStageThatWouldRunToTheDeadlineLeavesTheNextItsShare) {
+  // The first stage's iterations would take far longer than the whole second.
+  PipelineSpec spec = spec_of("random_search -> random_search", 10, 100000000);
+  spec.stages[1].options["iterations"] = 5;
+  Budget budget;
+  budget.seconds = 0.2 * test::kWallTimeScale;
+  const PipelineResult out = run(spec, budget);
+  ASSERT_EQ(out.stages.size(), 2u);
+  EXPECT_EQ(out.stages[0].stop_reason, StopReason::seconds);
+  EXPECT_LT(out.stages[0].seconds, 0.75 * *budget.seconds);
+  EXPECT_TRUE(out.stages[1].not_run.empty()) << out.stages[1].not_run;
+  EXPECT_EQ(out.stages[1].evaluations, 51);  // the start, then 5 batches of 10
+}
+
 class StartRecorder final : public Observer {
  public:
   void on_start(const Problem&, const std::string&) override { ++starts; }

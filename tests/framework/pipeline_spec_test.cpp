@@ -41,6 +41,38 @@ TEST(ParsePipeline, AnEmptyStageIsAUsageErrorQuotingThePipeline) {
   }
 }
 
+TEST(ParsePipeline, AStageCarriesItsBudgetAndStartsInBrackets) {
+  const PipelineSpec spec =
+      parse_pipeline("lattice[seconds=0.3] -> nlopt:LD_SLSQP[ evaluations=5000, starts=4 ] -> b");
+  EXPECT_EQ(solvers(spec), (std::vector<std::string>{"lattice", "nlopt:LD_SLSQP", "b"}));
+  EXPECT_EQ(spec.text(), "lattice -> nlopt:LD_SLSQP -> b");
+  EXPECT_EQ(spec.stages[0].budget.seconds, 0.3);
+  EXPECT_FALSE(spec.stages[0].budget.evaluations.has_value());
+  EXPECT_EQ(spec.stages[1].budget.evaluations, 5000);
+  EXPECT_EQ(spec.stages[1].starts, 4);
+  EXPECT_TRUE(spec.stages[2].budget.empty());
+  EXPECT_EQ(spec.stages[2].starts, 1);
+}
+
+TEST(ParsePipeline, BadStageSettingsAreUsageErrorsNamingTheStageAndTheKeys) {
+  const auto message = [](const std::string& text) {
+    const Error e = test::expect_error([&] { parse_pipeline(text); });
+    EXPECT_TRUE(e.is_usage()) << text;
+    return std::string(e.what());
+  };
+  EXPECT_THAT(message("pso[time=1] -> b"),
+              HasSubstr("pipeline 'pso[time=1] -> b': stage 'pso': 'time=1' is not KEY=NUMBER "
+                        "with KEY one of evaluations, iterations, seconds, target, starts"));
+  EXPECT_THAT(message("pso[seconds=fast]"), HasSubstr("'seconds=fast' is not KEY=NUMBER"));
+  EXPECT_THAT(message("pso[seconds]"), HasSubstr("'seconds' is not KEY=NUMBER"));
+  EXPECT_THAT(message("pso[seconds=-1]"), HasSubstr("budget.seconds must be a positive number"));
+  EXPECT_THAT(message("pso[starts=0]"), HasSubstr("\"starts\" must be an integer in [1, 1000]"));
+  for (const std::string text : {"pso[seconds=1", "pso]", "[seconds=1]", "pso[a=1][b=2]"})
+    EXPECT_THAT(message(text), HasSubstr("write its settings once, after the solver name: "
+                                         "NAME[KEY=VALUE,...]"))
+        << text;
+}
+
 TEST(PipelineFromJson, ReadsStagesWithTheirOptionsAndBudgets) {
   const nlohmann::json json = {
       {"stages",

@@ -182,6 +182,38 @@ function(step_pipeline)
   expect_feasible("${record}")
 endfunction()
 
+# A project that sets no build type still gets an optimised plugin (the framework's Release flags,
+# cmake/ColumbaPlugin.cmake), and the plugin's GoogleTest program that docs/plugins.md shows
+# ("Testing a plugin") builds against the installed SDK and passes.
+function(step_no_build_type)
+  set(build ${WORK}/no-build-type-build)
+  file(REMOVE_RECURSE ${build})
+  run_checked(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples/third_party_problem -B ${build}
+                      -G ${GENERATOR} -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_EXPORT_COMPILE_COMMANDS=ON
+                      -DPRESSURE_VESSEL_TESTS=ON
+                      "-DCMAKE_CXX_FLAGS=-Wall -Wextra -Wpedantic -Werror ${EXTRA_CXX_FLAGS}"
+                      "-DCMAKE_MODULE_LINKER_FLAGS=${EXTRA_CXX_FLAGS}"
+                      "-DCMAKE_EXE_LINKER_FLAGS=${EXTRA_CXX_FLAGS}" -DCMAKE_PREFIX_PATH=${PREFIX}
+              OUTPUT configured)
+  expect_contains("${configured}" "Columba: no CMAKE_BUILD_TYPE")
+  file(READ ${build}/compile_commands.json commands)
+  string(JSON count LENGTH "${commands}")
+  math(EXPR last "${count} - 1")
+  set(plugin_command "")
+  foreach(i RANGE ${last})
+    string(JSON file GET "${commands}" ${i} file)
+    if(file MATCHES "/pressure_vessel\\.cpp$")
+      string(JSON plugin_command GET "${commands}" ${i} command)
+    endif()
+  endforeach()
+  if(NOT plugin_command MATCHES " -O[23]( |$)")
+    fail("the plugin is compiled without -O2 or -O3: '${plugin_command}'")
+  endif()
+  run_checked(COMMAND ${CMAKE_COMMAND} --build ${build})
+  run_checked(COMMAND ${build}/pressure_vessel_test OUTPUT tested)
+  expect_contains("${tested}" "[  PASSED  ] 2 tests.")
+endfunction()
+
 # A library built against another plugin ABI is refused by name, with both versions.
 function(step_abi_refused)
   installed_abi_version(host)

@@ -20,7 +20,15 @@
 // Budgets: the pipeline's total (--budget-evals, --budget-seconds, or "budget" at the top of the
 // JSON form) caps the sum of the stages; a stage's own "budget" caps that stage within what is
 // left, so {"stages": [{"solver": "lattice", "budget": {"evaluations": 20000}}, "nlopt:LD_SLSQP"],
-// "budget": {"evaluations": 60000}} leaves the refiner at least 40 000.
+// "budget": {"evaluations": 60000}} leaves the refiner at least 40 000. In the text form a stage
+// carries its own budget (and "starts") in brackets after its name, with the JSON form's keys:
+// "lattice[seconds=0.3] -> nlopt:LD_SLSQP[evaluations=5000,starts=4]".
+//
+// Wall time is shared out so that no stage is starved: of the seconds left, a stage without
+// seconds of its own gets an equal share among itself and the later stages without theirs, after
+// the later stages' own seconds are set aside (when those take it all, an equal share among all the
+// stages left); what a stage leaves unused carries on to the next.
+// "a -> b" under 1 s gives a at most 0.5 s and b the rest; "a -> b[seconds=0.2]" gives a 0.8 s.
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
@@ -49,7 +57,8 @@ struct PipelineSpec {
   std::string text() const;  // "aoqpio -> ceres:lm"
 };
 
-// "a -> b -> c" (spaces optional). An empty stage is a usage error.
+// "a -> b -> c" (spaces optional), each stage NAME or NAME[KEY=NUMBER,...] (above). An empty stage,
+// an unknown key or a value that is not a number is a usage error.
 PipelineSpec parse_pipeline(const std::string& text);
 // The JSON form above; `where` names the file in error messages.
 PipelineSpec pipeline_from_json(const nlohmann::json& json, const std::string& where);
@@ -59,6 +68,10 @@ nlohmann::json to_json(const PipelineSpec& spec);
 // that stage; in a longer one the key must name its stage, by 1-based index or solver name:
 // "1.Nc1=100", "ceres:lm.max_iterations=50".
 void apply_stage_options(PipelineSpec& spec, const nlohmann::json& key_values);
+
+// The budget stage `stage` runs with, given what is `left` of the pipeline's: the stage's own
+// budget within it, and of the wall time left the share described above.
+Budget stage_budget(const PipelineSpec& spec, std::size_t stage, const Budget& left);
 
 // One start of a multi-start stage.
 struct StartResult {
