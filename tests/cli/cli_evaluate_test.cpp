@@ -93,7 +93,7 @@ class CliPathRoundTrip : public CliEvaluate {
     EXPECT_EQ(r.exit_code, 0) << r.err;
     return nlohmann::json::parse(test::read_file(record))["best_cost"].get<double>();
   }
-  CommandResult evaluate(const std::filesystem::path& csv) {
+  test::CommandResult evaluate(const std::filesystem::path& csv) {
     return columba(std::string("evaluate ") + kProblem + "--waypoints " +
                    shell_quoted(csv.string()));
   }
@@ -104,7 +104,8 @@ TEST_F(CliPathRoundTrip, APathWrittenByRunEvaluatesToTheSameCost) {
   const double cost = run_to(path);
   const auto with_endpoints = evaluate(path);
   ASSERT_EQ(with_endpoints.exit_code, 0) << with_endpoints.err;
-  EXPECT_DOUBLE_EQ(nlohmann::json::parse(with_endpoints.out)["cost"].get<double>(), cost);
+  // The CSV holds world coordinates, the decision vector the problem's frame: equal to rounding.
+  EXPECT_NEAR(nlohmann::json::parse(with_endpoints.out)["cost"].get<double>(), cost, 1e-9 * cost);
   // The same without its first and last line: the waypoints alone.
   auto lines = test::lines_of(test::read_file(path));
   std::string inner = lines.front() + "\n";
@@ -112,7 +113,7 @@ TEST_F(CliPathRoundTrip, APathWrittenByRunEvaluatesToTheSameCost) {
   test::write_file(dir_ / "inner.csv", inner);
   const auto without = evaluate(dir_ / "inner.csv");
   ASSERT_EQ(without.exit_code, 0) << without.err;
-  EXPECT_DOUBLE_EQ(nlohmann::json::parse(without.out)["cost"].get<double>(), cost);
+  EXPECT_NEAR(nlohmann::json::parse(without.out)["cost"].get<double>(), cost, 1e-9 * cost);
 }
 
 TEST_F(CliPathRoundTrip, OtherCountsOrEndpointsExit2SayingWhatIsExpected) {

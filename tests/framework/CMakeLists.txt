@@ -20,3 +20,5 @@ columba_add_test(framework_test
     json_text_test.cpp
   LIBRARIES GTest::gmock
   DEPENDS columba_plugin_pso columba_plugin_benchmarks columba_test_plugins)
+# context_test.cpp drives the probe solvers in process (tests/test_plugins/probe_solvers.hpp).
+target_include_directories(framework_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/test_plugins)

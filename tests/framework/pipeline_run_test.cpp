@@ -207,16 +207,18 @@ TEST(StageBudget, WallTimeIsSharedSoThatNoStageIsStarved) {
 }
 
 TEST(RunPipeline, AStageThatWouldRunToTheDeadlineLeavesTheNextItsShare) {
-  // The first stage's iterations would take far longer than the whole second.
-  PipelineSpec spec = spec_of("random_search -> random_search", 10, 100000000);
-  spec.stages[1].options["iterations"] = 5;
+  // The first stage's iterations would take far longer than the whole second (in batches large
+  // enough that its trace stays short).
+  PipelineSpec spec = spec_of("random_search -> random_search", 10, 5);
+  spec.stages[0].options = {{"batch", 2000}, {"iterations", 100000000}};
   Budget budget;
   budget.seconds = 0.2 * test::kWallTimeScale;
   const PipelineResult out = run(spec, budget);
   ASSERT_EQ(out.stages.size(), 2u);
   EXPECT_EQ(out.stages[0].stop_reason, StopReason::seconds);
   EXPECT_LT(out.stages[0].seconds, 0.75 * *budget.seconds);
-  EXPECT_TRUE(out.stages[1].not_run.empty()) << out.stages[1].not_run;
+  EXPECT_TRUE(out.stages[1].not_run.empty())
+      << out.stages[1].not_run << " (the first stage took " << out.stages[0].seconds << " s)";
   EXPECT_EQ(out.stages[1].evaluations, 51);  // the start, then 5 batches of 10
 }
 
