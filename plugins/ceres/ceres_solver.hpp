@@ -15,18 +15,20 @@
 #include "columba/solver.hpp"
 #include "settings.hpp"
 
-namespace columba::ceres_plugin {
+namespace columba::ceres {
 
 class CeresSolver final : public Solver {
  public:
-  CeresSolver(Method method, const Options& options) : settings_(read_settings(method, options)) {}
+  static OptionSet options(const MethodInfo& method) { return ceres::options(method.method); }
+  CeresSolver(const MethodInfo& method, const Options& options);
 
-  std::string name() const override { return std::string("ceres:") + to_string(settings_.method); }
+  std::string name() const override { return "ceres:" + to_string(settings_.method); }
   std::string extra_info() const override;
   Requirements requirements() const override;
   Result solve(const Problem& problem, const std::vector<Vector>& start, Context& context) override;
 
  private:
+  Options options_;
   Settings settings_;
 };
 
@@ -37,4 +39,4 @@ StopReason solve_least_squares(const Settings& settings, const Problem& problem,
 StopReason solve_line_search(const Settings& settings, const Problem& problem, Vector x,
                              Context& context);
 
-}  // namespace columba::ceres_plugin
+}  // namespace columba::ceres

@@ -21,7 +21,7 @@
 #include "algorithms.hpp"
 #include "columba/solver.hpp"
 
-namespace columba::pagmo_plugin {
+namespace columba::pagmo {
 
 enum class Constraints { penalty, native, self_adaptive };
 
@@ -36,6 +36,7 @@ class PagmoSolver final : public Solver {
   Result solve(const Problem& problem, const std::vector<Vector>& start, Context& context) override;
 
  private:
+  void check_population_fits(const Problem& problem, Context& context, bool constrained) const;
   unsigned planned_length(const Problem& problem, Context& context) const;
   ::pagmo::algorithm make(unsigned length, unsigned seed, const ::pagmo::bfe* bfe) const;
 
@@ -46,4 +47,4 @@ class PagmoSolver final : public Solver {
   Constraints constraints_;
 };
 
-}  // namespace columba::pagmo_plugin
+}  // namespace columba::pagmo

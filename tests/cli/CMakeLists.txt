@@ -14,17 +14,17 @@ if(TARGET columba_plugin_uav_path)
 endif()
 
 # Which libraries a command loads (GDAL and PROJ only when it needs them), on uav_path scenarios.
-if(TARGET columba_plugin_uav_path AND TARGET columba_mission)
+if(TARGET columba_plugin_uav_path AND TARGET columba_mission_io)
   columba_add_test(cli_start_up_test
     SOURCES cli_start_up_test.cpp
     LIBRARIES GTest::gmock
-    DEPENDS columba columba_plugin_uav_path columba_plugin_pso columba_mission)
+    DEPENDS columba columba_plugin_uav_path columba_plugin_pso columba_mission_io)
 endif()
 
-# The bad-input suite: a table of bad inputs across every command and file the CLI
-# reads. Cases on uav_path, pio or nlopt are skipped when that plugin is not built.
+# The bad-input suite: a table of bad inputs across every command and file the CLI reads. Cases on
+# uav_path, pio, nlopt, pagmo, lattice or ompl are skipped when that plugin is not built.
 set(bad_input_plugins columba columba_plugin_pso columba_plugin_benchmarks columba_test_plugins)
-foreach(plugin pio uav_path nlopt)
+foreach(plugin pio uav_path nlopt pagmo lattice ompl)
   if(TARGET columba_plugin_${plugin})
     list(APPEND bad_input_plugins columba_plugin_${plugin})
   endif()
@@ -33,3 +33,16 @@ columba_add_test(cli_bad_input_test
   SOURCES cli_bad_input_test.cpp
   LIBRARIES GTest::gmock
   DEPENDS ${bad_input_plugins})
+
+# The time budget as a property of every solver family with an extreme setting (families whose
+# plugin is not built are skipped).
+set(budget_plugins columba columba_plugin_pso)
+foreach(plugin pio uav_path nlopt ceres lattice ompl pagmo constrained)
+  if(TARGET columba_plugin_${plugin})
+    list(APPEND budget_plugins columba_plugin_${plugin})
+  endif()
+endforeach()
+columba_add_test(cli_budget_test
+  SOURCES cli_budget_test.cpp
+  LIBRARIES GTest::gmock
+  DEPENDS ${budget_plugins})

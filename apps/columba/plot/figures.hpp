@@ -29,8 +29,12 @@ std::string plot_3d_view(const PlotData& data, const ProblemPlots& problem,
 std::string plot_altitude(const PlotData& data, const ProblemPlots& problem,
                           const std::filesystem::path& folder);
 
-// Every figure of the problem; their names. A problem with paths but no world (terrain, threats)
-// is noted on stderr, with the --world option that gives one.
+// Whether some run of the problem found a finite cost (there is a curve to draw).
+bool has_finite_cost(const ProblemPlots& problem);
+
+// Every figure of the problem; their names. A problem without a finite cost gets none, and a
+// problem with paths but no world (terrain, threats) its figures without one; each is noted on
+// stderr (the second with the --world option that gives a world).
 std::vector<std::string> plot_problem(const PlotData& data, const ProblemPlots& problem,
                                       const std::filesystem::path& folder);
 
