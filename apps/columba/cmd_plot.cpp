@@ -66,13 +66,6 @@ void check_labels(const PlotData& data, const std::map<std::string, World>& worl
 
 // Whether a convergence curve of the problem has a finite point: runs that all ended at +inf
 // (null costs) leave gnuplot an empty range.
-bool has_finite_cost(const ProblemPlots& problem) {
-  for (const auto& curve : problem.curves)
-    for (const double mean : curve.mean)
-      if (std::isfinite(mean)) return true;
-  return false;
-}
-
 void plot(const PlotArguments& args) {
   require_gnuplot();
   const auto worlds = read_worlds(args.worlds);
@@ -84,24 +77,9 @@ void plot(const PlotArguments& args) {
                       "\"best_cost\" and trace cost is null)");
   const fs::path folder = args.folder();
   fs::create_directories(folder);
-  for (const auto& problem : data.problems) {
-    if (!has_finite_cost(problem)) {
-      std::cerr << "columba: note: " << problem.label
-                << ": no run found a finite cost; no figures for it\n";
-      continue;
-    }
-    std::vector<std::string> names{plot_convergence(data, problem, folder)};
-    if (!problem.paths.empty()) {
-      if (!problem.world.terrain && problem.world.threats.empty())
-        std::cerr << "columba: note: " << problem.label << ": no world (terrain, threats) in the "
-                  << "reports; give one with --world " << problem.label << "=FILE.json\n";
-      names.push_back(plot_top_view(data, problem, folder));
-      names.push_back(plot_3d_view(data, problem, folder));
-      names.push_back(plot_altitude(data, problem, folder));
-    }
-    for (const auto& name : names)
+  for (const auto& problem : data.problems)
+    for (const auto& name : plot_problem(data, problem, folder))
       std::cout << (folder / name).string() << ".png  " << (folder / name).string() << ".svg\n";
-  }
 }
 
 }  // namespace
@@ -112,9 +90,7 @@ void add_plot_command(CLI::App& app) {
       "plot",
       "Figures of a campaign (gnuplot, PNG and SVG): convergence per problem; for path "
       "problems the best paths from above and in 3-D, and their altitude profiles");
-  cmd->add_option("results", args->results, "DIR/results.jsonl written by `columba bench`")
-      ->required()
-      ->check(CLI::ExistingFile);
+  add_results_argument(*cmd, args->results);
   cmd->add_option("--out", args->out,
                   "Folder for the figures, scripts and data (default: DIR/figures)");
   cmd->add_option("--world", args->worlds,

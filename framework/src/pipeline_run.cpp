@@ -142,6 +142,26 @@ std::string why_not_run(const Budget& left, const Budget& total, double best_cos
 
 }  // namespace
 
+// When the later stages' own seconds take all that is left, each stage left gets an equal share.
+Budget stage_budget(const PipelineSpec& spec, std::size_t k, const Budget& left) {
+  Budget budget = spec.stages[k].budget.tightened_by(left);
+  if (!left.seconds || spec.stages[k].budget.seconds) return budget;
+  double reserved = 0.0;
+  int sharing = 1;
+  for (std::size_t later = k + 1; later < spec.stages.size(); ++later) {
+    const auto& own = spec.stages[later].budget.seconds;
+    if (own) {
+      reserved += *own;
+    } else {
+      ++sharing;
+    }
+  }
+  const double unreserved = *left.seconds - reserved;
+  const double stages_left = static_cast<double>(spec.stages.size() - k);
+  budget.seconds = unreserved > 0.0 ? unreserved / sharing : *left.seconds / stages_left;
+  return budget;
+}
+
 PipelineResult run_pipeline(const Registry& registry, const Problem& problem,
                             const PipelineSpec& spec, const RunSettings& settings) {
   if (spec.stages.empty()) throw usage_error("empty pipeline");
@@ -169,7 +189,7 @@ PipelineResult run_pipeline(const Registry& registry, const Problem& problem,
     }
     RunSettings stage_settings = settings;
     stage_settings.seed = k == 0 ? settings.seed : derive_seed(settings.seed, {"stage"}, k);
-    stage_settings.budget = spec.stages[k].budget.tightened_by(left);
+    stage_settings.budget = stage_budget(spec, k, left);
     std::vector<Vector> start;
     std::vector<double> start_costs;
     if (k > 0) {

@@ -157,21 +157,6 @@ TEST_P(BenchKill, ResumesAfterSigkillWithoutLosingOrDuplicatingRuns) {
 
 INSTANTIATE_TEST_SUITE_P(Jobs, BenchKill, ::testing::Values("1", "2"));
 
-// identity -> record without what depends on the schedule: wall times and the pool size.
-std::map<std::string, nlohmann::json> records_without_times(const std::filesystem::path& file) {
-  std::map<std::string, nlohmann::json> records;
-  for (auto r : lines_of(file)) {
-    r.erase("seconds");
-    r.erase("threads");
-    for (auto& stage : r["stages"]) stage.erase("seconds");
-    const auto id = r["problem_label"].get<std::string>() + "/" +
-                    r["pipeline_label"].get<std::string>() + "/" +
-                    std::to_string(r["run"].get<int>());
-    EXPECT_TRUE(records.emplace(id, r).second) << "duplicated run " << id;
-  }
-  return records;
-}
-
 // `columba table --format csv` without its time column.
 std::string table_without_times(const std::filesystem::path& results) {
   const auto table =
@@ -246,6 +231,15 @@ TEST(TableCli, FormatsAndReference) {
   const auto bad = run_command(cli() + " table " + results + " --reference AOQPIO");
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("known: PSO, PSO-small"), std::string::npos) << bad.err;
+  const auto picked = run_command(cli() + " table " + results +
+                                  " --format csv --columns 'pipeline,p (Holm),mean cost'");
+  ASSERT_EQ(picked.exit_code, 0) << picked.err;
+  EXPECT_EQ(picked.out.substr(0, picked.out.find('\n')), "pipeline,p (Holm),mean cost");
+  const auto unknown = run_command(cli() + " table " + results + " --columns 'pipeline,speed'");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.err.find("no column 'speed'; columns: problem, pipeline, runs"),
+            std::string::npos)
+      << unknown.err;
 }
 
 // "time_cost": every record carries cost_seconds, and the table its share outside the cost.

@@ -8,9 +8,10 @@ columba_add_test(cli_test
     cli_evaluate_test.cpp
   LIBRARIES GTest::gmock
   DEPENDS columba columba_plugin_pso columba_plugin_benchmarks columba_test_plugins)
-target_include_directories(cli_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/test_plugins)
-target_compile_definitions(cli_test PRIVATE
-  COLUMBA_TEST_PLUGINS_ROOT="${PROJECT_BINARY_DIR}/tests/plugins")
+# The path round trip of cli_evaluate_test.cpp runs on uav_path where it is built.
+if(TARGET columba_plugin_uav_path)
+  add_dependencies(cli_test columba_plugin_uav_path)
+endif()
 
 # Which libraries a command loads (GDAL and PROJ only when it needs them), on uav_path scenarios.
 if(TARGET columba_plugin_uav_path AND TARGET columba_mission_io)
@@ -18,9 +19,6 @@ if(TARGET columba_plugin_uav_path AND TARGET columba_mission_io)
     SOURCES cli_start_up_test.cpp
     LIBRARIES GTest::gmock
     DEPENDS columba columba_plugin_uav_path columba_plugin_pso columba_mission_io)
-  target_include_directories(cli_start_up_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/test_plugins)
-  target_compile_definitions(cli_start_up_test PRIVATE
-    COLUMBA_TEST_PLUGINS_ROOT="${PROJECT_BINARY_DIR}/tests/plugins")
 endif()
 
 # The bad-input suite: a table of bad inputs across every command and file the CLI reads. Cases on
@@ -35,9 +33,6 @@ columba_add_test(cli_bad_input_test
   SOURCES cli_bad_input_test.cpp
   LIBRARIES GTest::gmock
   DEPENDS ${bad_input_plugins})
-target_include_directories(cli_bad_input_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/test_plugins)
-target_compile_definitions(cli_bad_input_test PRIVATE
-  COLUMBA_TEST_PLUGINS_ROOT="${PROJECT_BINARY_DIR}/tests/plugins")
 
 # The time budget as a property of every solver family with an extreme setting (families whose
 # plugin is not built are skipped).
@@ -51,6 +46,3 @@ columba_add_test(cli_budget_test
   SOURCES cli_budget_test.cpp
   LIBRARIES GTest::gmock
   DEPENDS ${budget_plugins})
-target_include_directories(cli_budget_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/test_plugins)
-target_compile_definitions(cli_budget_test PRIVATE
-  COLUMBA_TEST_PLUGINS_ROOT="${PROJECT_BINARY_DIR}/tests/plugins")

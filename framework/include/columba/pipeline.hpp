@@ -14,7 +14,8 @@
 // Budgets: the pipeline's total (--budget-evals, --budget-seconds, or "budget" at the top of the
 // JSON form) caps the sum of the stages; a stage's own "budget" caps that stage within what is
 // left, so {"stages": [{"solver": "lattice", "budget": {"evaluations": 20000}}, "nlopt:LD_SLSQP"],
-// "budget": {"evaluations": 60000}} leaves the refiner at least 40 000.
+// "budget": {"evaluations": 60000}} leaves the refiner at least 40 000. Wall time is shared out
+// so that no stage is starved (stage_budget, columba/pipeline_run.hpp).
 //
 // The specification (the text and JSON forms, per-stage options) is columba/pipeline_spec.hpp,
 // the run (run_pipeline and its per-stage results) columba/pipeline_run.hpp; this header

@@ -15,6 +15,14 @@
 
 namespace columba {
 
+// The budget stage `stage` runs with, given what is `left` of the pipeline's: the stage's own
+// budget within it, and of the wall time left a share, so that no stage is starved: a stage
+// without seconds of its own gets an equal share among itself and the later stages without
+// theirs, after the later stages' own seconds are set aside (when those take it all, an equal
+// share among all the stages left); what a stage leaves unused carries on to the next. "a -> b"
+// under 1 s gives a at most 0.5 s and b the rest; "a -> b[seconds=0.2]" gives a 0.8 s.
+Budget stage_budget(const PipelineSpec& spec, std::size_t stage, const Budget& left);
+
 // One start of a multi-start stage.
 struct StartResult {
   double cost_in = 0.0;

@@ -10,6 +10,8 @@
 // (a bare array of stages is accepted too, and a stage may be a bare solver name). Unknown keys
 // and bad values are usage errors naming the file and the valid keys. A stage's "starts" (JSON)
 // or `--solver-opt N.starts=k` (command line) is the pipeline's own setting, not the solver's.
+// In the text form a stage carries its own budget (and "starts") in brackets after its name, with
+// the JSON form's keys: "lattice[seconds=0.3] -> nlopt:LD_SLSQP[evaluations=5000,starts=4]".
 
 #include <nlohmann/json.hpp>
 #include <string>
@@ -33,7 +35,8 @@ struct PipelineSpec {
   std::string text() const;  // "aoqpio -> ceres:lm"
 };
 
-// "a -> b -> c" (spaces optional). An empty stage is a usage error.
+// "a -> b -> c" (spaces optional), each stage NAME or NAME[KEY=NUMBER,...] (above). An empty stage,
+// an unknown key or a value that is not a number is a usage error.
 PipelineSpec parse_pipeline(const std::string& text);
 // The JSON form above; `where` names the file in error messages.
 PipelineSpec pipeline_from_json(const nlohmann::json& json, const std::string& where);
