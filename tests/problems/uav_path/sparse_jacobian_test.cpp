@@ -68,8 +68,9 @@ TEST_P(SparseJacobianOnMap, ValuesAreTheDenseEntriesAndTheStructureCoversEveryNo
     EXPECT_EQ(sparse.cost, problem.evaluate(x));
     for (Eigen::Index r = 0; r < dense.jacobian.rows(); ++r)
       for (Eigen::Index c = 0; c < dense.jacobian.cols(); ++c)
-        if (dense.jacobian(r, c) != 0)
+        if (dense.jacobian(r, c) != 0) {
           EXPECT_EQ(listed(r, c), 1) << "nonzero (" << r << ", " << c << ") is not listed";
+        }
     for (std::size_t k = 0; k < structure.size(); ++k)
       ASSERT_EQ(values[static_cast<Eigen::Index>(k)],
                 dense.jacobian(structure[k].row, structure[k].column))
