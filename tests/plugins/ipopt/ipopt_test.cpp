@@ -75,7 +75,7 @@ TEST(IpoptPlugin, DeclaresIpoptsOptionsAndRefusesBadValuesNamingTheKey) {
   const auto& registry = bundled_registry();
   EXPECT_NO_THROW((void)registry.make_solver(
       "ipopt", {{"tol", 1e-6}, {"max_iter", 50}, {"mu_strategy", "adaptive"}}));
-  for (const auto& [key, value] :
+  for (const auto& option :
        std::vector<std::pair<std::string, nlohmann::json>>{{"tol", 0.0},
                                                            {"linear_solver", "ma27"},
                                                            {"hessian_approximation", "exact"},
@@ -83,10 +83,10 @@ TEST(IpoptPlugin, DeclaresIpoptsOptionsAndRefusesBadValuesNamingTheKey) {
                                                            {"constraint_margin", -1.0}}) {
     const std::string message = error_message(
         [&] {
-          (void)registry.make_solver("ipopt", {{key, value}});
+          (void)registry.make_solver("ipopt", {{option.first, option.second}});
         },
         Error::Kind::usage);
-    EXPECT_NE(message.find(key), std::string::npos) << message;
+    EXPECT_NE(message.find(option.first), std::string::npos) << message;
   }
 }
 
