@@ -25,6 +25,7 @@ option(COLUMBA_WITH_MPI "Spread campaigns over MPI ranks (framework/campaign)" O
 option(COLUMBA_WITH_OMPL "Build the OMPL planners (plugins/ompl)" ON)
 option(COLUMBA_WITH_PAGMO "Build the pagmo 2 algorithms (plugins/pagmo)" ON)
 option(COLUMBA_WITH_IPOPT "Build the IPOPT refiner (plugins/ipopt)" ON)
+option(COLUMBA_WITH_VIEWER "Bundle the page of `columba view` (apps/viewer: Node.js, three.js from npm)" ON)
 
 # Our warnings, linked PRIVATE to every target of this tree (see the end of this file), so that
 # neither a third party building against the SDK nor Eigen's headers inherit them.
@@ -55,6 +56,7 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 set(COLUMBA_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/columba/plugins)
 set(COLUMBA_PLUGIN_OUTPUT_DIR ${PROJECT_BINARY_DIR}/${COLUMBA_PLUGIN_INSTALL_DIR})
 set(COLUMBA_DATA_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/columba)
+set(COLUMBA_VIEWER_INSTALL_DIR ${COLUMBA_DATA_INSTALL_DIR}/viewer)
 set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
@@ -100,6 +102,20 @@ endif()
 # without the deprecated C++ bindings).
 set(MPI_CXX_SKIP_MPICXX ON CACHE BOOL "Skip the MPI C++ bindings")
 columba_optional_dependency(MPI MPI COMPONENTS CXX)
+# The viewer's page is bundled by esbuild under Node.js from apps/viewer/node_modules, which
+# `./make.sh build` installs from the committed lock file (npm ci) before it configures.
+set(COLUMBA_HAVE_VIEWER OFF)
+if(COLUMBA_WITH_VIEWER)
+  find_program(COLUMBA_NODE node)
+  if(COLUMBA_NODE AND EXISTS ${PROJECT_SOURCE_DIR}/apps/viewer/node_modules/.bin/esbuild
+     AND EXISTS ${PROJECT_SOURCE_DIR}/apps/viewer/node_modules/three/package.json)
+    set(COLUMBA_HAVE_VIEWER ON)
+  else()
+    message(STATUS "Columba: the page of `columba view` is not bundled (node or "
+                   "apps/viewer/node_modules missing: `./make.sh build` runs npm ci; "
+                   "COLUMBA_WITH_VIEWER=OFF silences this)")
+  endif()
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(ColumbaPlugin)

@@ -12,6 +12,7 @@ add_library(columba_cli STATIC
   cmd_report.cpp
   cmd_run.cpp
   cmd_table.cpp
+  cmd_view.cpp
   decision_vector.cpp
   mission_arguments.cpp
   path_output.cpp
@@ -20,7 +21,10 @@ add_library(columba_cli STATIC
   plot/figures.cpp
   plot/gnuplot.cpp
   plot/paths.cpp
-  plot/world.cpp)
+  plot/world.cpp
+  view/page.cpp
+  view/page_data.cpp
+  view/view_input.cpp)
 target_include_directories(columba_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Missions (export, run --mission-out, evaluate --mission) go through Columba::mission, whose
 # writers and readers (libcolumba_mission_io, with GDAL and PROJ) it opens on first use; in a
@@ -30,6 +34,15 @@ target_link_libraries(columba_cli
          $<BUILD_INTERFACE:columba_internal>)
 if(TARGET columba_mission_io)
   add_dependencies(columba_cli columba_mission_io)
+endif()
+# `columba view` inlines the page's assets from <prefix>/share/columba/viewer (apps/viewer/).
+file(RELATIVE_PATH viewer_from_bin /${CMAKE_INSTALL_BINDIR} /${COLUMBA_VIEWER_INSTALL_DIR})
+target_compile_definitions(columba_cli PRIVATE
+  COLUMBA_VIEWER_FROM_BIN="${viewer_from_bin}"
+  COLUMBA_VIEWER_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/columba/viewer")
+target_link_libraries(columba_cli PRIVATE Boost::filesystem)
+if(TARGET columba_viewer_page)
+  add_dependencies(columba_cli columba_viewer_page)
 endif()
 
 add_executable(columba main.cpp)

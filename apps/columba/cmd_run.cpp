@@ -14,6 +14,8 @@
 #include "commands.hpp"
 #include "mission_arguments.hpp"
 #include "path_output.hpp"
+#include "view/page.hpp"
+#include "view/view_input.hpp"
 
 namespace columba::cli {
 
@@ -38,6 +40,7 @@ struct RunArguments {
   std::string trace_file;
   std::string path_file;
   std::string mission_file;
+  std::string view_file;
   MissionArguments mission;
 
   // CLI11 reads unsigned integers with strtoull, which wraps "-1" and saturates overflow; a
@@ -129,6 +132,8 @@ void run(const RunArguments& args) {
   if (!args.path_file.empty()) write_path_csv(record["report"], problem->name(), args.path_file);
   if (!args.mission_file.empty())
     args.mission.write_to(record["report"], "problem '" + problem->name() + "'", args.mission_file);
+  if (!args.view_file.empty())
+    write_view_page({run_as_result_record(record)}, run_title(record), args.view_file);
 }
 
 }  // namespace
@@ -174,6 +179,8 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--mission-out", args->mission_file,
                   "Write the best path as a mission file: .plan, .waypoints, .kml, .geojson, "
                   ".gpx (needs a problem placed on the Earth: a scenario with \"geo\")");
+  cmd->add_option("--view-out", args->view_file,
+                  "Write the run's interactive page (FILE.html, as `columba view` does)");
   args->mission.add_to(*cmd);
   cmd->callback([args] { run(*args); });
 }

@@ -15,5 +15,6 @@ void add_bench_command(CLI::App& app);
 void add_table_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
 void add_report_command(CLI::App& app);
+void add_view_command(CLI::App& app);
 
 }  // namespace columba::cli

@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
   columba::cli::add_table_command(app);
   columba::cli::add_plot_command(app);
   columba::cli::add_report_command(app);
+  columba::cli::add_view_command(app);
   if (const auto unknown = unknown_command(app, argc, argv)) {
     std::cerr << "columba: error: " << *unknown << "\nRun with --help for more information.\n";
     return 2;

@@ -62,10 +62,14 @@ nlohmann::json describe_world(const Model& m) {
   nlohmann::json threats = nlohmann::json::array();
   for (const auto& t : m.scenario.threats)
     threats.push_back({{"x", t.x}, {"y", t.y}, {"radius", t.radius}, {"level", t.level}});
-  return {{"terrain_grid", terrain_grid(m)},
-          {"threats", std::move(threats)},
-          {"start", {m.start.x, m.start.y, m.start.z}},
-          {"goal", {m.goal.x, m.goal.y, m.goal.z}}};
+  nlohmann::json world = {{"terrain_grid", terrain_grid(m)},
+                          {"threats", std::move(threats)},
+                          {"start", {m.start.x, m.start.y, m.start.z}},
+                          {"goal", {m.goal.x, m.goal.y, m.goal.z}}};
+  // The scenario's own words, for a page that names the map it draws.
+  if (!m.scenario.name.empty()) world["name"] = m.scenario.name;
+  if (!m.scenario.description.empty()) world["description"] = m.scenario.description;
+  return world;
 }
 
 }  // namespace columba::uav

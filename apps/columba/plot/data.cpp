@@ -78,6 +78,7 @@ ConvergenceCurve convergence(std::size_t pipeline, const std::vector<const Json*
     for (const double v : values) sum += v;
     curve.iteration.push_back(it);
     curve.mean.push_back(sum / static_cast<double>(values.size()));
+    curve.median.push_back(quantile(values, 0.5));
     curve.q25.push_back(quantile(values, 0.25));
     curve.q75.push_back(quantile(values, 0.75));
   }
@@ -106,14 +107,6 @@ double cost_of(const Json& record) {
   return cost.is_number() ? cost.get<double>() : std::numeric_limits<double>::infinity();
 }
 
-bool reports_path(const Json& record) {
-  namespace keys = campaign::report_keys;
-  const auto& report = record["report"];
-  return report.is_object() && (report.contains(keys::path) ||
-                                (report.contains(keys::waypoints) && report.contains(keys::start) &&
-                                 report.contains(keys::goal)));
-}
-
 std::optional<BestPath> best_path(std::size_t pipeline, const std::vector<const Json*>& runs) {
   const Json* best = *std::min_element(runs.begin(), runs.end(), [](const Json* a, const Json* b) {
     return cost_of(*a) < cost_of(*b);
@@ -140,6 +133,14 @@ World world_of(const std::string& label, const std::vector<const Json*>& records
 }
 
 }  // namespace
+
+bool reports_path(const Json& record) {
+  namespace keys = campaign::report_keys;
+  const auto& report = record["report"];
+  return report.is_object() && (report.contains(keys::path) ||
+                                (report.contains(keys::waypoints) && report.contains(keys::start) &&
+                                 report.contains(keys::goal)));
+}
 
 PlotData collect_plot_data(const std::vector<Json>& records,
                            const std::map<std::string, World>& worlds) {

@@ -22,7 +22,7 @@ struct ConvergenceCurve {
   std::size_t pipeline = 0;  // index into PlotData::pipelines (fixes the colour)
   std::size_t runs = 0;
   std::vector<std::int64_t> iteration;
-  std::vector<double> mean, q25, q75;
+  std::vector<double> mean, median, q25, q75;
 };
 
 struct PhaseStart {
@@ -49,6 +49,9 @@ struct PlotData {
   std::vector<std::string> pipelines;  // labels in order of first appearance
   std::vector<ProblemPlots> problems;
 };
+
+// Whether the record's report holds a path (report keys "path", or "start", "waypoints", "goal").
+bool reports_path(const nlohmann::json& record);
 
 // worlds: a world per problem label given on the command line; otherwise the best record's
 // report["world"], if the problem reports one.

@@ -84,6 +84,12 @@ World world_from_json(const nlohmann::json& json, const std::string& where) {
     std::cerr << "columba: warning: " << where << ": \"terrain\" is a description, not heights; "
               << "the figures draw a \"terrain_grid\" (the \"world\" of a report has one) and "
               << "show the paths without terrain\n";
+  for (const auto& [key, text] :
+       {std::pair{"name", &world.name}, {"description", &world.description}})
+    if (json.contains(key)) {
+      if (!json[key].is_string()) throw usage_error(where + ": \"" + key + "\" must be a string");
+      *text = json[key].get<std::string>();
+    }
   if (json.contains("start")) world.start = point(json["start"], where + ": start");
   if (json.contains("goal")) world.goal = point(json["goal"], where + ": goal");
   if (json.contains("threats")) {

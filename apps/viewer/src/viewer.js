@@ -1,0 +1,168 @@
+// The page of `columba view`: reads the data the command inlined (the <script
+// type="application/json" id="columba-data"> element), and shows per problem the 3-D scene, the
+// convergence chart and the table. Every name from the data reaches the page as text
+// (textContent), never as markup.
+//
+// Testing hooks, on <body>: data-ready="true" once the scene is drawn, with data-paths and
+// data-threats the numbers of paths and threats drawn, data-ready-ms the time from navigation;
+// data-fps and data-frames after an automated orbit. The
+// address's fragment sets the start state: #problem=N, #all-runs, #view=top|side, #orbit=SECONDS.
+
+import { PathScene } from "./scene.js";
+import { ConvergenceChart } from "./chart.js";
+import { SortableTable } from "./table.js";
+import { climbAt, formatNumber, terrainHeight, turnAt } from "./geometry.js";
+
+const data = JSON.parse(document.getElementById("columba-data").textContent);
+const options = new URLSearchParams(location.hash.slice(1));
+const $ = (id) => document.getElementById(id);
+
+const state = {
+  problem: Math.min(Number(options.get("problem") || 0), data.problems.length - 1),
+  hiddenPipelines: new Set(),
+  allRuns: options.has("all-runs"),
+  terrain: true,
+  threats: true,
+};
+
+const scene = new PathScene($("scene"));
+const chart = new ConvergenceChart($("chart"));
+const table = new SortableTable($("table"));
+const colours = data.pipelines.map((p) => p.colour);
+
+function currentProblem() {
+  return data.problems[state.problem];
+}
+
+function legendEntry(text, colour, checked, onChange) {
+  const item = document.createElement("li");
+  const label = document.createElement("label");
+  const box = document.createElement("input");
+  box.type = "checkbox";
+  box.checked = checked;
+  box.addEventListener("change", () => onChange(box.checked));
+  const swatch = document.createElement("span");
+  swatch.className = "swatch";
+  swatch.style.background = colour;
+  label.append(box, swatch, document.createTextNode(text));
+  item.appendChild(label);
+  return item;
+}
+
+function buildLegend(problem) {
+  const legend = $("legend");
+  legend.replaceChildren();
+  for (const best of problem.best) {
+    const run = problem.runs[best.index];
+    const pipeline = data.pipelines[run.pipeline];
+    const text = `${pipeline.label} (run ${run.run}, J = ${formatNumber(run.cost, 6)})`;
+    legend.appendChild(legendEntry(text, pipeline.colour, !state.hiddenPipelines.has(run.pipeline),
+                                   (on) => togglePipeline(run.pipeline, on)));
+  }
+  if (problem.world.terrain)
+    legend.appendChild(legendEntry("terrain", "#9dbf6f", state.terrain, (on) => {
+      state.terrain = on;
+      refresh();
+    }));
+  if (problem.world.threats.length)
+    legend.appendChild(legendEntry("threat (no-fly cylinder)", "rgba(192,0,0,0.4)", state.threats,
+                                   (on) => { state.threats = on; refresh(); }));
+}
+
+function togglePipeline(pipeline, on) {
+  if (on) state.hiddenPipelines.delete(pipeline);
+  else state.hiddenPipelines.add(pipeline);
+  refresh();
+}
+
+// Applies the state to the scene and the chart, and updates the hook.
+function refresh() {
+  const problem = currentProblem();
+  scene.setVisibility(state);
+  chart.show(problem.curves, colours, state.hiddenPipelines);
+  document.body.dataset.paths = String(scene.visiblePathCount());
+  document.body.dataset.threats = String(problem.world.threats.length);
+}
+
+function showProblem(index) {
+  state.problem = index;
+  const problem = currentProblem();
+  $("subtitle").textContent = [problem.label, problem.name, problem.description]
+    .filter((s, k) => s && (k === 0 || s !== problem.label)).join(" — ");
+  scene.show(problem, data.pipelines);
+  buildLegend(problem);
+  table.show(problem.table.map((row) => ({ ...row, label: data.pipelines[row.pipeline].label,
+                                            colour: data.pipelines[row.pipeline].colour })));
+  refresh();
+}
+
+function tooltipText(problem, hit) {
+  const { run, index } = hit;
+  const v = run.path[index];
+  const lines = [
+    `${data.pipelines[run.pipeline].label}, run ${run.run}${hit.best ? " (best)" : ""}`,
+    `vertex ${index} of ${run.path.length - 1}` +
+      (index === 0 ? " (start)" : index === run.path.length - 1 ? " (goal)" : ""),
+    `x ${formatNumber(v[0], 5)}, y ${formatNumber(v[1], 5)}, z ${formatNumber(v[2], 5)}`,
+  ];
+  if (problem.world.terrain)
+    lines.push(`above terrain ${formatNumber(v[2] - terrainHeight(problem.world.terrain, v[0], v[1]), 4)}`);
+  const turn = turnAt(run.path, index), climb = climbAt(run.path, index);
+  if (turn !== null) lines.push(`turn ${formatNumber(turn, 3)}°`);
+  if (climb !== null) lines.push(`climb ${formatNumber(climb, 3)}°`);
+  return lines.join("\n");
+}
+
+function onPointerMove(event) {
+  const tooltip = $("tooltip");
+  const bounds = $("scene").getBoundingClientRect();
+  const x = event.clientX - bounds.left, y = event.clientY - bounds.top;
+  const hit = scene.pick(x, y);
+  tooltip.hidden = !hit;
+  if (!hit) return;
+  tooltip.textContent = tooltipText(currentProblem(), hit);
+  tooltip.style.left = `${x + 14}px`;
+  tooltip.style.top = `${y + 14}px`;
+}
+
+function wireControls() {
+  const select = $("problem");
+  data.problems.forEach((problem, k) => select.add(new Option(problem.label, String(k))));
+  select.value = String(state.problem);
+  select.disabled = data.problems.length < 2;
+  select.addEventListener("change", () => showProblem(Number(select.value)));
+  $("view-top").addEventListener("click", () => scene.viewTop());
+  $("view-side").addEventListener("click", () => scene.viewSide());
+  $("view-3d").addEventListener("click", () => scene.viewThreeD());
+  const slider = $("exaggeration");
+  slider.addEventListener("input", () => {
+    scene.setExaggeration(Number(slider.value));
+    $("exaggeration-value").textContent = `${slider.value}×`;
+  });
+  const allRuns = $("all-runs");
+  allRuns.checked = state.allRuns;
+  allRuns.addEventListener("change", () => { state.allRuns = allRuns.checked; refresh(); });
+  $("scene").addEventListener("pointermove", onPointerMove);
+}
+
+function start() {
+  document.title = `${data.title} — Columba`;
+  $("title").textContent = data.title;
+  wireControls();
+  showProblem(state.problem);
+  if (options.get("view") === "top") scene.viewTop();
+  if (options.get("view") === "side") scene.viewSide();
+  // Ready once the first frame with the scene has been drawn.
+  requestAnimationFrame(() => {
+    scene.render();
+    document.body.dataset.readyMs = performance.now().toFixed(0);
+    document.body.dataset.ready = "true";
+    if (options.has("orbit"))
+      scene.measureOrbit(Number(options.get("orbit")) || 3).then(({ frames, fps }) => {
+        document.body.dataset.frames = String(frames);
+        document.body.dataset.fps = fps.toFixed(1);
+      });
+  });
+}
+
+start();
