@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Columba's one entry point for set-up, build, the main job and the tests.
 #
-#   ./make.sh build   install missing Debian packages, configure and build into build/
+#   ./make.sh build   install missing Debian packages (and the viewer page's npm packages from
+#                     apps/viewer/package-lock.json), configure and build into build/
 #   ./make.sh run     build, then run the paper's experiment (table and figures into results/)
 #   ./make.sh results [NAME...]  build, run each named campaign (default: every campaigns/*.json
 #                     but smoke) into results/NAME/ (resumable), and write its page
@@ -24,6 +25,7 @@ readonly PACKAGES=(
   nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   libgdal-dev gdal-bin proj-bin gnuplot-nox libopenmpi-dev openmpi-bin libompl-dev ompl-demos
   libpagmo-dev coinor-libipopt-dev clang-14 libclang-rt-14-dev
+  nodejs npm chromium
 )
 readonly BUILD_DIR=build
 # The sanitizer and fuzzer build: clang 14 (libFuzzer, and ASan's leak checker), -O1 -g so that
@@ -43,11 +45,17 @@ as_root() {
   if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi
 }
 
+# Installed, or provided by an installed package (NodeSource's nodejs provides npm).
+package_present() {
+  dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed" && return 0
+  dpkg-query -W -f='${Status} ${Provides}\n' 2>/dev/null |
+    grep "^install ok installed" | grep -qE "[ ,]$1( |,|$)"
+}
+
 install_missing_packages() {
   local missing=()
   for package in "${PACKAGES[@]}"; do
-    dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" ||
-      missing+=("$package")
+    package_present "$package" || missing+=("$package")
   done
   [ ${#missing[@]} -eq 0 ] && return 0
   echo "make.sh: installing ${missing[*]}"
@@ -55,11 +63,34 @@ install_missing_packages() {
   as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${missing[@]}"
 }
 
+# three.js and esbuild for the page of `columba view`, from the committed lock file into
+# apps/viewer/node_modules (not tracked); again only when the lock file changed. Returns 0 when it
+# installed them, so that a build tree configured without them is configured again.
+readonly VIEWER_DIR=apps/viewer
+install_viewer_packages() {
+  local stamp=$VIEWER_DIR/node_modules/.columba-lock
+  if [ -f "$stamp" ] && cmp -s "$stamp" "$VIEWER_DIR/package-lock.json"; then return 1; fi
+  echo "make.sh: npm ci in $VIEWER_DIR"
+  (cd "$VIEWER_DIR" && npm ci --no-audit --no-fund) || { echo "make.sh: npm ci failed in $VIEWER_DIR" >&2; exit 1; }
+  cp "$VIEWER_DIR/package-lock.json" "$stamp"
+}
+
+# Configures DIR when it has no cache yet, or again when the viewer's packages were installed.
+configure() {
+  local dir=$1 reconfigure=$2
+  shift 2
+  if [ ! -f "$dir/CMakeCache.txt" ]; then
+    cmake -S . -B "$dir" "$@"
+  elif [ "$reconfigure" = yes ]; then
+    cmake "$dir"
+  fi
+}
+
 build() {
   install_missing_packages
-  if [ ! -f "$BUILD_DIR/CMakeCache.txt" ]; then
-    cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DCOLUMBA_WERROR=ON
-  fi
+  local reconfigure=no
+  if install_viewer_packages; then reconfigure=yes; fi
+  configure "$BUILD_DIR" "$reconfigure" -DCMAKE_BUILD_TYPE=Release -DCOLUMBA_WERROR=ON
   cmake --build "$BUILD_DIR" -j"$JOBS"
 }
 
@@ -134,9 +165,9 @@ run_tests() {
 
 build_sanitized() {
   install_missing_packages
-  if [ ! -f "$SANITIZE_DIR/CMakeCache.txt" ]; then
-    cmake -S . -B "$SANITIZE_DIR" "${SANITIZE_CONFIGURE[@]}"
-  fi
+  local reconfigure=no
+  if install_viewer_packages; then reconfigure=yes; fi
+  configure "$SANITIZE_DIR" "$reconfigure" "${SANITIZE_CONFIGURE[@]}"
   cmake --build "$SANITIZE_DIR" -j"$JOBS" "$@"
 }
 
