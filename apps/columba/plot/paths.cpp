@@ -137,17 +137,24 @@ void axes(std::ostream& script, const Extent& e) {
 std::string plot_top_view(const PlotData& data, const ProblemPlots& problem,
                           const std::filesystem::path& folder) {
   const std::string name = "topview_" + file_stem(problem.label);
-  GnuplotFigure figure(folder, name, 1000, 900);
+  // The key goes below the map, one row per entry (the paths, the threats, start and goal); the
+  // bottom margin leaves it those rows under the x axis's tick labels and title, so that it
+  // covers neither them nor the map.
+  const int key_rows = static_cast<int>(problem.paths.size()) + 2;
+  const int height = 900 + 20 * key_rows;
+  GnuplotFigure figure(folder, name, 1000, height);
   auto& script = figure.script();
   const Extent e = extent_of(problem);
-  // Fixed margins: with an equal-scale plot gnuplot's automatic ones let the key cover the x label.
   script << "set title "
          << gnuplot_quote("Best path of each pipeline on " + problem.label + ", from above")
          << "\nset size ratio -1\nset lmargin at screen 0.09\nset rmargin at screen 0.84\n"
-         << "set bmargin at screen 0.15\nset tmargin at screen 0.95\n"
-         << "set key at screen 0.5, screen 0.01 center bottom horizontal maxrows 3 box opaque\n";
+         << "set bmargin at screen " << data_number((100.0 + 20.0 * key_rows) / height)
+         << "\nset tmargin at screen " << data_number(1 - 45.0 / height) << "\n"
+         << "set key at screen 0.5, screen " << data_number(8.0 / height)
+         << " center bottom vertical box opaque\n";
   axes(script, e);
   terrain_palette(script, problem, e);
+  script << "set cblabel offset 1.5, 0\n";  // clear of the colour box's tic labels
   std::string clauses;
   if (problem.world.terrain)
     clauses += ", \\\n     " +
@@ -179,7 +186,7 @@ std::string plot_3d_view(const PlotData& data, const ProblemPlots& problem,
     for (const auto& v : path.vertices) top = std::max(top, v[2]);
   script << "set title "
          << gnuplot_quote("Best path of each pipeline on " + problem.label + ", in 3-D")
-         << "\nset view 58, 33, 1, 1.1\nset key at screen 0.98, screen 0.97 box opaque\n"
+         << "\nset view 48, 33, 1, 1.1\nset key at screen 0.98, screen 0.93 box opaque\n"
          << "set zlabel 'altitude (km)' rotate parallel\nset xyplane at 0\nset zrange [0:*]\n"
          << "set pm3d depthorder noborder lighting primary 0.45 specular 0.1\n"
          << "set colorbox vertical user origin 0.92, 0.15 size 0.02, 0.4\n";
@@ -190,7 +197,7 @@ std::string plot_3d_view(const PlotData& data, const ProblemPlots& problem,
   if (problem.world.terrain)
     clauses += ", \\\n     " +
                figure.data_file("terrain", terrain_grid(*problem.world.terrain, e, 61)) +
-               " using 1:2:3 with pm3d notitle";
+               " using 1:2:3 with pm3d fillstyle transparent solid 0.45 notitle";
   if (!problem.world.threats.empty())
     clauses += ", \\\n     " +
                figure.data_file("threats", cylinder_data(problem.world.threats, 1.15 * top)) +
