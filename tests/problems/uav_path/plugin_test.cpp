@@ -106,6 +106,8 @@ TEST(Plugin, ReportsTheWorldTheFiguresDraw) {
             nlohmann::json({{"x", 62.0}, {"y", 66.0}, {"radius", 10.0}, {"level", 60000.0}}));
   EXPECT_EQ(world["start"], nlohmann::json({18.0, 20.0, 2.0}));
   EXPECT_EQ(world["goal"], nlohmann::json({90.0, 105.0, 2.0}));
+  EXPECT_EQ(world["name"], "map2");  // the scenario's own, which `columba view` shows
+  EXPECT_FALSE(world["description"].get<std::string>().empty());
 }
 
 // What `columba run --problem uav_path --problem-opt map=map1 --solver pso --seed 1` does: PSO
