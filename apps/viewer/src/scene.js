@@ -125,12 +125,15 @@ export class PathScene {
     this.resize();
   }
 
-  // Replaces the content by the problem's: its world and its paths (best of each pipeline, and
-  // every run's, which show only when asked for).
+  // Replaces the content by the problem's: its world and the best path of each pipeline (every
+  // run's path is made when first asked for: a campaign has hundreds).
   show(problem, pipelines) {
     this.world.clear();
     this.paths = [];
     this.lineMaterials = [];
+    this.problem = problem;
+    this.pipelines = pipelines;
+    this.runPathsMade = false;
     this.extent = extentOf(problem);
     const { world } = problem;
     this.layers.terrain = world.terrain ? terrainMesh(world.terrain) : null;
@@ -140,7 +143,6 @@ export class PathScene {
     const ends = [world.start, world.goal].filter(Boolean);
     this.layers.ends = ends.length ? pointCloud(ends, 0x000000, 12) : null;
     for (const layer of Object.values(this.layers)) if (layer) this.world.add(layer);
-    for (const run of problem.runs) this.addRunPath(run, pipelines);
     for (const best of problem.best) this.addBestPath(problem.runs[best.index], pipelines);
     this.threatCount = world.threats.length;
     this.viewThreeD();
@@ -169,13 +171,16 @@ export class PathScene {
     const line = new THREE.Line(new THREE.BufferGeometry().setFromPoints(points),
                                 new THREE.LineBasicMaterial({ color: colour, transparent: true,
                                                               opacity: 0.45 }));
-    line.visible = false;
     this.world.add(line);
     this.paths.push({ pipeline: run.pipeline, kind: "run", object: line, run });
   }
 
   // Which paths show: those of the pipelines not hidden, every run's only with allRuns.
   setVisibility({ hiddenPipelines, allRuns, terrain, threats }) {
+    if (allRuns && !this.runPathsMade) {
+      for (const run of this.problem.runs) this.addRunPath(run, this.pipelines);
+      this.runPathsMade = true;
+    }
     for (const p of this.paths)
       p.object.visible = !hiddenPipelines.has(p.pipeline) && (p.kind === "best" || allRuns);
     if (this.layers.terrain) this.layers.terrain.visible = terrain;
