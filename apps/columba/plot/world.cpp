@@ -84,8 +84,9 @@ World world_from_json(const nlohmann::json& json, const std::string& where) {
     std::cerr << "columba: warning: " << where << ": \"terrain\" is a description, not heights; "
               << "the figures draw a \"terrain_grid\" (the \"world\" of a report has one) and "
               << "show the paths without terrain\n";
-  for (const auto& [key, text] :
-       {std::pair{"name", &world.name}, {"description", &world.description}})
+  const std::pair<const char*, std::string*> texts[] = {{"name", &world.name},
+                                                        {"description", &world.description}};
+  for (const auto& [key, text] : texts)
     if (json.contains(key)) {
       if (!json[key].is_string()) throw usage_error(where + ": \"" + key + "\" must be a string");
       *text = json[key].get<std::string>();

@@ -6,12 +6,12 @@ import { formatNumber } from "./geometry.js";
 const COLUMNS = [
   { key: "label", title: "pipeline", text: (v) => v },
   { key: "runs", title: "runs", text: (v) => String(v) },
-  { key: "best", title: "best cost", text: (v) => formatNumber(v, 6) },
-  { key: "median", title: "median cost", text: (v) => formatNumber(v, 6) },
-  { key: "mean", title: "mean cost", text: (v) => formatNumber(v, 6) },
+  { key: "best", title: "best", text: (v) => formatNumber(v, 6) },
+  { key: "median", title: "median", text: (v) => formatNumber(v, 6) },
+  { key: "mean", title: "mean", text: (v) => formatNumber(v, 6) },
   { key: "ratio", title: "J / J_best", text: (v) => formatNumber(v, 4) },
   { key: "feasible", title: "feasible", text: (v) => (v === null ? "–" : `${Math.round(100 * v)} %`) },
-  { key: "seconds", title: "mean time (s)", text: (v) => formatNumber(v, 3) },
+  { key: "seconds", title: "time (s)", text: (v) => formatNumber(v, 3) },
 ];
 
 // Missing values (null) sort last whichever the direction.
