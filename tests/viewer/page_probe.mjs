@@ -33,7 +33,7 @@ const BACKGROUND = [0xf4, 0xf6, 0xf8];
 function launch(profile) {
   const chromium = spawn("chromium", [
     "--headless", "--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
-    "--window-size=1100,750", "--remote-debugging-port=0", `--user-data-dir=${profile}`,
+    "--window-size=960,640", "--remote-debugging-port=0", `--user-data-dir=${profile}`,
     "--no-first-run", "--disable-extensions", "--in-process-gpu", "about:blank",
   ], { stdio: ["ignore", "ignore", "pipe"], env: { ...process.env, DBUS_SESSION_BUS_ADDRESS: "disabled:" } });
   return new Promise((resolveUrl, reject) => {

@@ -212,7 +212,7 @@ export class PathScene {
 
   viewThreeD() { this.place(new THREE.Vector3(-0.42, -0.95, 0.72), this.extent.z1 / 3); }
   // A hair off the vertical: OrbitControls cannot orbit from exactly above.
-  viewTop() { this.place(new THREE.Vector3(0, -1e-4, 1.75), 0); }
+  viewTop() { this.place(new THREE.Vector3(0, -1e-4, 1.3), 0); }
   viewSide() { this.place(new THREE.Vector3(0, -1.9, 0), this.extent.z1 / 2); }
 
   resize() {
