@@ -17,7 +17,6 @@ endforeach()
 configure_file(bundled_maps.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/bundled_maps.cpp @ONLY)
 
 add_library(columba_uav_path_core STATIC
-  json_reader.cpp
   scenario.cpp
   terrain.cpp
   raster_terrain.cpp

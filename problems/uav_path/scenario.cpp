@@ -27,6 +27,11 @@ constexpr double kWeightSumTolerance = 1e-9;
 constexpr double kMaxLevel = 1e6;
 constexpr double kMaxPenalty = 1e15;
 constexpr double kMaxCost = 1e300;
+// The altitude (m above mean sea level) of the local frame's z = 0 on the Earth: from the deepest
+// ocean trench to the top of the stratosphere, so every mission altitude written from it is a real
+// one.
+constexpr double kMinOriginAltitude = -11000;
+constexpr double kMaxOriginAltitude = 50000;
 
 using nlohmann::json;
 
@@ -169,17 +174,14 @@ GeoSpec read_geo_origin(const JsonReader& reader, const json& geo) {
     reader.fail("geo.origin", "must be [latitude_deg, longitude_deg, altitude_m] (got " +
                                   std::to_string(origin.size()) + " entries)");
   static constexpr const char* kNames[] = {"latitude_deg", "longitude_deg", "altitude_m"};
-  static constexpr double kLimits[] = {90, 180, INFINITY};
+  static constexpr double kLowest[] = {-90, -180, kMinOriginAltitude};
+  static constexpr double kHighest[] = {90, 180, kMaxOriginAltitude};
   double values[3];
   for (std::size_t i = 0; i < 3; ++i) {
     const std::string key = JsonReader::element("geo.origin", i);
     if (!origin[i].is_number()) reader.fail(key, std::string(kNames[i]) + " must be a number");
     values[i] = origin[i].get<double>();
-    if (!std::isfinite(values[i])) reader.fail(key, std::string(kNames[i]) + " must be finite");
-    if (std::abs(values[i]) > kLimits[i])
-      reader.fail(key, std::string(kNames[i]) + " must be in [-" + format_number(kLimits[i]) +
-                           ", " + format_number(kLimits[i]) + "] (got " + format_number(values[i]) +
-                           ")");
+    reader.require_range(values[i], key, kNames[i], kLowest[i], kHighest[i]);
   }
   return {false, values[0], values[1], values[2]};
 }
@@ -193,7 +195,11 @@ GeoSpec read_geo_raster(const JsonReader& reader, const json& geo, const Scenari
     reader.fail("geo.crs", "\"raster\" needs a raster terrain (terrain.raster)");
   GeoSpec spec;
   spec.raster_crs = true;
-  if (geo.contains("altitude_m")) spec.altitude_m = reader.number(geo, "geo", "altitude_m");
+  if (geo.contains("altitude_m")) {
+    spec.altitude_m = reader.number(geo, "geo", "altitude_m");
+    reader.require_range(spec.altitude_m, "geo.altitude_m", "altitude_m", kMinOriginAltitude,
+                         kMaxOriginAltitude);
+  }
   return spec;
 }
 
@@ -238,7 +244,7 @@ void check_endpoints_apart(const JsonReader& reader, const Scenario& s) {
 
 Scenario parse_scenario(std::string_view text, const std::string& source,
                         const std::filesystem::path& base_dir) {
-  const JsonReader reader(source);
+  const JsonReader reader("scenario", source);
   const json root = reader.parse(text);
   reader.expect_object(root, "",
                        {"name", "start", "goal", "terrain", "threats", "weights", "waypoints",
