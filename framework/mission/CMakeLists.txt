@@ -34,6 +34,8 @@ if(COLUMBA_HAVE_GDAL)
     src/kml.cpp
     src/geojson.cpp
     src/gpx.cpp
+    src/mission_reader.cpp
+    src/xml_numbers.cpp
     src/ogr_reader.cpp
     src/import.cpp
     src/io.cpp)

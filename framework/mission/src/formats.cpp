@@ -9,6 +9,7 @@ namespace columba::mission {
 void write_mission(const Mission& mission, Format format, const ExportOptions& options,
                    const std::filesystem::path& file) {
   options.validate();
+  require_altitude_reference(format, options.altitude);
   std::string text;
   switch (format) {
     case Format::kPlan:
@@ -31,23 +32,25 @@ void write_mission(const Mission& mission, Format format, const ExportOptions& o
 }
 
 ImportedPath read_mission(const std::filesystem::path& file, Format format) {
+  return read_mission_text(file.string(), read_text(file), format);
+}
+
+ImportedPath read_mission_text(const std::string& file, const std::string& text, Format format) {
   ImportedPath path;
   if (format == Format::kPlan) {
-    path = read_plan(file.string(), read_text(file));
+    path = read_plan(file, text);
   } else if (format == Format::kWpl) {
-    path = read_wpl(file.string(), read_text(file));
+    path = read_wpl(file, text);
   } else {
-    read_text(file);  // fails with the reason if it cannot be read; GDAL's message does not say
-    path = read_with_ogr(file.string(), format);
+    path = read_with_ogr(file, text, format);
   }
   if (path.vertices.size() < 2)
-    throw usage_error("mission '" + file.string() +
-                      "': a path needs at least a start and a goal (got " +
+    throw usage_error("mission '" + file + "': a path needs at least a start and a goal (got " +
                       std::to_string(path.vertices.size()) + " points)");
   return path;
 }
 
-AltitudeReference reference_of_frame(int frame, const std::string& where) {
+AltitudeReference reference_of_frame(long long frame, const std::string& where) {
   switch (frame) {
     case 0:
     case 5:

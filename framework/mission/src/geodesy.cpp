@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "columba/error.hpp"
+#include "format_io.hpp"
 
 namespace columba::mission {
 
@@ -15,8 +16,12 @@ namespace {
 struct Transformation {
   PJ_CONTEXT* context = nullptr;
   PJ* operation = nullptr;
+  std::string crs;  // what messages name: the CRS, or the grid
 
-  Transformation() : context(proj_context_create()) {}
+  // PROJ's own log is silenced: its reason reaches the user once, inside our message.
+  explicit Transformation(std::string name) : context(proj_context_create()), crs(std::move(name)) {
+    proj_log_level(context, PJ_LOG_NONE);
+  }
   ~Transformation() {
     if (operation != nullptr) proj_destroy(operation);
     proj_context_destroy(context);
@@ -24,15 +29,20 @@ struct Transformation {
   Transformation(const Transformation&) = delete;
   Transformation& operator=(const Transformation&) = delete;
 
-  std::string reason() const {
-    return proj_context_errno_string(context, proj_context_errno(context));
+  std::string reason(int error) const {
+    const char* text = proj_context_errno_string(context, error);
+    return text != nullptr && *text != '\0' ? text : "no reason given";
   }
+  std::string reason() const { return reason(proj_context_errno(context)); }
 
-  PJ_COORD run(PJ_DIRECTION direction, PJ_COORD in, const char* what) const {
+  PJ_COORD run(PJ_DIRECTION direction, PJ_COORD in, const std::string& what) const {
     proj_errno_reset(operation);
     const PJ_COORD out = proj_trans(operation, direction, in);
-    if (proj_errno(operation) != 0 || !std::isfinite(out.v[0]) || !std::isfinite(out.v[1]))
-      throw Error(std::string("PROJ cannot transform ") + what + ": " + reason());
+    const int error = proj_errno(operation);
+    if (error != 0 || !std::isfinite(out.v[0]) || !std::isfinite(out.v[1]) ||
+        !std::isfinite(out.v[2]))
+      throw Error("PROJ cannot transform " + what + " through " + crs + ": " +
+                  (error != 0 ? reason(error) : "the result is not finite"));
     return out;
   }
 };
@@ -55,10 +65,20 @@ bool invert(const double* t, double* inverse) {
   return true;
 }
 
+// A CRS as messages name it: its text, or the name in a long WKT's first quotes.
+std::string crs_name(const std::string& crs) {
+  constexpr std::size_t kLongest = 100;
+  if (crs.size() <= kLongest) return crs;
+  const std::size_t open = crs.find('"'), close = crs.find('"', open + 1);
+  if (open != std::string::npos && close != std::string::npos && close - open <= kLongest)
+    return crs.substr(open + 1, close - open - 1);
+  return crs.substr(0, kLongest) + "...";
+}
+
 const Transformation& geoid() {
   // Built once per thread: the grid is opened on first use and kept.
   thread_local const std::unique_ptr<Transformation> shift = [] {
-    auto t = std::make_unique<Transformation>();
+    auto t = std::make_unique<Transformation>("the EGM96 geoid grid egm96_15.gtx");
     t->operation = proj_create(t->context, "+proj=vgridshift +grids=egm96_15.gtx +multiplier=1");
     if (t->operation == nullptr)
       throw Error(
@@ -71,12 +91,18 @@ const Transformation& geoid() {
 
 double shifted(double latitude_deg, double longitude_deg, double height, PJ_DIRECTION direction) {
   const PJ_COORD in = proj_coord(proj_torad(longitude_deg), proj_torad(latitude_deg), height, 0);
-  return geoid().run(direction, in, "a height through the EGM96 geoid").xyz.z;
+  return geoid()
+      .run(direction, in,
+           "the height " + exact(height) + " m at latitude " + exact(latitude_deg) +
+               ", longitude " + exact(longitude_deg))
+      .xyz.z;
 }
 
 }  // namespace
 
-struct LocalFrame::Proj : Transformation {};
+struct LocalFrame::Proj : Transformation {
+  Proj() : Transformation("the local frame's CRS") {}
+};
 
 LocalFrame::LocalFrame(const nlohmann::json& geo, const std::string& where)
     : proj_(std::make_unique<Proj>()) {
@@ -92,9 +118,14 @@ LocalFrame::LocalFrame(const nlohmann::json& geo, const std::string& where)
     if (!geo["local_to_crs"][i].is_number()) throw fail("local_to_crs holds a non-number");
     affine_[i] = geo["local_to_crs"][i].get<double>();
   }
+  // As a scenario's geo.origin altitude: from the deepest trench to the top of the stratosphere.
+  const double altitude = geo["altitude_m"].get<double>();
+  if (!(altitude >= -11000 && altitude <= 50000))
+    throw fail("altitude_m must be in [-11000, 50000] (got " + exact(altitude) + ")");
   if (!invert(affine_, inverse_)) throw fail("local_to_crs is not invertible");
-  altitude_m_ = geo["altitude_m"].get<double>();
+  altitude_m_ = altitude;
   const std::string crs = geo["crs"].get<std::string>();
+  proj_->crs = "the CRS '" + crs_name(crs) + "'";
   PJ* raw = proj_create_crs_to_crs(proj_->context, crs.c_str(), "EPSG:4326", nullptr);
   if (raw == nullptr) throw fail("PROJ does not know the CRS '" + crs + "': " + proj_->reason());
   // Longitude first, east-north first, whatever the CRSs' authorities say.
@@ -110,13 +141,16 @@ LocalFrame& LocalFrame::operator=(LocalFrame&&) noexcept = default;
 Geodetic LocalFrame::to_geodetic(const Eigen::Vector3d& local) const {
   double X = 0, Y = 0;
   apply(affine_, local.x(), local.y(), X, Y);
-  const PJ_COORD out = proj_->run(PJ_FWD, proj_coord(X, Y, 0, 0), "a local point to WGS 84");
+  const PJ_COORD out = proj_->run(
+      PJ_FWD, proj_coord(X, Y, 0, 0),
+      "the local point (" + exact(local.x()) + ", " + exact(local.y()) + ") km to WGS 84");
   return {out.xy.y, out.xy.x, altitude_m_ + 1000.0 * local.z()};
 }
 
 Eigen::Vector3d LocalFrame::to_local(const Geodetic& point) const {
   const PJ_COORD out = proj_->run(PJ_INV, proj_coord(point.longitude_deg, point.latitude_deg, 0, 0),
-                                  "WGS 84 to the local frame");
+                                  "latitude " + exact(point.latitude_deg) + ", longitude " +
+                                      exact(point.longitude_deg) + " to the local frame");
   double x = 0, y = 0;
   apply(inverse_, out.xy.x, out.xy.y, x, y);
   return {x, y, (point.amsl_m - altitude_m_) / 1000.0};

@@ -4,8 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "columba/error.hpp"
 #include "format_io.hpp"
+#include "mission_reader.hpp"
 
 namespace columba::mission {
 
@@ -36,12 +36,55 @@ json threat_feature(const NoFlyZone& z, std::size_t k) {
           {"properties", {{"name", "threat " + std::to_string(k + 1)}, {"radius_m", z.radius_m}}}};
 }
 
+// A position: [longitude, latitude] or [longitude, latitude, height] of finite numbers; the
+// path's (a LineString's) need the height.
+void check_position(const JsonReader& reader, const json& position, const std::string& key,
+                    bool path) {
+  reader.array(position, key);
+  if (position.size() < 2 || position.size() > 3 || (path && position.size() < 3))
+    reader.fail(key, std::string(path ? "a position of the path must be [longitude, latitude, "
+                                        "height]"
+                                      : "a position must be [longitude, latitude[, height]]") +
+                         " (got " + std::to_string(position.size()) + " values)");
+  for (std::size_t j = 0; j < position.size(); ++j)
+    reader.number(position[j], JsonReader::element(key, j));
+}
+
+// coordinates: a position, or arrays of them nested as deep as the geometry needs.
+void check_coordinates(const JsonReader& reader, const json& value, const std::string& key,
+                       bool path) {
+  reader.array(value, key);
+  if (value.empty() || !value[0].is_array()) return check_position(reader, value, key, path);
+  for (std::size_t i = 0; i < value.size(); ++i)
+    check_coordinates(reader, value[i], JsonReader::element(key, i), path);
+}
+
+// Every "coordinates" in the document, wherever it is (features, geometry collections), but in
+// a feature's properties, which are free.
+void check_geometries(const JsonReader& reader, const json& value, const std::string& key) {
+  if (value.is_array()) {
+    for (std::size_t i = 0; i < value.size(); ++i)
+      check_geometries(reader, value[i], JsonReader::element(key, i));
+    return;
+  }
+  if (!value.is_object()) return;
+  if (value.contains("coordinates")) {
+    const json& type = value.value("type", json());
+    const bool path = type == "LineString" || type == "MultiLineString";
+    check_coordinates(reader, value["coordinates"], JsonReader::child(key, "coordinates"), path);
+  }
+  for (const auto& member : value.items())
+    if (member.key() != "coordinates" && member.key() != "properties")
+      check_geometries(reader, member.value(), JsonReader::child(key, member.key().c_str()));
+}
+
 }  // namespace
 
-std::string write_geojson(const Mission& m, const ExportOptions& options) {
-  if (options.altitude && *options.altitude != AltitudeReference::kAmsl)
-    throw usage_error(std::string("--altitude ") + to_string(*options.altitude) +
-                      ": GeoJSON heights are above the WGS 84 ellipsoid (RFC 7946), no other");
+void check_geojson_numbers(const MissionReader& reader, const std::string& text) {
+  check_geometries(reader.json(), reader.json().parse(text), "");
+}
+
+std::string write_geojson(const Mission& m, const ExportOptions&) {
   json features = json::array({path_feature(m)});
   for (std::size_t k = 0; k < m.threats.size(); ++k)
     features.push_back(threat_feature(m.threats[k], k));

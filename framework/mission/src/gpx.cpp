@@ -3,15 +3,11 @@
 
 #include <sstream>
 
-#include "columba/error.hpp"
 #include "format_io.hpp"
 
 namespace columba::mission {
 
-std::string write_gpx(const Mission& m, const ExportOptions& options) {
-  if (options.altitude && *options.altitude != AltitudeReference::kAmsl)
-    throw usage_error(std::string("--altitude ") + to_string(*options.altitude) +
-                      ": GPX elevations are above mean sea level, no other");
+std::string write_gpx(const Mission& m, const ExportOptions&) {
   std::ostringstream out;
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       << "<gpx version=\"1.1\" creator=\"Columba\" xmlns=\"http://www.topografix.com/GPX/1/1\">\n"

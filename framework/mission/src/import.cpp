@@ -58,6 +58,18 @@ void check_endpoint(const Eigen::Vector3d& mission, const Vector& problem, const
                       " m, --endpoint-tolerance); the problem fixes start and goal");
 }
 
+// A vertex of the file that PROJ cannot bring into the problem's frame (too far round the Earth
+// from its origin) is the file's fault: a usage error naming it.
+Eigen::Vector3d to_local(const LocalFrame& frame, const Geodetic& point, const std::string& file,
+                         const std::string& item) {
+  try {
+    return frame.to_local(point);
+  } catch (const Error& e) {
+    throw usage_error("mission '" + file + "': " + (item.empty() ? "a vertex" : item) + ": " +
+                      e.what());
+  }
+}
+
 }  // namespace
 
 std::vector<Eigen::Vector3d> local_vertices(const ImportedPath& path, const LocalFrame& frame,
@@ -72,7 +84,7 @@ std::vector<Eigen::Vector3d> local_vertices(const ImportedPath& path, const Loca
                           "': altitudes relative to home, but no home altitude");
       amsl += *path.home_amsl_m;
     }
-    local.push_back(frame.to_local({v.latitude_deg, v.longitude_deg, amsl}));
+    local.push_back(to_local(frame, {v.latitude_deg, v.longitude_deg, amsl}, file, v.item));
     if (v.reference == AltitudeReference::kTerrain) above_terrain.push_back(local.size() - 1);
   }
   if (above_terrain.empty()) return local;
@@ -106,6 +118,7 @@ std::vector<Eigen::Vector3d> resample_interior(const std::vector<Eigen::Vector3d
 
 Vector import_mission(const Problem& problem, const std::filesystem::path& file, Format format,
                       const ImportSettings& settings) {
+  settings.validate();
   const PathForm* form = problem.path_form();
   if (form == nullptr)
     throw usage_error("problem '" + problem.name() +

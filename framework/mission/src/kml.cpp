@@ -4,7 +4,6 @@
 
 #include <sstream>
 
-#include "columba/error.hpp"
 #include "format_io.hpp"
 
 namespace columba::mission {
@@ -20,8 +19,8 @@ const char* altitude_mode(const ExportOptions& options) {
     case AltitudeReference::kHome:
       break;
   }
-  throw usage_error(
-      "--altitude home: KML has no altitude mode relative to home; use amsl or terrain");
+  require_altitude_reference(Format::kKml, options.altitude);  // throws: KML has no such mode
+  return "absolute";
 }
 
 void threat(std::ostringstream& out, const NoFlyZone& z, std::size_t k) {

@@ -6,6 +6,7 @@
 
 #include "columba/campaign/report_keys.hpp"
 #include "columba/error.hpp"
+#include "columba/json_reader.hpp"
 
 namespace columba::mission {
 
@@ -16,17 +17,34 @@ namespace {
 // Points on each no-fly circle's ring: a 1 km circle is then within 1.2 m of its polygon.
 constexpr int kRingPoints = 72;
 
-Eigen::Vector3d point(const nlohmann::json& p) {
-  return {p[0].get<double>(), p[1].get<double>(), p[2].get<double>()};
+// A report's coordinates (local km) are bounded as a scenario's are (uav_path: 1e6 km), so that
+// every altitude and position computed from them is finite.
+constexpr double kMaxCoordinate = 1e6;
+
+Eigen::Vector3d point(const JsonReader& reader, const nlohmann::json& p, const std::string& key) {
+  reader.array(p, key);
+  if (p.size() != 3)
+    reader.fail(key, "must be [x, y, z] (got " + std::to_string(p.size()) + " values)");
+  Eigen::Vector3d v;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const std::string k = JsonReader::element(key, i);
+    v[static_cast<Eigen::Index>(i)] = reader.number(p[i], k);
+    reader.require_range(v[static_cast<Eigen::Index>(i)], k, "a coordinate (km)", -kMaxCoordinate,
+                         kMaxCoordinate);
+  }
+  return v;
 }
 
 std::vector<Eigen::Vector3d> path_of(const nlohmann::json& report, const std::string& where) {
   if (!report.is_object() || !report.contains(keys::start) || !report.contains(keys::goal) ||
-      !report.contains(keys::waypoints) || !report[keys::waypoints].is_array())
+      !report.contains(keys::waypoints))
     throw usage_error(where + ": the report has no path (\"start\", \"waypoints\", \"goal\")");
-  std::vector<Eigen::Vector3d> path{point(report[keys::start])};
-  for (const auto& p : report[keys::waypoints]) path.push_back(point(p));
-  path.push_back(point(report[keys::goal]));
+  const JsonReader reader(where);
+  std::vector<Eigen::Vector3d> path{point(reader, report[keys::start], keys::start)};
+  const auto& waypoints = reader.array(report[keys::waypoints], keys::waypoints);
+  for (std::size_t j = 0; j < waypoints.size(); ++j)
+    path.push_back(point(reader, waypoints[j], JsonReader::element(keys::waypoints, j)));
+  path.push_back(point(reader, report[keys::goal], keys::goal));
   return path;
 }
 
@@ -36,18 +54,44 @@ std::vector<double> ground_of(const nlohmann::json& report, std::size_t count,
       report[keys::ground].size() != count)
     throw usage_error(where + ": the report has no \"ground\" (the terrain under each of the " +
                       std::to_string(count) + " path vertices), which mission altitudes need");
-  return report[keys::ground].get<std::vector<double>>();
+  const JsonReader reader(where);
+  std::vector<double> ground;
+  for (std::size_t j = 0; j < count; ++j) {
+    const std::string key = JsonReader::element(keys::ground, j);
+    ground.push_back(reader.number(report[keys::ground][j], key));
+    reader.require_range(ground.back(), key, "a height (km)", -kMaxCoordinate, kMaxCoordinate);
+  }
+  return ground;
 }
 
-NoFlyZone zone(const LocalFrame& frame, const nlohmann::json& threat) {
-  const double x = threat.at("x").get<double>(), y = threat.at("y").get<double>();
-  const double r = threat.at("radius").get<double>();
-  const Geodetic centre = frame.to_geodetic({x, y, 0});
+// A point of the report on the Earth; PROJ's refusal (a point too far round the Earth from the
+// frame's origin) is the report's fault, named by its key.
+Geodetic on_earth(const LocalFrame& frame, const Eigen::Vector3d& local, const std::string& where,
+                  const std::string& key) {
+  try {
+    return frame.to_geodetic(local);
+  } catch (const Error& e) {
+    throw usage_error(where + ": key '" + key + "': " + e.what());
+  }
+}
+
+NoFlyZone zone(const LocalFrame& frame, const nlohmann::json& threat, const std::string& where,
+               const std::string& key) {
+  const JsonReader reader(where);
+  if (!threat.is_object() || !threat.contains("x") || !threat.contains("y") ||
+      !threat.contains("radius"))
+    reader.fail(key, "must be an object with \"x\", \"y\" and \"radius\" (km)");
+  const double x = reader.number(threat, key, "x"), y = reader.number(threat, key, "y");
+  const double r = reader.number(threat, key, "radius");
+  for (const double v : {x, y, r})
+    reader.require_range(v, key, "a threat's centre and radius (km)", -kMaxCoordinate,
+                         kMaxCoordinate);
+  const Geodetic centre = on_earth(frame, {x, y, 0}, where, key);
   NoFlyZone z{centre.latitude_deg, centre.longitude_deg, 1000.0 * r, {}};
   double twice_area = 0;  // of the ring in (longitude, latitude), positive when anticlockwise
   for (int k = 0; k <= kRingPoints; ++k) {
     const double a = 2 * std::numbers::pi * (k % kRingPoints) / kRingPoints;
-    const Geodetic p = frame.to_geodetic({x + r * std::cos(a), y + r * std::sin(a), 0});
+    const Geodetic p = on_earth(frame, {x + r * std::cos(a), y + r * std::sin(a), 0}, where, key);
     if (!z.ring.empty())
       twice_area += z.ring.back()[1] * p.latitude_deg - p.longitude_deg * z.ring.back()[0];
     z.ring.push_back({p.latitude_deg, p.longitude_deg});
@@ -87,13 +131,21 @@ Mission mission_from_report(const nlohmann::json& report, const std::string& whe
   const std::vector<double> ground = ground_of(report, path.size(), where);
   Mission m;
   for (std::size_t j = 0; j < path.size(); ++j) {
-    const Geodetic p = frame.to_geodetic(path[j]);
+    const std::string key = j == 0                 ? std::string(keys::start)
+                            : j + 1 == path.size() ? std::string(keys::goal)
+                                                   : JsonReader::element(keys::waypoints, j - 1);
+    const Geodetic p = on_earth(frame, path[j], where, key);
     m.path.push_back({p, frame.altitude_m() + 1000.0 * ground[j]});
   }
   m.home = m.path.front().position;
   m.home.amsl_m = m.path.front().ground_amsl_m;
-  if (report.contains(keys::world) && report[keys::world].contains("threats"))
-    for (const auto& t : report[keys::world]["threats"]) m.threats.push_back(zone(frame, t));
+  if (report.contains(keys::world) && report[keys::world].is_object() &&
+      report[keys::world].contains("threats")) {
+    const std::string key = std::string(keys::world) + ".threats";
+    const auto& threats = JsonReader(where).array(report[keys::world]["threats"], key);
+    for (std::size_t k = 0; k < threats.size(); ++k)
+      m.threats.push_back(zone(frame, threats[k], where, JsonReader::element(key, k)));
+  }
   return m;
 }
 

@@ -2,15 +2,18 @@
 // is what every GIS reads: the first LineString (a GPX route or track) of the file.
 
 #include <cpl_error.h>
+#include <cpl_vsi.h>
 #include <gdal_priv.h>
 #include <ogrsf_frmts.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <optional>
 
 #include "columba/error.hpp"
 #include "format_io.hpp"
+#include "mission_reader.hpp"
 
 namespace columba::mission {
 
@@ -92,8 +95,11 @@ Found first_line(GDALDataset& dataset, Format format) {
   return {};
 }
 
-ImportedVertex vertex(const OGRLineString& line, int i, Format format, AltitudeReference ref) {
-  ImportedVertex v{line.getY(i), line.getX(i), line.getZ(i), ref};
+// The line's point i, checked before the GeoJSON height goes through the geoid.
+ImportedVertex vertex(const MissionReader& reader, const OGRLineString& line, int i, Format format,
+                      AltitudeReference ref) {
+  ImportedVertex v = reader.vertex("point " + std::to_string(i) + " of the path", line.getY(i),
+                                   line.getX(i), line.getZ(i), ref);
   if (format == Format::kGeoJson) {  // RFC 7946 heights are ellipsoidal
     v.height_m = amsl_from_ellipsoidal(v.latitude_deg, v.longitude_deg, v.height_m);
     v.reference = AltitudeReference::kAmsl;
@@ -101,29 +107,72 @@ ImportedVertex vertex(const OGRLineString& line, int i, Format format, AltitudeR
   return v;
 }
 
+// GDAL's messages are kept, not printed, for this thread while a file is read: the reason
+// reaches the user once, inside our message.
+class QuietGdal {
+ public:
+  QuietGdal() {
+    CPLPushErrorHandler(CPLQuietErrorHandler);
+    CPLErrorReset();
+  }
+  ~QuietGdal() { CPLPopErrorHandler(); }
+  QuietGdal(const QuietGdal&) = delete;
+  QuietGdal& operator=(const QuietGdal&) = delete;
+
+  static std::string reason() {
+    const char* message = CPLGetLastErrorMsg();
+    return message != nullptr && *message != '\0' ? std::string(": ") + message : "";
+  }
+};
+
+// The text as a file of GDAL's in-memory file system, for as long as this lives.
+class MemoryFile {
+ public:
+  MemoryFile(const std::string& text, Format format) {
+    static std::atomic<unsigned long> count{0};
+    name_ = "/vsimem/columba_mission_" + std::to_string(++count) + extension(format);
+    VSIFCloseL(VSIFileFromMemBuffer(name_.c_str(),
+                                    reinterpret_cast<GByte*>(const_cast<char*>(text.data())),
+                                    static_cast<vsi_l_offset>(text.size()), FALSE));
+  }
+  ~MemoryFile() { VSIUnlink(name_.c_str()); }
+  MemoryFile(const MemoryFile&) = delete;
+  MemoryFile& operator=(const MemoryFile&) = delete;
+
+  const std::string& name() const { return name_; }
+
+ private:
+  std::string name_;
+};
+
+void check_numbers(const MissionReader& reader, const std::string& text, Format format) {
+  if (format == Format::kKml) check_kml_numbers(reader, text);
+  if (format == Format::kGpx) check_gpx_numbers(reader, text);
+  if (format == Format::kGeoJson) check_geojson_numbers(reader, text);
+}
+
 }  // namespace
 
-ImportedPath read_with_ogr(const std::string& file, Format format) {
+ImportedPath read_with_ogr(const std::string& file, const std::string& text, Format format) {
+  const MissionReader reader(file);
+  check_numbers(reader, text, format);
   GDALAllRegister();
   const char* const drivers[] = {driver_of(format), nullptr};
   const GpxElevationsAsZ elevations;
-  CPLPushErrorHandler(CPLQuietErrorHandler);
-  CPLErrorReset();
+  const QuietGdal quiet;
+  const MemoryFile memory(text, format);
   GDALDatasetUniquePtr dataset(
-      GDALDataset::Open(file.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, drivers));
-  const std::string reason = CPLGetLastErrorMsg();
-  CPLPopErrorHandler();
+      GDALDataset::Open(memory.name().c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, drivers));
   if (!dataset)
-    fail(file, std::string("GDAL's ") + drivers[0] + " driver cannot open it" +
-                   (reason.empty() ? "" : ": " + reason));
+    fail(file, std::string("GDAL's ") + drivers[0] + " driver cannot open it" + quiet.reason());
   const Found found = first_line(*dataset, format);
-  if (found.line == nullptr) fail(file, "holds no LineString (the path)");
+  if (found.line == nullptr) fail(file, "holds no LineString (the path)" + quiet.reason());
   if (!found.line->Is3D()) fail(file, "the path has no altitudes (a 2-D LineString)");
   const AltitudeReference ref =
       format == Format::kKml ? kml_reference(file, *found.feature) : AltitudeReference::kAmsl;
   ImportedPath path;
   for (int i = 0; i < found.line->getNumPoints(); ++i)
-    path.vertices.push_back(vertex(*found.line, i, format, ref));
+    path.vertices.push_back(vertex(reader, *found.line, i, format, ref));
   return path;
 }
 

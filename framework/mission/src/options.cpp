@@ -7,6 +7,7 @@
 #include <string>
 
 #include "columba/error.hpp"
+#include "columba/mission/import.hpp"
 #include "format_io.hpp"
 
 namespace columba::mission {
@@ -21,6 +22,19 @@ std::string known_extensions() {
     if (f.other_extension != nullptr) known += std::string(" or ") + f.other_extension;
   }
   return known;
+}
+
+// The ranges of the export options: a speed up to three times that of sound, an acceptance
+// radius up to 10 km; beyond them a value is a typo, not a vehicle.
+constexpr double kMaxSpeed = 1000;
+constexpr double kMaxAcceptanceRadius = 10000;
+
+// lowest < value <= highest (lowest <= value when `closed`); a usage error naming the option.
+void require_in(double value, const char* option, double lowest, bool closed, double highest,
+                const char* unit) {
+  if ((closed ? value >= lowest : value > lowest) && value <= highest) return;
+  throw usage_error(std::string(option) + " must be in " + (closed ? "[" : "(") + exact(lowest) +
+                    ", " + exact(highest) + "] " + unit + " (got " + exact(value) + ")");
 }
 
 }  // namespace
@@ -62,12 +76,25 @@ const char* to_string(AltitudeReference reference) {
 void ExportOptions::validate() const {
   vehicle_type(vehicle);
   firmware_type(firmware);
-  if (!(cruise_speed > 0))
-    throw usage_error("--cruise-speed must be > 0 (got " + exact(cruise_speed) + ")");
-  if (!(hover_speed > 0))
-    throw usage_error("--hover-speed must be > 0 (got " + exact(hover_speed) + ")");
-  if (!(acceptance_radius_m >= 0))
-    throw usage_error("--acceptance-radius must be >= 0 (got " + exact(acceptance_radius_m) + ")");
+  require_in(cruise_speed, "--cruise-speed", 0, false, kMaxSpeed, "m/s");
+  require_in(hover_speed, "--hover-speed", 0, false, kMaxSpeed, "m/s");
+  require_in(acceptance_radius_m, "--acceptance-radius", 0, true, kMaxAcceptanceRadius, "m");
+}
+
+void require_altitude_reference(Format format, std::optional<AltitudeReference> reference) {
+  if (!reference || *reference == AltitudeReference::kAmsl) return;
+  const std::string given = std::string("--altitude ") + to_string(*reference) + ": ";
+  if (format == Format::kGeoJson)
+    throw usage_error(given +
+                      "GeoJSON heights are above the WGS 84 ellipsoid (RFC 7946), no other");
+  if (format == Format::kGpx)
+    throw usage_error(given + "GPX elevations are above mean sea level, no other");
+  if (format == Format::kKml && *reference == AltitudeReference::kHome)
+    throw usage_error(given + "KML has no altitude mode relative to home; use amsl or terrain");
+}
+
+void ImportSettings::validate() const {
+  require_in(endpoint_tolerance_m, "--endpoint-tolerance", 0, true, kMaxEndpointToleranceM, "m");
 }
 
 int vehicle_type(const std::string& vehicle) {

@@ -6,6 +6,7 @@
 
 #include "columba/error.hpp"
 #include "format_io.hpp"
+#include "mission_reader.hpp"
 
 namespace columba::mission {
 
@@ -65,32 +66,69 @@ json rally_points(const Mission& m) {
              goal.ground_amsl_m - m.home.amsl_m}}}};
 }
 
-[[noreturn]] void fail(const std::string& file, const std::string& what) {
-  throw usage_error("mission '" + file + "': " + what);
+// A member that must be there; the message says what it is for.
+const json& member(const JsonReader& reader, const json& object, const std::string& parent,
+                   const char* name, const char* what) {
+  const std::string key = JsonReader::child(parent, name);
+  if (!object.is_object())
+    reader.fail(parent.empty() ? "(root)" : parent,
+                std::string("must be an object (got ") + object.type_name() + ")");
+  if (!object.contains(name)) reader.fail(key, std::string("missing (") + what + ")");
+  return object[name];
 }
 
-double number_or(const json& value, double otherwise) {
-  return value.is_number() ? value.get<double>() : otherwise;
+// plannedHomePosition: [latitude, longitude, altitude AMSL].
+ImportedVertex home_of(const MissionReader& reader, const json& mission) {
+  const std::string key = "mission.plannedHomePosition";
+  const json& home = reader.json().array(
+      member(reader.json(), mission, "mission", "plannedHomePosition", "the home position"), key);
+  if (home.size() != 3)
+    reader.json().fail(key, "must be [latitude, longitude, altitude AMSL] (got " +
+                                std::to_string(home.size()) + " values)");
+  double v[3];
+  for (std::size_t i = 0; i < 3; ++i)
+    v[i] = reader.json().number(home[i], JsonReader::element(key, i));
+  return reader.vertex(key, v[0], v[1], v[2], AltitudeReference::kAmsl);
 }
 
-void read_item(const std::string& file, const json& item, std::size_t index, const json& home,
-               ImportedPath& path) {
+// params[4] and params[5]: a number; or null for a take-off, which QGC writes without a position
+// for multirotors: it starts above home.
+double coordinate(const JsonReader& reader, const json& params, std::size_t index,
+                  const std::string& key, bool take_off, double home) {
+  if (take_off && params[index].is_null()) return home;
+  return reader.number(params[index], JsonReader::element(key, index));
+}
+
+void read_item(const MissionReader& reader, const json& item, std::size_t index,
+               const ImportedVertex& home, ImportedPath& path) {
+  const JsonReader& json_reader = reader.json();
   const std::string where = "mission.items[" + std::to_string(index) + "]";
-  if (!item.is_object() || item.value("type", "") != "SimpleItem")
-    fail(file,
-         where + ": only SimpleItems can be read (a ComplexItem such as a survey is not a path)");
-  const int command = item.value("command", -1);
+  const std::string type = json_reader.text(member(json_reader, item, where, "type", "SimpleItem"),
+                                            JsonReader::child(where, "type"));
+  if (type != "SimpleItem")
+    json_reader.fail(JsonReader::child(where, "type"),
+                     "only SimpleItems can be read (got \"" + type +
+                         "\"; a ComplexItem such as a survey is not a path)");
+  const long long command =
+      json_reader.integer(member(json_reader, item, where, "command", "the MAV_CMD"),
+                          JsonReader::child(where, "command"));
   if (command != kNavWaypoint && command != kNavTakeoff) return;  // speed changes and the like
-  const json& p = item.value("params", json());
-  if (!p.is_array() || p.size() != 7 || !p[6].is_number())
-    fail(file, where + ": params must be seven values, the last the altitude");
-  ImportedVertex v;
-  // A take-off without a position (QGC writes none for multirotors) starts above home.
-  v.latitude_deg = number_or(p[4], home[0].get<double>());
-  v.longitude_deg = number_or(p[5], home[1].get<double>());
-  v.height_m = p[6].get<double>();
-  v.reference = reference_of_frame(item.value("frame", -1), "mission '" + file + "': " + where);
-  path.vertices.push_back(v);
+  const long long frame =
+      json_reader.integer(member(json_reader, item, where, "frame", "the MAV_FRAME"),
+                          JsonReader::child(where, "frame"));
+  const std::string key = JsonReader::child(where, "params");
+  const json& p =
+      json_reader.array(member(json_reader, item, where, "params", "the seven parameters"), key);
+  if (p.size() != 7)
+    json_reader.fail(key, "must be seven values (param1..4, latitude, longitude, altitude; got " +
+                              std::to_string(p.size()) + ")");
+  const bool take_off = command == kNavTakeoff;
+  const double latitude = coordinate(json_reader, p, 4, key, take_off, home.latitude_deg);
+  const double longitude = coordinate(json_reader, p, 5, key, take_off, home.longitude_deg);
+  const double height = json_reader.number(p[6], JsonReader::element(key, 6));
+  const AltitudeReference ref =
+      reference_of_frame(frame, "mission '" + reader.file() + "': key '" + where + ".frame'");
+  path.vertices.push_back(reader.vertex(where, latitude, longitude, height, ref));
 }
 
 }  // namespace
@@ -103,25 +141,22 @@ std::string write_plan(const Mission& m, const ExportOptions& options) {
 }
 
 ImportedPath read_plan(const std::string& file, const std::string& text) {
-  json plan;
-  try {
-    plan = json::parse(text);
-  } catch (const json::parse_error& e) {
-    fail(file, std::string("not JSON: ") + e.what());
-  }
-  if (!plan.is_object() || plan.value("fileType", "") != "Plan")
-    fail(file, "not a QGroundControl plan (no \"fileType\": \"Plan\")");
-  const json& mission = plan.value("mission", json());
-  if (!mission.is_object() || !mission.contains("items") || !mission["items"].is_array())
-    fail(file, "no mission.items");
-  const json& home = mission.value("plannedHomePosition", json());
-  if (!home.is_array() || home.size() != 3 || !home[0].is_number() || !home[1].is_number() ||
-      !home[2].is_number())
-    fail(file, "mission.plannedHomePosition must be [latitude, longitude, altitude AMSL]");
+  const MissionReader reader(file);
+  const JsonReader& json_reader = reader.json();
+  const nlohmann::json plan = json_reader.parse(text);
+  const std::string file_type = json_reader.text(
+      member(json_reader, plan, "", "fileType", "a QGroundControl plan has \"fileType\": \"Plan\""),
+      "fileType");
+  if (file_type != "Plan")
+    json_reader.fail("fileType",
+                     "must be \"Plan\", a QGroundControl plan (got \"" + file_type + "\")");
+  const nlohmann::json& mission = member(json_reader, plan, "", "mission", "the mission's items");
+  const nlohmann::json& items = json_reader.array(
+      member(json_reader, mission, "mission", "items", "the mission's items"), "mission.items");
+  const ImportedVertex home = home_of(reader, mission);
   ImportedPath path;
-  path.home_amsl_m = home[2].get<double>();
-  for (std::size_t i = 0; i < mission["items"].size(); ++i)
-    read_item(file, mission["items"][i], i, home, path);
+  path.home_amsl_m = home.height_m;
+  for (std::size_t i = 0; i < items.size(); ++i) read_item(reader, items[i], i, home, path);
   return path;
 }
 

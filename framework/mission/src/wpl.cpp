@@ -2,12 +2,14 @@
 // per line, tab-separated: INDEX CURRENT FRAME COMMAND P1 P2 P3 P4 LATITUDE LONGITUDE ALTITUDE
 // AUTOCONTINUE. Item 0 is the home position (AMSL), as QGroundControl and Mission Planner write it.
 
+#include <algorithm>
 #include <charconv>
 #include <sstream>
 #include <vector>
 
 #include "columba/error.hpp"
 #include "format_io.hpp"
+#include "mission_reader.hpp"
 
 namespace columba::mission {
 
@@ -20,24 +22,62 @@ void line(std::ostringstream& out, int index, int current, int frame, int comman
       << "\t1\n";
 }
 
-[[noreturn]] void fail(const std::string& file, int number, const std::string& what) {
-  throw usage_error("mission '" + file + "':" + std::to_string(number) + ": " + what);
+// The twelve fields of an item line, in order.
+enum Field {
+  kIndex,
+  kCurrent,
+  kFrame,
+  kCommand,
+  kParam1,
+  kLatitude = 8,
+  kLongitude,
+  kAltitude,
+  kAutocontinue
+};
+constexpr std::size_t kFieldCount = 12;
+constexpr const char* kFieldNames[kFieldCount] = {
+    "INDEX",  "CURRENT", "FRAME",    "COMMAND",   "PARAM1",   "PARAM2",
+    "PARAM3", "PARAM4",  "LATITUDE", "LONGITUDE", "ALTITUDE", "AUTOCONTINUE"};
+
+std::vector<std::string_view> tokens(std::string_view row) {
+  std::vector<std::string_view> out;
+  for (std::size_t at = 0;;) {
+    at = row.find_first_not_of(" \t\r", at);
+    if (at == std::string_view::npos) return out;
+    const std::size_t end = std::min(row.find_first_of(" \t\r", at), row.size());
+    out.push_back(row.substr(at, end - at));
+    at = end;
+  }
 }
 
-std::vector<double> fields(const std::string& file, int number, const std::string& text) {
-  std::istringstream in(text);
-  std::vector<double> values;
-  std::string token;
-  while (in >> token) {
-    double v = 0;
-    const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), v);
-    if (error != std::errc() || end != token.data() + token.size())
-      fail(file, number, "'" + token + "' is not a number");
-    values.push_back(v);
+// One item line: the integers as integers (16, never 16.5), the coordinates as finite numbers.
+// PARAM1..4 are numbers of any value (a NaN param4 is MAVLink's "leave the yaw"); none is read.
+struct Item {
+  long long index, frame, command;
+  double latitude, longitude, altitude;
+};
+
+Item item_of(const MissionReader& reader, const std::string& where, std::string_view row) {
+  const std::vector<std::string_view> f = tokens(row);
+  if (f.size() != kFieldCount)
+    reader.fail(where,
+                "expected 12 fields (INDEX CURRENT FRAME COMMAND PARAM1..4 LATITUDE "
+                "LONGITUDE ALTITUDE AUTOCONTINUE), got " +
+                    std::to_string(f.size()));
+  for (std::size_t k = kParam1; k < kLatitude; ++k) {
+    double ignored = 0;
+    const auto [end, error] = std::from_chars(f[k].data(), f[k].data() + f[k].size(), ignored);
+    if (error != std::errc() || end != f[k].data() + f[k].size())
+      reader.fail(where, std::string(kFieldNames[k]) + " must be a number (got '" +
+                             std::string(f[k].substr(0, 40)) + "')");
   }
-  if (values.size() != 12)
-    fail(file, number, "expected 12 fields, got " + std::to_string(values.size()));
-  return values;
+  for (const Field k : {kCurrent, kAutocontinue}) reader.integer(f[k], where, kFieldNames[k]);
+  return {reader.integer(f[kIndex], where, kFieldNames[kIndex]),
+          reader.integer(f[kFrame], where, kFieldNames[kFrame]),
+          reader.integer(f[kCommand], where, kFieldNames[kCommand]),
+          reader.number(f[kLatitude], where, kFieldNames[kLatitude]),
+          reader.number(f[kLongitude], where, kFieldNames[kLongitude]),
+          reader.number(f[kAltitude], where, kFieldNames[kAltitude])};
 }
 
 }  // namespace
@@ -60,28 +100,33 @@ std::string write_wpl(const Mission& m, const ExportOptions& options) {
 }
 
 ImportedPath read_wpl(const std::string& file, const std::string& text) {
+  const MissionReader reader(file);
   std::istringstream lines(text);
   std::string header;
   std::getline(lines, header);
   if (!header.empty() && header.back() == '\r') header.pop_back();
-  if (header.rfind("QGC WPL ", 0) != 0) fail(file, 1, "expected the header 'QGC WPL 110'");
+  if (header.rfind("QGC WPL ", 0) != 0) reader.fail("line 1", "expected the header 'QGC WPL 110'");
   ImportedPath path;
   std::string row;
   for (int number = 2; std::getline(lines, row); ++number) {
     if (row.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const std::vector<double> f = fields(file, number, row);
-    const int index = static_cast<int>(f[0]), frame = static_cast<int>(f[2]);
-    const int command = static_cast<int>(f[3]);
-    if (index == 0) {  // home
-      if (reference_of_frame(frame, "mission '" + file + "'") != AltitudeReference::kAmsl)
-        fail(file, number, "the home item (index 0) must be in frame 0 (AMSL)");
-      path.home_amsl_m = f[10];
+    const std::string where = "line " + std::to_string(number);
+    const Item item = item_of(reader, where, row);
+    const auto reference = [&] {
+      return reference_of_frame(item.frame, "mission '" + file + "': " + where + ": FRAME");
+    };
+    if (item.index == 0) {  // home
+      if (reference() != AltitudeReference::kAmsl)
+        reader.fail(where, "the home item (INDEX 0) must be in FRAME 0 (AMSL)");
+      path.home_amsl_m =
+          reader
+              .vertex(where, item.latitude, item.longitude, item.altitude, AltitudeReference::kAmsl)
+              .height_m;
       continue;
     }
-    if (command != kNavWaypoint && command != kNavTakeoff) continue;
+    if (item.command != kNavWaypoint && item.command != kNavTakeoff) continue;
     path.vertices.push_back(
-        {f[8], f[9], f[10],
-         reference_of_frame(frame, "mission '" + file + "':" + std::to_string(number))});
+        reader.vertex(where, item.latitude, item.longitude, item.altitude, reference()));
   }
   return path;
 }

@@ -1,6 +1,7 @@
 // Reading an elevation raster through GDAL's C++ API.
 
 #include <cpl_error.h>
+#include <cpl_vsi.h>
 #include <gdal_priv.h>
 
 #include <cmath>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "columba/error.hpp"
+#include "columba/memory.hpp"
 #include "columba/raster/elevation_grid.hpp"
 
 namespace columba::raster {
@@ -27,6 +29,8 @@ class QuietGdalErrors {
   QuietGdalErrors(const QuietGdalErrors&) = delete;
   QuietGdalErrors& operator=(const QuietGdalErrors&) = delete;
 };
+
+std::string exact_count(double count) { return std::to_string(static_cast<long long>(count)); }
 
 [[noreturn]] void fail(const std::filesystem::path& path, const std::string& what) {
   throw usage_error("elevation raster '" + path.string() + "': " + what);
@@ -91,6 +95,24 @@ GeoTransform placement(GDALDataset& dataset, const std::filesystem::path& path,
   return overridden(GeoTransform{g[0], g[3], g[1], g[5]}, options);
 }
 
+// The cells a file claims are checked before they are allocated: a text grid (ESRI ASCII,
+// GRASS ASCII) spends at least two bytes on a cell, a digit and a separator, so a header that
+// claims more cells than its file can hold is refused at once; and no grid may need more memory
+// than the machine can give (columba/memory.hpp).
+void check_size(GDALDataset& dataset, GDALRasterBand& band, const std::filesystem::path& path) {
+  const double rows = band.GetYSize(), columns = band.GetXSize(), cells = rows * columns;
+  const std::string claimed = exact_count(rows) + " × " + exact_count(columns) + " cells";
+  const std::string driver =
+      dataset.GetDriver() != nullptr ? dataset.GetDriver()->GetDescription() : "";
+  VSIStatBufL stat;
+  if ((driver == "AAIGrid" || driver == "GRASSASCIIGrid") && VSIStatL(path.c_str(), &stat) == 0 &&
+      2 * cells > static_cast<double>(stat.st_size))
+    fail(path, "its header claims " + claimed + ", more than its " + std::to_string(stat.st_size) +
+                   " bytes can hold (two a cell at least)");
+  require_memory(cells * sizeof(double),
+                 "elevation raster '" + path.string() + "' (" + claimed + ")");
+}
+
 std::vector<double> read_heights(GDALRasterBand& band, const std::filesystem::path& path,
                                  const RasterOptions& options) {
   const int columns = band.GetXSize();
@@ -126,6 +148,7 @@ ElevationGrid read_elevation_grid(const std::filesystem::path& path, const Raste
   if (!dataset) fail(path, "cannot open it as a raster: " + gdal_reason("GDAL gave no reason"));
   GDALRasterBand& band = elevation_band(*dataset, path, options.band);
   const GeoTransform transform = placement(*dataset, path, options);
+  check_size(*dataset, band, path);
   std::vector<double> heights = read_heights(band, path, options);
   try {
     return ElevationGrid(static_cast<std::size_t>(band.GetYSize()),

@@ -65,12 +65,20 @@ struct ExportOptions {
   void validate() const;
 };
 
+// Throws the usage error naming --altitude when `format` cannot hold altitudes of `reference`
+// (GeoJSON and GPX: AMSL only; KML: not relative to home), so that a command checks every format
+// it will write before it writes any.
+void require_altitude_reference(Format format, std::optional<AltitudeReference> reference);
+
 // Writes the mission in the given format.
 void write_mission(const Mission& mission, Format format, const ExportOptions& options,
                    const std::filesystem::path& file);
 
-// Reads the path of a mission file of any format; a usage error naming the file on anything
-// malformed.
+// Reads the path of a mission file of any format; a usage error naming the file, the item and
+// the key on anything malformed (a number that is not one, a JSON value of the wrong type, a
+// vertex off the Earth or beyond a height of 1000 km).
 ImportedPath read_mission(const std::filesystem::path& file, Format format);
+// The same from the file's text; `file` names it in messages.
+ImportedPath read_mission_text(const std::string& file, const std::string& text, Format format);
 
 }  // namespace columba::mission

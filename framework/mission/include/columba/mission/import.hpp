@@ -25,7 +25,12 @@ struct ImportSettings {
   bool resample = false;
   // How far (metres, 3-D) the mission's first and last vertex may lie from start and goal.
   double endpoint_tolerance_m = 1.0;
+
+  // A usage error naming --endpoint-tolerance unless it is in [0, kMaxEndpointToleranceM].
+  void validate() const;
 };
+// The largest --endpoint-tolerance: a quarter of the Earth's circumference, in metres.
+inline constexpr double kMaxEndpointToleranceM = 1e7;
 
 // The terrain height (local km) under each of the given local points.
 using GroundFunction = std::function<std::vector<double>(const std::vector<Eigen::Vector3d>&)>;

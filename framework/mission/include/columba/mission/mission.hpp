@@ -67,6 +67,7 @@ LocalFrame frame_from_report(const nlohmann::json& report, const std::string& wh
 struct ImportedVertex {
   double latitude_deg = 0, longitude_deg = 0, height_m = 0;
   AltitudeReference reference = AltitudeReference::kAmsl;
+  std::string item;  // where the file holds it, for messages: "mission.items[3]", "line 5"
 };
 struct ImportedPath {
   std::vector<ImportedVertex> vertices;
