@@ -24,6 +24,12 @@ nlohmann::json read_json(const std::filesystem::path& path) {
   return parse_json(read_text(path), path.string());
 }
 
+void create_folder(const std::filesystem::path& folder) {
+  std::error_code error;
+  std::filesystem::create_directories(folder, error);
+  if (error) throw Error("cannot create the folder '" + folder.string() + "': " + error.message());
+}
+
 CLI::Validator integer_at_least(std::int64_t min) {
   return CLI::Validator(
       [min](std::string& text) -> std::string {

@@ -24,6 +24,10 @@ Registry open_registry();
 // and column.
 nlohmann::json read_json(const std::filesystem::path& path);
 
+// Creates the folder and its parents; an Error naming it and the reason when it cannot (a file
+// in the way, no permission).
+void create_folder(const std::filesystem::path& folder);
+
 // Checks for numeric flags, in words ("--budget-evals: must be an integer >= 1, got '0'"). CLI11's
 // own PositiveNumber prints its range with 309 digits, lets NaN through (a NaN time budget never
 // stops a run) and saturates integers beyond 64 bits.

@@ -21,6 +21,7 @@ struct EvaluateArguments {
   std::string mission_file;
   std::string mission_format;
   mission::ImportSettings import;
+  const CLI::Option* format_option = nullptr;  // --format, which needs --mission
 };
 
 Vector point_of(const EvaluateArguments& args, const Problem& problem) {
@@ -28,7 +29,10 @@ Vector point_of(const EvaluateArguments& args, const Problem& problem) {
       !args.x_file.empty() + !args.waypoints_file.empty() + !args.mission_file.empty();
   if (given != 1)
     throw usage_error("give exactly one of --x FILE and --waypoints FILE.csv (or --mission FILE)");
+  if (args.mission_file.empty() && args.format_option->count() > 0)
+    throw usage_error("--format says what --mission holds, but no --mission is given");
   if (!args.mission_file.empty()) {
+    args.import.validate();
     const auto format = args.mission_format.empty()
                             ? mission::format_of(args.mission_file)
                             : mission::parse_format(args.mission_format, "--format");
@@ -75,15 +79,15 @@ void add_evaluate_command(CLI::App& app) {
                   "Mission file (.plan, .waypoints, .kml, .geojson, .gpx) to score: its first and "
                   "last vertex must be the problem's start and goal")
       ->check(CLI::ExistingFile);
-  cmd->add_option(
+  args->format_option = cmd->add_option(
       "--format", args->mission_format,
       "Format of --mission: plan, wpl, kml, geojson, gpx (default: from the extension)");
   cmd->add_flag("--resample", args->import.resample,
                 "When the mission's waypoint count is not the problem's W, lay W waypoints at "
                 "equal arc length along it (default: refuse)");
   cmd->add_option("--endpoint-tolerance", args->import.endpoint_tolerance_m,
-                  "How far (m) the mission's first and last vertex may be from start and goal")
-      ->check(CLI::NonNegativeNumber)
+                  "How far (m, [0, 1e7]) the mission's first and last vertex may be from start "
+                  "and goal")
       ->capture_default_str();
   cmd->callback([args] { evaluate(*args); });
 }

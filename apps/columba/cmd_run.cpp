@@ -38,6 +38,7 @@ struct RunArguments {
   std::string trace_file;
   std::string path_file;
   std::string mission_file;
+  const CLI::Option* mission_option = nullptr;  // --mission-out, to tell '' from not given
   MissionArguments mission;
 
   // CLI11 reads unsigned integers with strtoull, which wraps "-1" and saturates overflow; a
@@ -109,6 +110,7 @@ void print_summary(const Problem& problem, const RunDescription& run, const Pipe
 
 void run(const RunArguments& args) {
   const Registry registry = open_registry();
+  args.mission.require_target(*args.mission_option, args.mission_file);
   const auto problem = args.problem.make(registry);
   if (!args.mission_file.empty()) args.mission.check(args.mission_file);
   RunDescription description{args.problem.name, args.problem.option_json(),
@@ -171,9 +173,10 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--trace", args->trace_file, "Write the convergence trace as CSV");
   cmd->add_option("--path-out", args->path_file,
                   "Write the best path's vertices as CSV x,y,z (path problems)");
-  cmd->add_option("--mission-out", args->mission_file,
-                  "Write the best path as a mission file: .plan, .waypoints, .kml, .geojson, "
-                  ".gpx (needs a problem placed on the Earth: a scenario with \"geo\")");
+  args->mission_option =
+      cmd->add_option("--mission-out", args->mission_file,
+                      "Write the best path as a mission file: .plan, .waypoints, .kml, .geojson, "
+                      ".gpx (needs a problem placed on the Earth: a scenario with \"geo\")");
   args->mission.add_to(*cmd);
   cmd->callback([args] { run(*args); });
 }

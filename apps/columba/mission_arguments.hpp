@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,8 +24,13 @@ struct MissionArguments {
   // --acceptance-radius.
   void add_to(CLI::App& command);
 
-  // Fails (a usage error naming the option) on a bad format, extension, altitude or option, or
-  // when missions were not built, so a run stops before it starts rather than after.
+  // The option naming the mission file (`out_option`, given or not) against those of add_to: a
+  // usage error when it is given empty, or when it is not given but one of them is (they would
+  // be ignored).
+  void require_target(const CLI::Option& out_option, const std::string& out) const;
+  // Fails (a usage error naming the option) on a bad format, extension, altitude or option, for
+  // every format that out will be written in, or when missions were not built, so a run stops
+  // before it starts and nothing is written unless everything can be.
   void check(const std::filesystem::path& out) const;
   // The formats to write: --format's (all five for "all"), else the one of file's extension.
   std::vector<mission::Format> formats_for(const std::filesystem::path& file) const;
@@ -35,6 +41,11 @@ struct MissionArguments {
   // Writes the report's mission to file in format; prints one line saying what was written.
   void write(const nlohmann::json& report, const std::string& where, mission::Format format,
              const std::filesystem::path& file) const;
+
+ private:
+  std::optional<mission::AltitudeReference> altitude_reference() const;
+
+  std::vector<const CLI::Option*> added_;  // by add_to, for require_target
 };
 
 }  // namespace columba::cli
