@@ -29,6 +29,9 @@ foreach(plugin pio uav_path nlopt pagmo lattice ompl)
     list(APPEND bad_input_plugins columba_plugin_${plugin})
   endif()
 endforeach()
+if(TARGET columba_mission_io)
+  list(APPEND bad_input_plugins columba_mission_io)
+endif()
 columba_add_test(cli_bad_input_test
   SOURCES cli_bad_input_test.cpp
   LIBRARIES GTest::gmock

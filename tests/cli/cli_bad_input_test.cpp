@@ -105,6 +105,263 @@ std::string eleven_pipelines() {
   return list;
 }
 
+// ---- missions: a scenario placed on the Earth, each format's small seed file (the fuzz
+// targets' seeds), a run record with a path ----
+
+const std::string kGeoScenario = replaced(
+    kScenario, "\"penalty\": 10000.0", "\"penalty\": 10000.0, \"geo\": {\"origin\": [47, 7, 450]}");
+const std::string kOnGeoScenario =
+    "run --problem uav_path --problem-opt scenario={d}/s.json --solver pso "
+    "--solver-opt population=4 --solver-opt iterations=1 --seed 1 ";
+const std::string kEvaluateMission =
+    "evaluate --problem uav_path --problem-opt scenario={d}/s.json --mission {d}/";
+
+std::string mission_seed(const std::string& folder, const std::string& name) {
+  return test::read_file(test::source_dir() / "tests/fuzz/corpus" / folder / name);
+}
+
+// The seed of tests/fuzz/corpus/FOLDER/minimal.EXT with one value spoiled, scored by evaluate.
+BadInput mission_case(std::string name, const std::string& folder, const std::string& ext,
+                      const std::string& from, const std::string& to, const std::string& fragment) {
+  const std::string file = "m." + ext;
+  return {std::move(name),
+          kEvaluateMission + file,
+          {{"s.json", kGeoScenario},
+           {file, replaced(mission_seed(folder, "minimal." + ext), from, to)}},
+          2,
+          "mission '{d}/" + file + "': " + fragment,
+          "",
+          "uav_path"};
+}
+
+const std::string kGeoRecord =
+    R"({"problem": "uav_path", "solver": "pso", "best_cost": 1.5, "report": {"cost": 1.5,
+ "start": [0, 0, 1], "waypoints": [[1, 1, 1], [2, 2, 1]], "goal": [3, 3, 1], "ground": [0, 0, 0, 0],
+ "geo": {"crs": "+proj=aeqd +lat_0=47 +lon_0=7 +datum=WGS84 +units=km +no_defs +type=crs",
+         "local_to_crs": [0, 1, 0, 0, 0, 1], "altitude_m": 450}}}
+)";
+
+// `columba export` of kGeoRecord spoiled (from → to), with the options after it.
+BadInput export_case(std::string name, const std::string& from, const std::string& to,
+                     const std::string& options, int exit_code, std::string fragment) {
+  return {std::move(name),
+          "export {d}/r.json " + options,
+          {{"r.json", from.empty() ? kGeoRecord : replaced(kGeoRecord, from, to)}},
+          exit_code,
+          std::move(fragment),
+          "",
+          "uav_path"};
+}
+
+std::vector<BadInput> mission_cases() {
+  const std::string plan_item =
+      R"("command": 16, "frame": 3, "params": [0, 0, 0, null, 47.01, 7.01, 120.0])";
+  std::vector<BadInput> all = {
+      // ---- mission files read by evaluate --mission: .plan ----
+      mission_case("MissionPlanEmpty", "mission_plan", "plan",
+                   mission_seed("mission_plan", "minimal.plan"), "",
+                   "line 1, column 1: JSON syntax error"),
+      {"MissionPlanTruncated",
+       kEvaluateMission + "m.plan",
+       {{"s.json", kGeoScenario},
+        {"m.plan", mission_seed("mission_plan", "minimal.plan").substr(0, 300)}},
+       2,
+       "mission '{d}/m.plan': line 13, column",
+       "",
+       "uav_path"},
+      mission_case("MissionPlanBinary", "mission_plan", "plan", "{\n  \"fileType\"",
+                   std::string("\x7f"
+                               "ELF\x02\x01\x01",
+                               7),
+                   "line 1, column 1: JSON syntax error"),
+      mission_case("MissionPlanNan", "mission_plan", "plan", "120.0]", "NaN]", "line 15, column"),
+      mission_case("MissionPlanFileTypeNumber", "mission_plan", "plan", R"("fileType": "Plan")",
+                   R"("fileType": 1)", "key 'fileType': must be a string (got number)"),
+      mission_case("MissionPlanTypeNumber", "mission_plan", "plan",
+                   R"({"type": "SimpleItem", "command": 16)", R"({"type": 5, "command": 16)",
+                   "key 'mission.items[2].type': must be a string (got number)"),
+      mission_case("MissionPlanCommandString", "mission_plan", "plan", R"("command": 16,)",
+                   R"("command": "16",)",
+                   "key 'mission.items[2].command': must be an integer (got string)"),
+      mission_case("MissionPlanCommandFraction", "mission_plan", "plan", R"("command": 16,)",
+                   R"("command": 16.5,)",
+                   "key 'mission.items[2].command': must be an integer (got 16.5)"),
+      mission_case("MissionPlanFrameString", "mission_plan", "plan", plan_item,
+                   replaced(plan_item, "\"frame\": 3", "\"frame\": \"0\""),
+                   "key 'mission.items[2].frame': must be an integer (got string)"),
+      mission_case("MissionPlanLatitudeNull", "mission_plan", "plan", "47.01, 7.01, 120.0]",
+                   "null, 7.01, 120.0]",
+                   "key 'mission.items[2].params[4]': must be a number (got null)"),
+      mission_case("MissionPlanLatitudeHuge", "mission_plan", "plan", "47.01, 7.01, 120.0]",
+                   "1e308, 7.01, 120.0]",
+                   "mission.items[2]: latitude must be in [-90, 90] (got 1e+308)"),
+      mission_case("MissionPlanAltitudeHuge", "mission_plan", "plan", "47.01, 7.01, 120.0]",
+                   "47.01, 7.01, 1e308]",
+                   "mission.items[2]: altitude must be in [-1e+06, 1e+06] (got 1e+308)"),
+      // ---- .waypoints ----
+      mission_case("MissionWplLatitudeNan", "mission_wpl", "waypoints", "47.01\t7.01", "nan\t7.01",
+                   "line 5: LATITUDE must be a finite number (got 'nan')"),
+      mission_case("MissionWplLatitudeOffTheEarth", "mission_wpl", "waypoints", "47.01\t7.01",
+                   "95\t7.01", "line 5: latitude must be in [-90, 90] (got 95)"),
+      mission_case("MissionWplCommandFraction", "mission_wpl", "waypoints", "3\t0\t3\t16\t",
+                   "3\t0\t3\t16.5\t", "line 5: COMMAND must be an integer (got '16.5')"),
+      // ---- KML, GeoJSON, GPX (read by GDAL once their numbers pass) ----
+      mission_case("MissionKmlLongitudeWord", "mission_kml", "kml", "7.01,47.01,570",
+                   "abc,47.01,570",
+                   "LineString 0, point 1: longitude must be a finite number (got 'abc')"),
+      mission_case("MissionKmlAltitudeMissing", "mission_kml", "kml", "7.01,47.01,570",
+                   "7.01,47.01",
+                   "LineString 0, point 1: the path's points are longitude,latitude,altitude"),
+      mission_case("MissionGeoJsonLongitudeString", "mission_geojson", "geojson",
+                   "[7.01, 47.01, 620.0]", R"(["7.01", 47.01, 620.0])",
+                   "key 'features[0].geometry.coordinates[1][0]': must be a number (got string)"),
+      mission_case("MissionGeoJsonTwoDimensional", "mission_geojson", "geojson",
+                   "[7.01, 47.01, 620.0]", "[7.01, 47.01]",
+                   "key 'features[0].geometry.coordinates[1]': a position of the path must be "
+                   "[longitude, latitude, height] (got 2 values)"),
+      mission_case("MissionGpxLatitudeWord", "mission_gpx", "gpx", R"(lat="47.01")", R"(lat="abc")",
+                   "rtept 1: lat must be a finite number (got 'abc')"),
+      mission_case("MissionGpxElevationMissing", "mission_gpx", "gpx", "<ele>570</ele>", "",
+                   "rtept 1: no <ele>"),
+      // ---- evaluate --mission's options ----
+      {"MissionEndpointToleranceNegative",
+       kEvaluateMission + "m.plan --endpoint-tolerance -1",
+       {{"s.json", kGeoScenario}, {"m.plan", mission_seed("mission_plan", "minimal.plan")}},
+       2,
+       "--endpoint-tolerance must be in [0, 1e+07] m (got -1)",
+       "179769",
+       "uav_path"},
+      {"MissionEndpointToleranceInfinite",
+       kEvaluateMission + "m.plan --endpoint-tolerance inf",
+       {{"s.json", kGeoScenario}, {"m.plan", mission_seed("mission_plan", "minimal.plan")}},
+       2,
+       "--endpoint-tolerance must be in [0, 1e+07] m (got inf)",
+       "179769",
+       "uav_path"},
+      {"MissionEndpointToleranceNan",
+       kEvaluateMission + "m.plan --endpoint-tolerance nan",
+       {{"s.json", kGeoScenario}, {"m.plan", mission_seed("mission_plan", "minimal.plan")}},
+       2,
+       "--endpoint-tolerance must be in [0, 1e+07] m (got nan)",
+       "",
+       "uav_path"},
+      {"MissionFormatWithoutMission",
+       "evaluate --problem uav_path --problem-opt scenario={d}/s.json --x {d}/x --format plan",
+       {{"s.json", kGeoScenario}, {"x", "1 2 3"}},
+       2,
+       "--format says what --mission holds, but no --mission is given",
+       "",
+       "uav_path"},
+      // ---- a scenario's geo and run --mission-out ----
+      scenario_case("ScenarioGeoOriginAltitudeHuge", "\"penalty\": 10000.0",
+                    "\"penalty\": 10000.0, \"geo\": {\"origin\": [47, 7, 1e308]}",
+                    "key 'geo.origin[2]': altitude_m must be in [-11000, 50000] (got 1e+308)"),
+      {"RunMissionOutEmpty",
+       kOnGeoScenario + "--mission-out ''",
+       {{"s.json", kGeoScenario}},
+       2,
+       "--mission-out needs a file or folder name (got '')",
+       "",
+       "uav_path"},
+      {"RunMissionFormatWithoutMissionOut",
+       kOnGeoScenario + "--format plan",
+       {{"s.json", kGeoScenario}},
+       2,
+       "--format says how to write a mission, but no --mission-out asks for one",
+       "",
+       "uav_path"},
+      {"RunMissionSpeedWithoutMissionOut",
+       kOnGeoScenario + "--hover-speed 3",
+       {{"s.json", kGeoScenario}},
+       2,
+       "--hover-speed says how to write a mission, but no --mission-out asks for one",
+       "",
+       "uav_path"},
+      {"RunMissionAllFormatsAboveTerrain",
+       kOnGeoScenario + "--mission-out {d}/allx --format all --altitude terrain",
+       {{"s.json", kGeoScenario}},
+       2,
+       "--altitude terrain: GeoJSON heights are above the WGS 84 ellipsoid",
+       "wrote",
+       "uav_path"},
+      {"RunMissionHoverSpeedInfinite",
+       kOnGeoScenario + "--mission-out {d}/m.plan --hover-speed inf",
+       {{"s.json", kGeoScenario}},
+       2,
+       "--hover-speed must be in (0, 1000] m/s (got inf)",
+       "",
+       "uav_path"},
+      // ---- columba export ----
+      {"ExportRecordIsAnArray",
+       "export {d}/r.json --out {d}/m.plan",
+       {{"r.json", "[" + kGeoRecord + "]"}},
+       2,
+       "{d}/r.json: not a run record (a JSON object, as run --json writes; got array)",
+       "",
+       "uav_path"},
+      export_case("ExportWaypointsStrings", "[[1, 1, 1], [2, 2, 1]]", "[\"a\", \"b\"]",
+                  "--out {d}/m.plan", 2,
+                  "{d}/r.json: key 'waypoints[0]': must be an array (got string)"),
+      export_case("ExportWaypointsNulls", "[[1, 1, 1], [2, 2, 1]]", "[null, null]",
+                  "--out {d}/m.plan", 2,
+                  "{d}/r.json: key 'waypoints[0]': must be an array (got null)"),
+      export_case("ExportWaypointsTwoDimensional", "[[1, 1, 1], [2, 2, 1]]", "[[1, 1], [2, 2]]",
+                  "--out {d}/m.plan", 2,
+                  "{d}/r.json: key 'waypoints[0]': must be [x, y, z] (got 2 values)"),
+      export_case("ExportWaypointHuge", "[[1, 1, 1], [2, 2, 1]]", "[[1e308, 1, 1], [2, 2, 1]]",
+                  "--out {d}/m.plan", 2,
+                  "{d}/r.json: key 'waypoints[0][0]': a coordinate (km) must be in [-1e+06, 1e+06] "
+                  "(got 1e+308)"),
+      export_case("ExportGroundString", "[0, 0, 0, 0]", "[0, \"x\", 0, 0]", "--out {d}/m.plan", 2,
+                  "{d}/r.json: key 'ground[1]': must be a number (got string)"),
+      export_case("ExportGeoAltitudeHuge", "\"altitude_m\": 450", "\"altitude_m\": 1e308",
+                  "--out {d}/m.plan", 2,
+                  "key 'geo': altitude_m must be in [-11000, 50000] (got 1e+308)"),
+      export_case("ExportUnknownCrs", "+proj=aeqd +lat_0=47", "+proj=nosuch +lat_0=47",
+                  "--out {d}/m.plan", 2, "key 'geo': PROJ does not know the CRS '+proj=nosuch"),
+      export_case("ExportHoverSpeedInfinite", "", "", "--out {d}/m.plan --hover-speed inf", 2,
+                  "--hover-speed must be in (0, 1000] m/s (got inf)"),
+      export_case("ExportHoverSpeedHuge", "", "", "--out {d}/m.plan --hover-speed 1e308", 2,
+                  "--hover-speed must be in (0, 1000] m/s (got 1e+308)"),
+      export_case("ExportCruiseSpeedNan", "", "", "--out {d}/m.plan --cruise-speed nan", 2,
+                  "--cruise-speed must be in (0, 1000] m/s (got nan)"),
+      export_case("ExportCruiseSpeedNegative", "", "", "--out {d}/m.plan --cruise-speed -1", 2,
+                  "--cruise-speed must be in (0, 1000] m/s (got -1)"),
+      export_case("ExportCruiseSpeedHuge", "", "", "--out {d}/m.plan --cruise-speed 1e308", 2,
+                  "--cruise-speed must be in (0, 1000] m/s (got 1e+308)"),
+      export_case("ExportAcceptanceRadiusInfinite", "", "",
+                  "--out {d}/m.plan --acceptance-radius inf", 2,
+                  "--acceptance-radius must be in [0, 10000] m (got inf)"),
+      export_case("ExportOutEmpty", "", "", "--out ''", 2,
+                  "--out needs a file or folder name (got '')"),
+      export_case("ExportAllFormatsAboveTerrain", "", "",
+                  "--out {d}/allx --format all --altitude terrain", 2,
+                  "--altitude terrain: GeoJSON heights are above the WGS 84 ellipsoid"),
+      export_case("ExportIntoAFolderUnderAFile", "", "", "--out {d}/r.json/sub --format all", 1,
+                  "cannot create the folder '{d}/r.json/sub': Not a directory"),
+      {"ExportBestPerPipelineWithoutAPath",
+       "export {d}/r.jsonl --out {d}/out --best-per-pipeline",
+       {{"r.jsonl", kRecord2 + "\n" + kRecord + "\n"}},
+       2,
+       "{d}/r.jsonl: none of its 2 runs has a path",
+       "",
+       "uav_path"},
+      // ---- an elevation raster whose header claims more than its file holds ----
+      {"ScenarioRasterHeaderClaimsTooManyCells",
+       kOnScenario,
+       {{"s.json",
+         replaced(kScenario, R"("terrain": {"alpha": 0.21, "beta": 0.27, "amplitude": 2})",
+                  R"("terrain": {"raster": "big.asc"})")},
+        {"big.asc",
+         "ncols 100000\nnrows 100000\nxllcorner 0\nyllcorner 0\ncellsize 1\n1 2\n3 4\n"}},
+       2,
+       "big.asc': its header claims 100000 × 100000 cells, more than its",
+       "bad_alloc",
+       "uav_path"},
+  };
+  return all;
+}
+
 std::vector<BadInput> cases() {
   std::vector<BadInput> all = {
       // ---- the command line itself ----
@@ -1233,6 +1490,8 @@ std::vector<BadInput> cases() {
        "warning: stage 2 (pso) did not run: no evaluations left: the stages before it spent all 8 "
        "of the budget"},
   };
+  const std::vector<BadInput> missions = mission_cases();
+  all.insert(all.end(), missions.begin(), missions.end());
   return all;
 }
 

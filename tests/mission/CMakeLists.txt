@@ -12,7 +12,8 @@ foreach(tool COLUMBA_CS2CS COLUMBA_OGRINFO)
 endforeach()
 
 columba_add_test(mission_test
-  SOURCES choices_test.cpp geodesy_test.cpp formats_test.cpp import_test.cpp cli_mission_test.cpp
+  SOURCES choices_test.cpp geodesy_test.cpp formats_test.cpp import_test.cpp reader_test.cpp
+          cli_mission_test.cpp
   LIBRARIES columba_mission_io columba_uav_path_core GTest::gmock
   DEPENDS columba columba_plugin_uav_path columba_plugin_pso)
 target_compile_definitions(mission_test PRIVATE

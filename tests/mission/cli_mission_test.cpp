@@ -12,6 +12,7 @@ using columba::test::read_file;
 using columba::test::run_command;
 using columba::test::TempDir;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 columba::test::CommandResult columba_cli(const std::string& arguments) {
   return run_command("COLUMBA_PLUGIN_PATH= " + columba::test::cli() + " " + arguments);
@@ -99,6 +100,22 @@ TEST(CliMission, AScenarioWithoutGeoIsRefusedNamingTheKey) {
       columba_cli(run_line("map1_geo") + " --mission-out " + (dir / "m.docx").string());
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_THAT(bad.err, HasSubstr("cannot tell the format from the extension '.docx'"));
+}
+
+// Every format that --format all writes is checked against --altitude before anything is
+// written (by run, before it runs), so a reference one of them cannot hold writes no file at all.
+TEST(CliMission, AnAltitudeOneFormatCannotHoldWritesNothing) {
+  const TempDir dir("cli_mission_all_terrain");
+  const auto record = dir / "run.json", folder = dir / "allx";
+  ASSERT_EQ(columba_cli(run_line("map1_geo") + " --json " + record.string()).exit_code, 0);
+  for (const std::string& command : {run_line("map1_geo") + " --mission-out " + folder.string(),
+                                     "export " + record.string() + " --out " + folder.string()}) {
+    const auto r = columba_cli(command + " --format all --altitude terrain");
+    EXPECT_EQ(r.exit_code, 2) << command;
+    EXPECT_THAT(r.err, HasSubstr("--altitude terrain: GeoJSON heights are above the WGS 84"));
+    EXPECT_THAT(r.out, Not(HasSubstr("wrote")));
+    EXPECT_FALSE(std::filesystem::exists(folder)) << command;
+  }
 }
 
 }  // namespace

@@ -105,17 +105,18 @@ TEST_F(Import, MalformedFilesNameTheFileAndTheFault) {
       EXPECT_THAT(e.what(), HasSubstr(fragment));
     }
   };
-  expect("a.plan", "{\"fileType\": \"Fence\"}", Format::kPlan, "not a QGroundControl plan");
+  expect("a.plan", "{\"fileType\": \"Fence\"}", Format::kPlan,
+         "key 'fileType': must be \"Plan\", a QGroundControl plan");
   expect(
       "b.plan",
       "{\"fileType\": \"Plan\", \"mission\": {\"items\": [], \"plannedHomePosition\": [1, 2, 3]}}",
       Format::kPlan, "at least a start and a goal");
   expect("c.waypoints", "QGC WPL 110\n0\t1\t0\t16\t0\t0\t0\t0\t1\t2\n", Format::kWpl,
-         "c.waypoints':2: expected 12 fields, got 10");
+         "c.waypoints': line 2: expected 12 fields");
   expect("d.waypoints", "hello\n", Format::kWpl, "expected the header 'QGC WPL 110'");
   expect("e.waypoints",
          "QGC WPL 110\n1\t0\t7\t16\t0\t0\t0\t0\t1\t2\t3\t1\n2\t0\t7\t16\t0\t0\t0\t0\t1\t2\t3\t1\n",
-         Format::kWpl, "MAV_FRAME 7 is not a global frame");
+         Format::kWpl, "line 2: FRAME: MAV_FRAME 7 is not a global frame");
   expect("f.geojson", "{\"type\": \"FeatureCollection\", \"features\": []}", Format::kGeoJson,
          "holds no LineString");
   expect("g.kml", "not xml", Format::kKml, "LIBKML driver cannot open it");

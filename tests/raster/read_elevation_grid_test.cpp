@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -168,6 +169,29 @@ TEST(ReadElevationGrid, ColourImagesAndMissingBandsAreRefused) {
   options.band = 2;
   const std::string band = error_of(dir / "dem.tif", options);
   EXPECT_NE(band.find("no band 2; the file has bands 1..1"), std::string::npos) << band;
+}
+
+TEST(ReadElevationGrid, AHeaderClaimingMoreCellsThanItsFileHoldsIsRefusedBeforeAllocating) {
+  const test::TempDir dir("raster_claims");
+  test::write_file(dir / "big.asc",
+                   "ncols 100000\nnrows 100000\nxllcorner 0\nyllcorner 0\ncellsize 1\n1 2\n3 4\n");
+  const std::string message = error_of(dir / "big.asc");
+  EXPECT_NE(message.find("big.asc': its header claims 100000 × 100000 cells, more than its"),
+            std::string::npos)
+      << message;
+}
+
+TEST(ReadElevationGrid, AGridBeyondTheMemoryLimitIsRefused) {
+  const test::TempDir dir("raster_memory");
+  test::write_file(dir / "small.asc",
+                   "ncols 2\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 1\n1 2\n3 4\n");
+  ::setenv("COLUMBA_MEMORY_LIMIT", "16", 1);
+  const std::string message = error_of(dir / "small.asc");
+  ::unsetenv("COLUMBA_MEMORY_LIMIT");
+  EXPECT_NE(message.find("elevation raster '" + (dir / "small.asc").string() +
+                         "' (2 × 2 cells) would need about"),
+            std::string::npos)
+      << message;
 }
 
 }  // namespace

@@ -49,6 +49,10 @@ TEST(ScenarioGeo, EveryBadGeoNamesItsKey) {
               HasSubstr("key 'geo.origin[1]': longitude_deg must be in [-180, 180] (got -180.5)"));
   EXPECT_THAT(error_of(with_geo({{"origin", {45, 7, "high"}}})),
               HasSubstr("key 'geo.origin[2]': altitude_m must be a number"));
+  EXPECT_THAT(error_of(with_geo({{"origin", {45, 7, 1e308}}})),
+              HasSubstr("key 'geo.origin[2]': altitude_m must be in [-11000, 50000] (got 1e+308)"));
+  EXPECT_THAT(error_of(with_geo({{"origin", {45, 7, -12000}}})),
+              HasSubstr("key 'geo.origin[2]': altitude_m must be in [-11000, 50000] (got -12000)"));
   EXPECT_THAT(
       error_of(with_geo({{"origin", {45, 7}}})),
       HasSubstr("key 'geo.origin': must be [latitude_deg, longitude_deg, altitude_m] (got 2"));
