@@ -143,13 +143,14 @@ const std::string kGeoRecord =
 
 // `columba export` of kGeoRecord spoiled (from → to), with the options after it.
 BadInput export_case(std::string name, const std::string& from, const std::string& to,
-                     const std::string& options, int exit_code, std::string fragment) {
+                     const std::string& options, int exit_code, std::string fragment,
+                     std::string absent = "") {
   return {std::move(name),
           "export {d}/r.json " + options,
           {{"r.json", from.empty() ? kGeoRecord : replaced(kGeoRecord, from, to)}},
           exit_code,
           std::move(fragment),
-          "",
+          std::move(absent),
           "uav_path"};
 }
 
@@ -318,7 +319,8 @@ std::vector<BadInput> mission_cases() {
                   "--out {d}/m.plan", 2,
                   "key 'geo': altitude_m must be in [-11000, 50000] (got 1e+308)"),
       export_case("ExportUnknownCrs", "+proj=aeqd +lat_0=47", "+proj=nosuch +lat_0=47",
-                  "--out {d}/m.plan", 2, "key 'geo': PROJ does not know the CRS '+proj=nosuch"),
+                  "--out {d}/m.plan", 2, "key 'geo': PROJ does not know the CRS '+proj=nosuch",
+                  "proj_create"),
       export_case("ExportHoverSpeedInfinite", "", "", "--out {d}/m.plan --hover-speed inf", 2,
                   "--hover-speed must be in (0, 1000] m/s (got inf)"),
       export_case("ExportHoverSpeedHuge", "", "", "--out {d}/m.plan --hover-speed 1e308", 2,

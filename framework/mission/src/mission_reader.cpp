@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <optional>
 
 #include "columba/error.hpp"
 #include "format_io.hpp"
@@ -14,6 +15,15 @@ namespace {
 std::string quoted(std::string_view text) {
   constexpr std::size_t kShown = 40;
   return "'" + std::string(text.substr(0, kShown)) + (text.size() > kShown ? "...'" : "'");
+}
+
+// The number that is the whole of text ("nan" and "inf" too), or none.
+std::optional<double> whole_number(std::string_view text) {
+  double value = 0;
+  const char* end = text.data() + text.size();
+  const auto [stop, error] = std::from_chars(text.data(), end, value);
+  if (text.empty() || error != std::errc() || stop != end) return std::nullopt;
+  return value;
 }
 
 void check_range(const MissionReader& reader, const std::string& item, const char* key,
@@ -31,12 +41,17 @@ void MissionReader::fail(const std::string& item, const std::string& what) const
 
 double MissionReader::number(std::string_view text, const std::string& item,
                              const char* key) const {
-  double value = 0;
-  const char* end = text.data() + text.size();
-  const auto [stop, error] = std::from_chars(text.data(), end, value);
-  if (text.empty() || error != std::errc() || stop != end || !std::isfinite(value))
+  const std::optional<double> value = whole_number(text);
+  if (!value || !std::isfinite(*value))
     fail(item, std::string(key) + " must be a finite number (got " + quoted(text) + ")");
-  return value;
+  return *value;
+}
+
+double MissionReader::parameter(std::string_view text, const std::string& item,
+                                const char* key) const {
+  const std::optional<double> value = whole_number(text);
+  if (!value) fail(item, std::string(key) + " must be a number (got " + quoted(text) + ")");
+  return *value;
 }
 
 long long MissionReader::integer(std::string_view text, const std::string& item,

@@ -31,6 +31,8 @@ class MissionReader {
 
   // The whole of `text` as a finite number, or as an integer; `item` and `key` name it.
   double number(std::string_view text, const std::string& item, const char* key) const;
+  // The whole of `text` as a number of any value, NaN included (a parameter the path ignores).
+  double parameter(std::string_view text, const std::string& item, const char* key) const;
   long long integer(std::string_view text, const std::string& item, const char* key) const;
 
   // A vertex once its coordinates are checked: latitude in [-90, 90], longitude in [-180, 180],

@@ -3,7 +3,6 @@
 // AUTOCONTINUE. Item 0 is the home position (AMSL), as QGroundControl and Mission Planner write it.
 
 #include <algorithm>
-#include <charconv>
 #include <sstream>
 #include <vector>
 
@@ -64,13 +63,7 @@ Item item_of(const MissionReader& reader, const std::string& where, std::string_
                 "expected 12 fields (INDEX CURRENT FRAME COMMAND PARAM1..4 LATITUDE "
                 "LONGITUDE ALTITUDE AUTOCONTINUE), got " +
                     std::to_string(f.size()));
-  for (std::size_t k = kParam1; k < kLatitude; ++k) {
-    double ignored = 0;
-    const auto [end, error] = std::from_chars(f[k].data(), f[k].data() + f[k].size(), ignored);
-    if (error != std::errc() || end != f[k].data() + f[k].size())
-      reader.fail(where, std::string(kFieldNames[k]) + " must be a number (got '" +
-                             std::string(f[k].substr(0, 40)) + "')");
-  }
+  for (std::size_t k = kParam1; k < kLatitude; ++k) reader.parameter(f[k], where, kFieldNames[k]);
   for (const Field k : {kCurrent, kAutocontinue}) reader.integer(f[k], where, kFieldNames[k]);
   return {reader.integer(f[kIndex], where, kFieldNames[kIndex]),
           reader.integer(f[kFrame], where, kFieldNames[kFrame]),
