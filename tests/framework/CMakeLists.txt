@@ -20,6 +20,7 @@ columba_add_test(framework_test
     pipeline_run_test.cpp
     record_test.cpp
     json_text_test.cpp
+    json_reader_test.cpp
     memory_test.cpp
   LIBRARIES GTest::gmock
   DEPENDS columba_plugin_pso columba_plugin_benchmarks columba_test_plugins)

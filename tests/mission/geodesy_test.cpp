@@ -102,6 +102,27 @@ TEST(LocalFrame, AMalformedGeoIsAUsageErrorNamingIt) {
   nlohmann::json unknown = aeqd_geo();
   unknown["crs"] = "+proj=nosuch";
   EXPECT_THAT(message(unknown), ::testing::HasSubstr("PROJ does not know the CRS '+proj=nosuch'"));
+  nlohmann::json high = aeqd_geo();
+  high["altitude_m"] = 1e308;
+  EXPECT_THAT(message(high), ::testing::HasSubstr(
+                                 "key 'geo': altitude_m must be in [-11000, 50000] (got 1e+308)"));
+}
+
+// A point the CRS cannot hold (the far side of the Earth in an orthographic view) is refused
+// naming the point and the CRS.
+TEST(LocalFrame, APointProjCannotTransformNamesItAndTheCrs) {
+  const LocalFrame frame(
+      {{"crs", "+proj=ortho +lat_0=0 +lon_0=0 +datum=WGS84 +units=km +no_defs +type=crs"},
+       {"local_to_crs", {0, 1, 0, 0, 0, 1}},
+       {"altitude_m", 0}},
+      "run.json");
+  try {
+    frame.to_local({0, 180, 0});
+    ADD_FAILURE() << "the far side was transformed";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("PROJ cannot transform latitude 0, longitude 180 to "
+                                               "the local frame through the CRS '+proj=ortho"));
+  }
 }
 
 }  // namespace
