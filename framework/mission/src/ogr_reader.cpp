@@ -119,9 +119,15 @@ class QuietGdal {
   QuietGdal(const QuietGdal&) = delete;
   QuietGdal& operator=(const QuietGdal&) = delete;
 
-  static std::string reason() {
+  // GDAL's last message, ": REASON", with the in-memory file's name put back to the user's.
+  static std::string reason(const std::string& memory_name, const std::string& file) {
     const char* message = CPLGetLastErrorMsg();
-    return message != nullptr && *message != '\0' ? std::string(": ") + message : "";
+    if (message == nullptr || *message == '\0') return "";
+    std::string text = message;
+    for (auto at = text.find(memory_name); at != std::string::npos;
+         at = text.find(memory_name, at + file.size()))
+      text.replace(at, memory_name.size(), file);
+    return ": " + text;
   }
 };
 
@@ -164,9 +170,11 @@ ImportedPath read_with_ogr(const std::string& file, const std::string& text, For
   GDALDatasetUniquePtr dataset(
       GDALDataset::Open(memory.name().c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, drivers));
   if (!dataset)
-    fail(file, std::string("GDAL's ") + drivers[0] + " driver cannot open it" + quiet.reason());
+    fail(file, std::string("GDAL's ") + drivers[0] + " driver cannot open it" +
+                   quiet.reason(memory.name(), file));
   const Found found = first_line(*dataset, format);
-  if (found.line == nullptr) fail(file, "holds no LineString (the path)" + quiet.reason());
+  if (found.line == nullptr)
+    fail(file, "holds no LineString (the path)" + quiet.reason(memory.name(), file));
   if (!found.line->Is3D()) fail(file, "the path has no altitudes (a 2-D LineString)");
   const AltitudeReference ref =
       format == Format::kKml ? kml_reference(file, *found.feature) : AltitudeReference::kAmsl;
