@@ -1,1 +1,1 @@
-columba_add_plugin(lattice SOURCES lattice.cpp station_grid.cpp search.cpp)
+columba_add_plugin(lattice SOURCES lattice.cpp station_grid.cpp search.cpp passages.cpp corridors.cpp)

@@ -10,50 +10,49 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-struct Layer {
-  std::vector<double> best;  // best(node)
-  std::vector<int> parent;   // index in the previous layer, −1 for none
-};
-
 bool within(const Node& a, const Node& b, StepBounds bounds) {
   constexpr double slack = 1e-9;  // grid values are sums of steps; allow their rounding
   return std::abs(b.lateral - a.lateral) <= bounds.lateral + slack &&
          std::abs(b.altitude - a.altitude) <= bounds.altitude + slack;
 }
 
-// Fills `next` for the nodes `to`, from the layer `from` over the nodes `previous`. Returns the
-// number of segment costs taken, or -1 when out_of_time() stopped it.
-std::int64_t relax(const PathForm& form, const std::vector<Node>& previous, const Layer& from,
-                   const std::vector<Node>& to, const StepBounds* bounds, ThreadPool* pool,
-                   const std::function<bool()>& out_of_time, Layer& next) {
-  next.best.assign(to.size(), kInfinity);
-  next.parent.assign(to.size(), -1);
+// Fills (best, link) for the nodes `to` from the station `from` already done. Forward, the
+// segment runs from a node of `from` to one of `to`; backward, from one of `to` to one of `from`.
+// Returns the number of segment costs taken, or -1 when out_of_time() stopped it.
+std::int64_t relax(const PathForm& form, const std::vector<Node>& from,
+                   const std::vector<double>& from_best, const std::vector<Node>& to,
+                   const StepBounds* bounds, bool backward, const SearchControl& control,
+                   std::vector<double>& best_out, std::vector<int>& link_out) {
+  best_out.assign(to.size(), kInfinity);
+  link_out.assign(to.size(), -1);
   std::vector<std::int64_t> segments(to.size(), 0);
   std::atomic<bool> stopped{false};
   auto relax_node = [&](std::size_t b) {
-    if (stopped.load(std::memory_order_relaxed) || out_of_time()) {
+    if (stopped.load(std::memory_order_relaxed) || control.out_of_time()) {
       stopped.store(true, std::memory_order_relaxed);
       return;
     }
     double best = kInfinity;
-    int parent = -1;
-    for (std::size_t a = 0; a < previous.size(); ++a) {
-      if (!std::isfinite(from.best[a])) continue;
-      if (bounds != nullptr && !within(previous[a], to[b], *bounds)) continue;
-      const double candidate = from.best[a] + form.segment_cost(previous[a].point, to[b].point);
+    int link = -1;
+    for (std::size_t a = 0; a < from.size(); ++a) {
+      if (!std::isfinite(from_best[a])) continue;
+      if (bounds != nullptr && !within(from[a], to[b], *bounds)) continue;
+      const double segment = backward ? form.segment_cost(to[b].point, from[a].point)
+                                      : form.segment_cost(from[a].point, to[b].point);
+      const double candidate = from_best[a] + segment;
       ++segments[b];
       if (candidate < best) {
         best = candidate;
-        parent = static_cast<int>(a);
+        link = static_cast<int>(a);
       }
     }
-    if (parent >= 0) {
-      next.best[b] = best + form.vertex_cost(to[b].point);
-      next.parent[b] = parent;
+    if (link >= 0) {
+      best_out[b] = best + form.vertex_cost(to[b].point);
+      link_out[b] = link;
     }
   };
-  if (pool != nullptr) {
-    pool->parallel_for(to.size(), relax_node);
+  if (control.pool != nullptr) {
+    control.pool->parallel_for(to.size(), relax_node);
   } else {
     for (std::size_t b = 0; b < to.size(); ++b) relax_node(b);
   }
@@ -63,46 +62,61 @@ std::int64_t relax(const PathForm& form, const std::vector<Node>& previous, cons
   return total;
 }
 
-bool any_reached(const Layer& layer) {
-  for (const int parent : layer.parent)
-    if (parent >= 0) return true;
+bool any_reached(const std::vector<int>& links) {
+  for (const int link : links)
+    if (link >= 0) return true;
   return false;
 }
 
 }  // namespace
 
-bool find_path(const PathForm& form, const std::vector<std::vector<Node>>& layers,
-               const Node& start, const Node& goal, StepBounds bounds, ThreadPool* pool,
-               const std::function<bool(std::int64_t)>& charge,
-               const std::function<bool()>& out_of_time, LatticePath& path) {
-  std::vector<std::vector<Node>> stations;
+Stations stations_of(const std::vector<std::vector<Node>>& layers, const Node& start,
+                     const Node& goal) {
+  Stations stations;
   stations.reserve(layers.size() + 2);
   stations.push_back({start});
   for (const auto& layer : layers) stations.push_back(layer);
   stations.push_back({goal});
+  return stations;
+}
 
-  std::vector<Layer> dp(stations.size());
-  dp[0].best = {form.vertex_cost(start.point)};
-  dp[0].parent = {-1};
-  for (std::size_t s = 1; s < stations.size(); ++s) {
-    std::int64_t segments =
-        relax(form, stations[s - 1], dp[s - 1], stations[s], &bounds, pool, out_of_time, dp[s]);
+bool sweep(const PathForm& form, const Stations& stations, StepBounds bounds, bool backward,
+           const SearchControl& control, Sweep& out) {
+  const std::size_t count = stations.size();
+  out.best.assign(count, {});
+  out.link.assign(count, {});
+  const std::size_t first = backward ? count - 1 : 0;
+  out.best[first] = {form.vertex_cost(stations[first].front().point)};
+  out.link[first] = {-1};
+  for (std::size_t step = 1; step < count; ++step) {
+    const std::size_t s = backward ? count - 1 - step : step;
+    const std::size_t done = backward ? s + 1 : s - 1;
+    std::int64_t segments = relax(form, stations[done], out.best[done], stations[s], &bounds,
+                                  backward, control, out.best[s], out.link[s]);
     if (segments < 0) return false;
-    if (!any_reached(dp[s])) {
-      const std::int64_t unbounded =
-          relax(form, stations[s - 1], dp[s - 1], stations[s], nullptr, pool, out_of_time, dp[s]);
+    if (!any_reached(out.link[s])) {
+      const std::int64_t unbounded = relax(form, stations[done], out.best[done], stations[s],
+                                           nullptr, backward, control, out.best[s], out.link[s]);
       if (unbounded < 0) return false;
       segments += unbounded;
     }
-    if (!charge(segments)) return false;
+    if (!control.charge(segments)) return false;
   }
+  return true;
+}
 
-  path.cost = dp.back().best.front();
+bool find_path(const PathForm& form, const std::vector<std::vector<Node>>& layers,
+               const Node& start, const Node& goal, StepBounds bounds, const SearchControl& control,
+               LatticePath& path) {
+  const Stations stations = stations_of(layers, start, goal);
+  Sweep forward;
+  if (!sweep(form, stations, bounds, false, control, forward)) return false;
+  path.cost = forward.best.back().front();
   path.waypoints.assign(layers.size(), Node{});
-  int node = dp.back().parent.front();
+  int node = forward.link.back().front();
   for (std::size_t s = stations.size() - 2; s >= 1; --s) {
     path.waypoints[s - 1] = stations[s][static_cast<std::size_t>(node)];
-    node = dp[s].parent[static_cast<std::size_t>(node)];
+    node = forward.link[s][static_cast<std::size_t>(node)];
   }
   return true;
 }

@@ -11,6 +11,10 @@
 // reached without them, so a path always exists. The nodes of a station are independent given the
 // previous one and go to the thread pool as one batch; each takes the first minimum in node order,
 // so the path does not depend on the thread count.
+//
+// The same programme run from the goal back (best_to_goal) gives, with the forward one, the
+// cheapest path through every node: best(a) + best_to_goal(a) − vertex_cost(a). That is what the
+// corridor search (corridors.hpp) ranks.
 
 #include <cstdint>
 #include <functional>
@@ -32,14 +36,38 @@ struct LatticePath {
   double cost = 0;              // the decomposed cost: J of that path
 };
 
-// layers[s − 1] holds the nodes of station s = 1..W; start and goal are nodes too. After each
-// station, charge(segments) is told how many segment costs it took; when it returns false the
-// search stops and find_path returns false (path untouched). out_of_time() is asked before each
+// What a search is told as it goes. After each station, charge(segments) is told how many segment
+// costs it took; when it returns false the search stops. out_of_time() is asked before each
 // node's relaxation, so that a station of many nodes cannot outlast the run's time budget; once
 // it says true the search stops the same way.
+struct SearchControl {
+  ThreadPool* pool = nullptr;
+  std::function<bool(std::int64_t)> charge;
+  std::function<bool()> out_of_time;
+};
+
+// stations[0] is the start, stations[W + 1] the goal, stations[s] the nodes of station s between.
+using Stations = std::vector<std::vector<Node>>;
+Stations stations_of(const std::vector<std::vector<Node>>& layers, const Node& start,
+                     const Node& goal);
+
+// One direction of the programme over all stations. Forward, best[s][b] is the cheapest cost
+// from the start to node b of station s and link[s][b] its predecessor in station s − 1;
+// backward, the cheapest cost from node b to the goal and its successor in station s + 1. Both
+// include the vertex costs of both ends. −1 links and +inf costs mark nodes never reached.
+struct Sweep {
+  std::vector<std::vector<double>> best;
+  std::vector<std::vector<int>> link;
+};
+
+// False when the control stopped it (sweep incomplete).
+bool sweep(const PathForm& form, const Stations& stations, StepBounds bounds, bool backward,
+           const SearchControl& control, Sweep& out);
+
+// layers[s − 1] holds the nodes of station s = 1..W; start and goal are nodes too. Returns false
+// (path untouched) when the control stopped the search.
 bool find_path(const PathForm& form, const std::vector<std::vector<Node>>& layers,
-               const Node& start, const Node& goal, StepBounds bounds, ThreadPool* pool,
-               const std::function<bool(std::int64_t)>& charge,
-               const std::function<bool()>& out_of_time, LatticePath& path);
+               const Node& start, const Node& goal, StepBounds bounds, const SearchControl& control,
+               LatticePath& path);
 
 }  // namespace columba::lattice

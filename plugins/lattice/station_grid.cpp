@@ -26,10 +26,10 @@ StationGrid::StationGrid(const PathForm& form)
   if (dimension_ != 2 && dimension_ != 3)
     throw usage_error("the lattice plans in 2-D or 3-D workspaces; this one has " +
                       std::to_string(dimension_) + " coordinates");
-  const Vector track = horizontal(goal_ - start_, dimension_);
-  const double length = track.norm();
+  track_ = horizontal(goal_ - start_, dimension_);
+  const double length = track_.norm();
   if (!(length > 0)) throw usage_error("the lattice needs start and goal apart horizontally");
-  along_ = track / length;
+  along_ = track_ / length;
   normal_ = Vector::Zero(dimension_);
   normal_[0] = -along_[1];
   normal_[1] = along_[0];
@@ -53,11 +53,16 @@ StationGrid::StationGrid(const PathForm& form)
 
 double StationGrid::lateral_of(const Vector& p) const { return normal_.dot(p - start_); }
 
-Vector StationGrid::point(int station, double lateral, double altitude) const {
-  const double t = static_cast<double>(station) / (stations_ + 1);
-  Vector p = start_ + t * horizontal(goal_ - start_, dimension_) + lateral * normal_;
-  if (has_altitude()) p[2] = altitude;
+Vector StationGrid::point(double station, double lateral, double altitude) const {
+  Vector p(dimension_);
+  place(station, lateral, altitude, p);
   return p;
+}
+
+void StationGrid::place(double station, double lateral, double altitude, Vector& p) const {
+  const double t = station / (stations_ + 1);
+  for (int i = 0; i < dimension_; ++i) p[i] = start_[i] + t * track_[i] + lateral * normal_[i];
+  if (has_altitude()) p[2] = altitude;
 }
 
 std::vector<Node> StationGrid::nodes(int station, double lateral0, double dl, int lateral_count,

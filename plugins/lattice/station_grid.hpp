@@ -26,6 +26,7 @@ class StationGrid {
  public:
   explicit StationGrid(const PathForm& form);
 
+  const PathForm& form() const { return form_; }
   int stations() const { return stations_; }
   bool has_altitude() const { return dimension_ == 3; }
   double spacing() const { return spacing_; }  // horizontal distance between stations
@@ -37,7 +38,10 @@ class StationGrid {
   // Lateral offset and altitude of a workspace point (the start and the goal: 0 and their own).
   double lateral_of(const Vector& p) const;
 
-  Vector point(int station, double lateral, double altitude) const;
+  // The point at a station (fractional stations lie between two: s + 0.5 is midway to s + 1).
+  Vector point(double station, double lateral, double altitude) const;
+  // The same into `p` (of the workspace's dimension), without allocating: for scans.
+  void place(double station, double lateral, double altitude, Vector& p) const;
 
   // The valid nodes of one station on the grid lateral0 + i·dl, altitude0 + k·dz clipped to the
   // workspace. When none is valid, every node is kept, so that a path still exists.
@@ -48,6 +52,7 @@ class StationGrid {
   const PathForm& form_;
   int stations_, dimension_;
   Vector start_, goal_;
+  Vector track_;           // goal − start, horizontally
   Vector along_, normal_;  // horizontal unit vectors (dimension_ entries, last 0 in 3-D)
   double spacing_ = 0;
   double lateral_min_ = 0, lateral_max_ = 0, altitude_min_ = 0, altitude_max_ = 0;

@@ -3,6 +3,8 @@
 columba_add_test(lattice_test
   SOURCES lattice_test.cpp ${PROJECT_SOURCE_DIR}/plugins/lattice/search.cpp
           ${PROJECT_SOURCE_DIR}/plugins/lattice/station_grid.cpp
+          ${PROJECT_SOURCE_DIR}/plugins/lattice/passages.cpp
+          ${PROJECT_SOURCE_DIR}/plugins/lattice/corridors.cpp
   DEPENDS columba_plugin_lattice columba_plugin_uav_path columba_plugin_spso_uav
           columba_plugin_benchmarks)
 target_include_directories(lattice_test PRIVATE ${PROJECT_SOURCE_DIR}/plugins/lattice)

@@ -1,0 +1,99 @@
+#include "corridors.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <tuple>
+
+namespace columba::lattice {
+
+namespace {
+
+struct Candidate {
+  double cost = 0;
+  std::size_t station = 0;
+  std::size_t node = 0;
+};
+
+// The cheapest path through each (station, component, cell of the spread), cheapest first.
+std::vector<Candidate> candidates(const PathForm& form, const Stations& stations,
+                                  const Sweep& forward, const Sweep& backward,
+                                  const Passages& passages, Spread spread) {
+  std::vector<Candidate> out;
+  for (std::size_t s = 1; s + 1 < stations.size(); ++s) {
+    std::map<std::tuple<int, long, long>, Candidate> best;
+    for (std::size_t b = 0; b < stations[s].size(); ++b) {
+      const Node& node = stations[s][b];
+      const double through =
+          forward.best[s][b] + backward.best[s][b] - form.vertex_cost(node.point);
+      if (!std::isfinite(through)) continue;
+      const auto key = std::make_tuple(passages.component(static_cast<int>(s), node),
+                                       std::lround(std::floor(node.lateral / spread.lateral)),
+                                       std::lround(std::floor(node.altitude / spread.altitude)));
+      const auto found = best.find(key);
+      if (found == best.end() || through < found->second.cost) best[key] = {through, s, b};
+    }
+    for (const auto& entry : best) out.push_back(entry.second);
+  }
+  std::stable_sort(out.begin(), out.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.cost < b.cost; });
+  return out;
+}
+
+LatticePath path_through(const Stations& stations, const Sweep& forward, const Sweep& backward,
+                         const Candidate& c) {
+  LatticePath path;
+  path.cost = c.cost;
+  path.waypoints.assign(stations.size() - 2, Node{});
+  int node = static_cast<int>(c.node);
+  for (std::size_t s = c.station; s >= 1 && node >= 0; --s) {
+    path.waypoints[s - 1] = stations[s][static_cast<std::size_t>(node)];
+    node = forward.link[s][static_cast<std::size_t>(node)];
+  }
+  node = backward.link[c.station][c.node];
+  for (std::size_t s = c.station + 1; s + 1 < stations.size() && node >= 0; ++s) {
+    path.waypoints[s - 1] = stations[s][static_cast<std::size_t>(node)];
+    node = backward.link[s][static_cast<std::size_t>(node)];
+  }
+  return path;
+}
+
+}  // namespace
+
+bool distinct_corridors(const CorridorPath& a, const CorridorPath& b, Spread spread) {
+  for (std::size_t i = 0; i < a.signature.size() && i < b.signature.size(); ++i)
+    if (a.signature[i] >= 0 && b.signature[i] >= 0 && a.signature[i] != b.signature[i]) return true;
+  for (std::size_t s = 0; s < a.path.waypoints.size(); ++s) {
+    const Node& p = a.path.waypoints[s];
+    const Node& q = b.path.waypoints[s];
+    if (std::abs(p.lateral - q.lateral) >= spread.lateral ||
+        std::abs(p.altitude - q.altitude) >= spread.altitude)
+      return true;
+  }
+  return false;
+}
+
+std::vector<CorridorPath> best_corridors(const PathForm& form,
+                                         const std::vector<std::vector<Node>>& layers,
+                                         const Node& start, const Node& goal, StepBounds bounds,
+                                         const SearchControl& control, const Passages& passages,
+                                         Spread spread, int count) {
+  const Stations stations = stations_of(layers, start, goal);
+  Sweep forward, backward;
+  if (!sweep(form, stations, bounds, false, control, forward) ||
+      !sweep(form, stations, bounds, true, control, backward))
+    return {};
+  std::vector<CorridorPath> kept;
+  for (const Candidate& c : candidates(form, stations, forward, backward, passages, spread)) {
+    if (static_cast<int>(kept.size()) >= count) break;
+    CorridorPath candidate{path_through(stations, forward, backward, c), {}};
+    candidate.signature = passages.signature(candidate.path, start, goal);
+    const auto apart = [&](const CorridorPath& other) {
+      return distinct_corridors(candidate, other, spread);
+    };
+    if (std::all_of(kept.begin(), kept.end(), apart)) kept.push_back(std::move(candidate));
+  }
+  return kept;
+}
+
+}  // namespace columba::lattice
