@@ -63,14 +63,17 @@ LatticePath path_through(const Stations& stations, const Sweep& forward, const S
 bool distinct_corridors(const CorridorPath& a, const CorridorPath& b, Spread spread) {
   for (std::size_t i = 0; i < a.signature.size() && i < b.signature.size(); ++i)
     if (a.signature[i] >= 0 && b.signature[i] >= 0 && a.signature[i] != b.signature[i]) return true;
-  for (std::size_t s = 0; s < a.path.waypoints.size(); ++s) {
+  // Apart by half the spread on average over the stations: two paths that part at one station
+  // only (a kink, a node either side of a crest) fall into one basin of a refiner.
+  const std::size_t count = std::min(a.path.waypoints.size(), b.path.waypoints.size());
+  double apart = 0;
+  for (std::size_t s = 0; s < count; ++s) {
     const Node& p = a.path.waypoints[s];
     const Node& q = b.path.waypoints[s];
-    if (std::abs(p.lateral - q.lateral) >= spread.lateral ||
-        std::abs(p.altitude - q.altitude) >= spread.altitude)
-      return true;
+    apart += std::max(std::abs(p.lateral - q.lateral) / spread.lateral,
+                      std::abs(p.altitude - q.altitude) / spread.altitude);
   }
-  return false;
+  return count > 0 && apart >= 0.5 * static_cast<double>(count);
 }
 
 std::vector<CorridorPath> best_corridors(const PathForm& form,

@@ -89,8 +89,8 @@ class Lattice final : public Solver {
                  "altitudes of the scan, over the workspace's range (3-D workspaces)")
         .integer("corridors", 4, 1, 64, "distinct corridors refined, cheapest first")
         .real("corridor_spread", 4.0, Range::above(0.0),
-              "first-level cells apart (laterally or in altitude) at some station that make two "
-              "paths of one open space distinct corridors")
+              "first-level cells: two paths of one open space are distinct corridors when, on "
+              "average over the stations, half this apart laterally or in altitude")
         .real("corridor_slack", 0.5, Range::at_least(0.0),
               "a refined corridor becomes a candidate when its cost is within this fraction of "
               "the best");

@@ -290,7 +290,9 @@ std::vector<int> screened_rows(const Vector& g, std::optional<double> screen,
 }  // namespace
 
 // One nlopt_optimize, or with explicit constraints as many as screening needs: each solve ends
-// with a check of every row at its answer (one evaluation), and the rows it violates join.
+// with a check of every row at its answer (one evaluation), and the rows it violates join. A
+// solve that cannot move from its start at all is retried with the screen doubled: SLSQP may
+// find no step it accepts while a row it cannot see blocks every one it tries.
 nlopt_result NloptSolver::optimize(nlopt_opt optimizer, const Problem& problem, Context& context,
                                    Objective& objective, bool constrained, Vector& x) const {
   double value = 0.0;
@@ -299,18 +301,30 @@ nlopt_result NloptSolver::optimize(nlopt_opt optimizer, const Problem& problem, 
   // Without a screen every row goes to NLopt, and the start needs no evaluation of its own.
   Vector g = Vector::Zero(problem.constraint_count());
   if (settings_.screen) evaluator.evaluate_constrained(x, g);
-  std::vector<int> rows = screened_rows(g, settings_.screen, {});
+  std::optional<double> screen = settings_.screen;
+  const Vector g_start = g;
+  std::vector<int> rows = screened_rows(g, screen, {});
   for (;;) {
+    const Vector from = x;
     add_constraints(optimizer, problem, objective, rows);
     configure(optimizer, problem, context);
     const nlopt_result code = nlopt_optimize(optimizer, x.data(), &value);
     objective.rethrow_if_failed();
-    if (!settings_.screen || objective.interrupted() || evaluator.exhausted()) return code;
+    if (!screen || objective.interrupted() || evaluator.exhausted()) return code;
+    const std::size_t before = rows.size();
+    if (x == from && before < static_cast<std::size_t>(g.size())) {
+      *screen *= 2;
+      rows = screened_rows(g_start, screen, rows);
+      continue;
+    }
     evaluator.evaluate_constrained(x, g);
     // Rows near-active at the answer (every violated row among them) join those kept so far.
-    const std::size_t before = rows.size();
-    rows = screened_rows(g, settings_.screen, rows);
+    rows = screened_rows(g, screen, rows);
     if (rows.size() == before) return code;
+    // The next solve starts from the best feasible point so far, not from an answer that
+    // violates the rows just added: from there SLSQP's first steps go where those rows were not
+    // seen and it may never regain feasibility, which would leave the start as the result.
+    if (evaluator.best_feasible() && evaluator.best_x().size() == x.size()) x = evaluator.best_x();
   }
 }
 

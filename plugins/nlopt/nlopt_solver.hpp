@@ -31,8 +31,9 @@
 // problem's feasibility test is exact. screen (unset: off) hands NLopt only the rows with
 // g_i >= −screen at the start: on a problem with many far-from-active rows (uav_path has one per
 // check point, piece and threat) this makes every SLSQP iteration several times cheaper. The
-// answer is then checked against every row; rows it violates join and the solve resumes from it,
-// so screening never returns a point that the full set refuses unless the budget ran out first.
+// answer is then checked against every row; rows it violates join and the solve resumes from the
+// best feasible point so far, so screening never returns a point that the full set refuses unless
+// the budget ran out first.
 
 #include <cstdint>
 #include <optional>
