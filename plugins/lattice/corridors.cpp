@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <tuple>
 
@@ -60,9 +62,14 @@ LatticePath path_through(const Stations& stations, const Sweep& forward, const S
 
 }  // namespace
 
-bool distinct_corridors(const CorridorPath& a, const CorridorPath& b, Spread spread) {
+bool distinct_topology(const CorridorPath& a, const CorridorPath& b) {
   for (std::size_t i = 0; i < a.signature.size() && i < b.signature.size(); ++i)
     if (a.signature[i] >= 0 && b.signature[i] >= 0 && a.signature[i] != b.signature[i]) return true;
+  return false;
+}
+
+bool distinct_corridors(const CorridorPath& a, const CorridorPath& b, Spread spread) {
+  if (distinct_topology(a, b)) return true;
   // Apart by half the spread on average over the stations: two paths that part at one station
   // only (a kink, a node either side of a crest) fall into one basin of a refiner.
   const std::size_t count = std::min(a.path.waypoints.size(), b.path.waypoints.size());
@@ -86,16 +93,30 @@ std::vector<CorridorPath> best_corridors(const PathForm& form,
   if (!sweep(form, stations, bounds, false, control, forward) ||
       !sweep(form, stations, bounds, true, control, backward))
     return {};
-  std::vector<CorridorPath> kept;
+  std::vector<CorridorPath> paths;
   for (const Candidate& c : candidates(form, stations, forward, backward, passages, spread)) {
-    if (static_cast<int>(kept.size()) >= count) break;
-    CorridorPath candidate{path_through(stations, forward, backward, c), {}};
-    candidate.signature = passages.signature(candidate.path, start, goal);
-    const auto apart = [&](const CorridorPath& other) {
-      return distinct_corridors(candidate, other, spread);
-    };
-    if (std::all_of(kept.begin(), kept.end(), apart)) kept.push_back(std::move(candidate));
+    paths.push_back({path_through(stations, forward, backward, c), {}});
+    paths.back().signature = passages.signature(paths.back().path, start, goal);
   }
+  // Corridors of another topology first (another side of an obstacle, another gap), then, while
+  // room is left, other valleys of the same one.
+  std::vector<CorridorPath> kept;
+  std::vector<bool> taken(paths.size(), false);
+  for (const bool topology_only : {true, false}) {
+    for (std::size_t i = 0; i < paths.size() && static_cast<int>(kept.size()) < count; ++i) {
+      const auto apart = [&](const CorridorPath& other) {
+        return topology_only ? distinct_topology(paths[i], other)
+                             : distinct_corridors(paths[i], other, spread);
+      };
+      if (!taken[i] && std::all_of(kept.begin(), kept.end(), apart)) {
+        kept.push_back(paths[i]);
+        taken[i] = true;
+      }
+    }
+  }
+  std::stable_sort(kept.begin(), kept.end(), [](const CorridorPath& a, const CorridorPath& b) {
+    return a.path.cost < b.path.cost;
+  });
   return kept;
 }
 

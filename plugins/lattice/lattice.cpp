@@ -78,7 +78,7 @@ class Lattice final : public Solver {
                  "first level: cells over the workspace's altitude range (3-D workspaces)")
         .integer("levels", 4, 0, 30, "refinement levels after the first, each halving the steps")
         .integer("band", 3, 1, 1000, "half-width of a refinement window, in cells of its level")
-        .real("lateral_slope", 1.0, Range::above(0.0),
+        .real("lateral_slope", 1.5, Range::above(0.0),
               "largest lateral change between stations, per unit of station spacing")
         .real("vertical_slope", 1.5, Range::above(0.0),
               "largest altitude change between stations, per unit of station spacing")
