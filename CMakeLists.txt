@@ -25,6 +25,7 @@ option(COLUMBA_WITH_MPI "Spread campaigns over MPI ranks (framework/campaign)" O
 option(COLUMBA_WITH_OMPL "Build the OMPL planners (plugins/ompl)" ON)
 option(COLUMBA_WITH_PAGMO "Build the pagmo 2 algorithms (plugins/pagmo)" ON)
 option(COLUMBA_WITH_IPOPT "Build the IPOPT refiner (plugins/ipopt)" ON)
+option(COLUMBA_WITH_PYTHON "Build the Python module columba (apps/python; pybind11, numpy)" ON)
 
 # Our warnings, linked PRIVATE to every target of this tree (see the end of this file), so that
 # neither a third party building against the SDK nor Eigen's headers inherit them.
@@ -102,6 +103,7 @@ set(MPI_CXX_SKIP_MPICXX ON CACHE BOOL "Skip the MPI C++ bindings")
 columba_optional_dependency(MPI MPI COMPONENTS CXX)
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(ColumbaPython)
 include(ColumbaPlugin)
 
 add_subdirectory(framework)

@@ -1,1 +1,4 @@
 add_subdirectory(columba)
+if(COLUMBA_HAVE_PYTHON)
+  add_subdirectory(python)
+endif()

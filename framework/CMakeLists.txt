@@ -6,6 +6,7 @@ add_custom_target(columba_commit
   COMMENT "Recording the git commit")
 
 add_library(columba_framework SHARED
+  src/batch_form.cpp
   src/budget.cpp
   src/context.cpp
   src/eigen_abi.cpp

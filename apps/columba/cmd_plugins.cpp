@@ -106,16 +106,8 @@ void list_plugins(const Registry& registry) {
   std::cout << '\n';
 }
 
-const ComponentInfo& find_any(const Registry& registry, const std::string& name) {
-  for (const auto& c : registry.components())
-    if (c.name == name) return c;
-  std::string known;
-  for (const auto& c : registry.components()) known += (known.empty() ? "" : ", ") + c.name;
-  throw usage_error("unknown plugin '" + name + "'; available: " + known);
-}
-
 void show_plugin(const Registry& registry, const std::string& name) {
-  const ComponentInfo& c = find_any(registry, name);
+  const ComponentInfo& c = registry.find_any(name);
   std::cout << c.name << " (" << to_string(c.kind) << ", version " << c.version << ")\n"
             << c.summary << "\nfile: " << c.file.string() << "\n\n";
   if (c.options.specs().empty()) {

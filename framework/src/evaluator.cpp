@@ -6,6 +6,7 @@
 #include <sstream>
 #include <vector>
 
+#include "columba/batch_form.hpp"
 #include "columba/error.hpp"
 
 namespace columba {
@@ -31,6 +32,24 @@ auto guarded(const Problem& problem, ConstVectorRef x, Call&& call) {
     throw Error("problem '" + problem.name() + "' failed at x = " + point_text(x) + ": " +
                 e.what());
   }
+}
+
+// One call into a problem's batch form, guarded like a single call; the message names the batch's
+// size, as no one point is to blame.
+template <class Call>
+void guarded_batch(const Problem& problem, Eigen::Index size, Call&& call) {
+  try {
+    call();
+  } catch (const std::exception& e) {
+    throw Error("problem '" + problem.name() + "' failed on a batch of " + std::to_string(size) +
+                " points: " + e.what());
+  }
+}
+
+// Whether a batch may start under a time budget: as ColumnGate lets the first column through,
+// a batch runs when the time is left or when it holds the run's first evaluation.
+bool batch_may_start(const Evaluator& evaluator, bool timed) {
+  return !timed || evaluator.evaluations() == 0 || !evaluator.time_up();
 }
 
 // A single call into the problem: guarded, and timed when the run times the cost. (A batch's
@@ -222,6 +241,25 @@ void Evaluator::evaluate_constrained_batch(const Population& population, VectorR
   Vector costs = Vector::Constant(n, std::numeric_limits<double>::infinity());
   objectives.setConstant(std::numeric_limits<double>::infinity());
   violations.setConstant(std::numeric_limits<double>::infinity());
+  if (const BatchForm* batch = batch_form(problem_)) {
+    if (k == 0 || !batch_may_start(*this, budget_.seconds.has_value())) return;
+    auto g = constraint_scratch_.leftCols(k);
+    guarded_batch(problem_, k, [&] {
+      const CostClock clock(*this);
+      batch->evaluate_constrained_batch(population.leftCols(k), objectives.head(k), costs.head(k),
+                                        g);
+    });
+    evaluations_ += k;
+    for (Eigen::Index j = 0; j < k; ++j) {
+      const auto column = population.col(j);
+      costs[j] = checked(costs[j], column);
+      objectives[j] = checked(objectives[j], column);
+      check_constrained(g.col(j), column);
+      violations[j] = violation(g.col(j));
+      consider(costs[j], column, violations[j] == 0.0);
+    }
+    return;
+  }
   ColumnGate gate(*this, budget_.seconds.has_value(), k);
   auto evaluate_column = [&](std::size_t jj) {
     if (!gate.open(jj)) return;
@@ -269,6 +307,19 @@ void Evaluator::evaluate_batch(const Population& population, VectorRef costs) {
   const auto n = population.cols();
   const auto k = static_cast<Eigen::Index>(std::min<std::int64_t>(n, remaining()));
   costs.setConstant(std::numeric_limits<double>::infinity());
+  if (const BatchForm* batch = batch_form(problem_)) {
+    if (k == 0 || !batch_may_start(*this, budget_.seconds.has_value())) return;
+    guarded_batch(problem_, k, [&] {
+      const CostClock clock(*this);
+      batch->evaluate_batch(population.leftCols(k), costs.head(k));
+    });
+    evaluations_ += k;
+    for (Eigen::Index j = 0; j < k; ++j) {
+      costs[j] = checked(costs[j], population.col(j));
+      consider(costs[j], population.col(j));
+    }
+    return;
+  }
   ColumnGate gate(*this, budget_.seconds.has_value(), k);
   auto evaluate_column = [&](std::size_t j) {
     if (!gate.open(j)) return;

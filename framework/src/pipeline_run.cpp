@@ -164,11 +164,17 @@ Budget stage_budget(const PipelineSpec& spec, std::size_t k, const Budget& left)
 
 PipelineResult run_pipeline(const Registry& registry, const Problem& problem,
                             const PipelineSpec& spec, const RunSettings& settings) {
+  return run_pipeline(registry, problem, spec, settings, {});
+}
+
+PipelineResult run_pipeline(const Registry& registry, const Problem& problem,
+                            const PipelineSpec& spec, const RunSettings& settings,
+                            const std::vector<Vector>& first_start) {
   if (spec.stages.empty()) throw usage_error("empty pipeline");
   std::vector<std::shared_ptr<Solver>> solvers;
   for (std::size_t k = 0; k < spec.stages.size(); ++k) {
     solvers.push_back(registry.make_solver(spec.stages[k].solver, spec.stages[k].options));
-    check_requirements(*solvers.back(), problem, k > 0);
+    check_requirements(*solvers.back(), problem, k > 0 || !first_start.empty());
   }
   const Budget total = spec.budget.tightened_by(settings.budget);
   const auto clock_start = std::chrono::steady_clock::now();
@@ -190,8 +196,8 @@ PipelineResult run_pipeline(const Registry& registry, const Problem& problem,
     RunSettings stage_settings = settings;
     stage_settings.seed = k == 0 ? settings.seed : derive_seed(settings.seed, {"stage"}, k);
     stage_settings.budget = stage_budget(spec, k, left);
-    std::vector<Vector> start;
-    std::vector<double> start_costs;
+    std::vector<Vector> start = k == 0 ? first_start : std::vector<Vector>();
+    std::vector<double> start_costs(start.size(), std::numeric_limits<double>::infinity());
     if (k > 0) {
       start.push_back(result.best_x);
       start_costs.push_back(result.best_cost);

@@ -38,7 +38,7 @@ nlohmann::json plugin_versions(const Registry& registry, const RunDescription& r
                        {"version", info.version},
                        {"file", info.file.filename().string()}});
   };
-  add(ComponentKind::problem, run.problem);
+  if (run.problem_is_plugin) add(ComponentKind::problem, run.problem);
   for (const auto& stage : run.pipeline.stages) add(ComponentKind::solver, stage.solver);
   return plugins;
 }
@@ -73,7 +73,10 @@ nlohmann::json make_run_record(const Registry& registry, const Problem& problem,
   record["budget"] = to_json(run.budget);
   record["options"] = {
       {"problem",
-       registry.resolve_options(ComponentKind::problem, run.problem, run.problem_options).json()},
+       run.problem_is_plugin
+           ? registry.resolve_options(ComponentKind::problem, run.problem, run.problem_options)
+                 .json()
+           : run.problem_options},
       {"solver", solver_options},
       {"pipeline_budget", to_json(run.pipeline.budget)}};
   record["plugins"] = plugin_versions(registry, run);

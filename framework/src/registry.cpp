@@ -262,6 +262,15 @@ const ComponentInfo& Registry::find(ComponentKind kind, const std::string& name)
   return impl_->entry(kind, name).info;
 }
 
+const ComponentInfo& Registry::find_any(const std::string& name) const {
+  const auto& all = components();
+  for (const auto& c : all)
+    if (c.name == name) return c;
+  std::string known;
+  for (const auto& c : all) known += (known.empty() ? "" : ", ") + c.name;
+  throw usage_error("unknown plugin '" + name + "'; available: " + known);
+}
+
 std::vector<std::string> Registry::names(ComponentKind kind) const {
   const std::lock_guard lock(impl_->mutex);
   std::vector<std::string> names;

@@ -14,6 +14,7 @@ columba_add_test(framework_test
     evaluator_test.cpp
     cost_timing_test.cpp
     constrained_evaluator_test.cpp
+    batch_form_test.cpp
     sparse_jacobian_test.cpp
     context_test.cpp
     pipeline_spec_test.cpp

@@ -2,6 +2,7 @@
 // Everything a plugin or an application needs, in one include.
 
 #include "columba/abi.hpp"
+#include "columba/batch_form.hpp"
 #include "columba/budget.hpp"
 #include "columba/context.hpp"
 #include "columba/error.hpp"

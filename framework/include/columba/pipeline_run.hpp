@@ -61,6 +61,13 @@ struct PipelineResult {
 // requirements checked, before the first stage starts.
 PipelineResult run_pipeline(const Registry& registry, const Problem& problem,
                             const PipelineSpec& spec, const RunSettings& settings);
+// The same with the first stage started from `start` (a global solver seeds its population with
+// the points, a local one refines the first; a stage with "starts" refines several), as a later
+// stage starts from the previous one's points. Empty: a cold start, exactly the call above. The
+// points are not evaluated beforehand, so the first stage's cost_in stays +inf.
+PipelineResult run_pipeline(const Registry& registry, const Problem& problem,
+                            const PipelineSpec& spec, const RunSettings& settings,
+                            const std::vector<Vector>& start);
 
 nlohmann::json to_json(const StageResult& stage);
 

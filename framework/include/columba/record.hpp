@@ -22,6 +22,9 @@ struct RunDescription {
   std::uint64_t seed = 1;
   Budget budget;
   int threads = 1;
+  // False for a problem that is no plugin (a class written in Python): it is recorded by its
+  // name and problem_options as given, and left out of "plugins".
+  bool problem_is_plugin = true;
 };
 
 nlohmann::json make_run_record(const Registry& registry, const Problem& problem,

@@ -68,6 +68,9 @@ class Registry {
 
   // The component of that kind and name; a usage error listing the known ones otherwise.
   const ComponentInfo& find(ComponentKind kind, const std::string& name) const;
+  // The component of either kind with that name (the first listed, when a problem and a solver
+  // share it); a usage error listing every name otherwise. Opens every file, as components() does.
+  const ComponentInfo& find_any(const std::string& name) const;
   // The names of that kind, from the index where there is one (no file is opened).
   std::vector<std::string> names(ComponentKind kind) const;
 
