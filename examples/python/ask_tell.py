@@ -27,8 +27,9 @@ def simulate(points):
 
 
 def main(budget=2000):
-    opt = columba.AskTell("pso -> nlopt:LN_BOBYQA", [(-1.0, 1.0)] * 4, seed=3,
-                          budget_evals=budget, options={"1.population": 40})
+    opt = columba.AskTell(f"pso[evaluations={budget * 3 // 4}] -> nlopt:LN_BOBYQA",
+                          [(-1.0, 1.0)] * 4, seed=3, budget_evals=budget,
+                          options={"1.population": 40})
     batches = 0
     while not opt.done:
         points = opt.ask()  # one row per point the solver waits for

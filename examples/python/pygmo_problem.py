@@ -32,13 +32,15 @@ class Rastrigin:
         return "Rastrigin"
 
 
-def main(budget=30000):
+def main(budget=30000, swarm=25000):
     problem = columba.Problem(Rastrigin(10))
-    swarm = columba.run(problem, "aoqpio", seed=1, budget_evals=budget)
-    print(f"AOQPIO:          cost {swarm.cost:.6g} after {swarm.evaluations} evaluations")
-    hybrid = columba.run(problem, "aoqpio -> nlopt:LD_LBFGS", seed=1, budget_evals=budget)
+    alone = columba.run(problem, "aoqpio", seed=1, budget_evals=budget)
+    print(f"AOQPIO:          cost {alone.cost:.6g} after {alone.evaluations} evaluations")
+    hybrid = columba.run(problem, f"aoqpio[evaluations={swarm}] -> nlopt:LD_LBFGS", seed=1,
+                         budget_evals=budget)
     for stage in hybrid.stages:
-        print(f"  {stage['solver']:<16} {stage['cost_in']} -> {stage['cost_out']:.6g}")
+        start = "cold start" if stage["cost_in"] is None else f"{stage['cost_in']:.6g}"
+        print(f"  {stage['solver']:<16} {start} -> {stage['cost_out']:.6g}")
     print(f"AOQPIO + L-BFGS: cost {hybrid.cost:.6g} at x = {np.round(hybrid.x, 6)}")
     return hybrid
 

@@ -13,7 +13,7 @@ CAMPAIGN = {
     "problems": [{"label": "sphere3", "problem": "sphere", "options": {"dim": 3}}],
     "pipelines": [{"label": "PSO", "solver": "pso", "options": {"population": 10,
                                                                 "iterations": 10}},
-                  {"label": "AOQPIO", "solver": "aoqpio", "options": {"N": 10, "Nc1": 10,
+                  {"label": "AOQPIO", "solver": "aoqpio", "options": {"population": 10, "Nc1": 10,
                                                                       "Nc2": 15}}],
 }
 

@@ -14,7 +14,7 @@ def example(source_dir, name):
 
 
 def test_pygmo_problem(source_dir, capsys):
-    result = example(source_dir, "pygmo_problem").main(budget=6000)
+    result = example(source_dir, "pygmo_problem").main(budget=6000, swarm=5000)
     assert result.stages[1]["evaluations"] > 0
     assert "AOQPIO + L-BFGS" in capsys.readouterr().out
 

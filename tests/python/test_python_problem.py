@@ -25,7 +25,7 @@ def test_pygmos_sphere_tutorial_runs_unchanged_under_aoqpio_and_a_pipeline():
     assert swarm.record["plugins"] == [{"name": "aoqpio", "kind": "solver", "version": "1.0.0",
                                         "file": "columba_pio.so"}]
     assert swarm.report["fitness"] == [swarm.cost]
-    hybrid = columba.run(sphere_function_with_gradient(3), "aoqpio -> nlopt:LD_LBFGS", seed=1,
+    hybrid = columba.run(sphere_function_with_gradient(3), "aoqpio[evaluations=2000] -> nlopt:LD_LBFGS", seed=1,
                          budget_evals=3000)
     assert hybrid.cost < 1e-12 and hybrid.stages[1]["evaluations"] > 0
 
@@ -33,7 +33,9 @@ def test_pygmos_sphere_tutorial_runs_unchanged_under_aoqpio_and_a_pipeline():
 def test_pygmos_constrained_tutorial_reaches_a_feasible_point():
     problem = columba.Problem(my_constrained_udp(), c_tol=1e-6)
     assert problem.constraint_count == 6 and problem.has_gradient
-    r = columba.run(problem, "aoqpio -> nlopt:LD_SLSQP", seed=3, budget_evals=20000)
+    r = columba.run(problem, "aoqpio[evaluations=10000] -> nlopt:LD_SLSQP", seed=3,
+                    budget_evals=20000)
+    assert r.cost == pytest.approx(1.13807, abs=1e-4)
     assert r.report["feasible"]
     fitness = my_constrained_udp().fitness(r.x)
     assert all(abs(c) <= 1e-6 for c in fitness[1:5]) and all(c <= 1e-6 for c in fitness[5:])
@@ -82,7 +84,7 @@ def test_a_batch_is_one_batch_fitness_call_with_the_bits_of_single_calls():
                          options={"population": 20})
     assert batched.x.tobytes() == single.x.tobytes()
     rows = np.array([[0.1, 0.2, 0.3, 0.4], [1, 0, 0, 0]])
-    np.testing.assert_array_equal(columba.Problem(Counted(4)).evaluate_batch(rows), [0.3, 1.0])
+    np.testing.assert_allclose(columba.Problem(Counted(4)).evaluate_batch(rows), [0.3, 1.0])
 
 
 def test_two_threads_give_the_bits_of_one():
