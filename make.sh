@@ -24,6 +24,8 @@ readonly PACKAGES=(
   nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   libgdal-dev gdal-bin proj-bin gnuplot-nox libopenmpi-dev openmpi-bin libompl-dev ompl-demos
   libpagmo-dev coinor-libipopt-dev clang-14 libclang-rt-14-dev
+  pybind11-dev python3-dev python3-numpy python3-scipy python3-pandas python3-pytest
+  python3-matplotlib
 )
 readonly BUILD_DIR=build
 # The sanitizer and fuzzer build: clang 14 (libFuzzer, and ASan's leak checker), -O1 -g so that

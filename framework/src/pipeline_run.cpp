@@ -102,6 +102,23 @@ std::optional<Result> run_stage(const Problem& problem, Solver& solver,
   return out;
 }
 
+// The points a stage after the first starts from: the previous stage's best and, for a
+// multi-start stage, its candidates after it, with their costs.
+struct StagePoints {
+  std::vector<Vector> points;
+  std::vector<double> costs;
+};
+
+StagePoints points_after(const Result& previous, int starts) {
+  StagePoints out{{previous.best_x}, {previous.best_cost}};
+  if (starts > 1) {
+    out.points.insert(out.points.end(), previous.candidates.begin(), previous.candidates.end());
+    out.costs.insert(out.costs.end(), previous.candidate_costs.begin(),
+                     previous.candidate_costs.end());
+  }
+  return out;
+}
+
 // A stage's row before it runs: who it is, and cost_out = cost_in until it improves on it.
 StageResult describe_stage(const Registry& registry, const StageSpec& spec, const Solver& solver,
                            double cost_in) {
@@ -196,20 +213,14 @@ PipelineResult run_pipeline(const Registry& registry, const Problem& problem,
     RunSettings stage_settings = settings;
     stage_settings.seed = k == 0 ? settings.seed : derive_seed(settings.seed, {"stage"}, k);
     stage_settings.budget = stage_budget(spec, k, left);
-    std::vector<Vector> start = k == 0 ? first_start : std::vector<Vector>();
-    std::vector<double> start_costs(start.size(), std::numeric_limits<double>::infinity());
-    if (k > 0) {
-      start.push_back(result.best_x);
-      start_costs.push_back(result.best_cost);
-      if (spec.stages[k].starts > 1) {
-        start.insert(start.end(), result.candidates.begin(), result.candidates.end());
-        start_costs.insert(start_costs.end(), result.candidate_costs.begin(),
-                           result.candidate_costs.end());
-      }
-    }
+    const StagePoints start =
+        k == 0
+            ? StagePoints{first_start, std::vector<double>(first_start.size(),
+                                                           std::numeric_limits<double>::infinity())}
+            : points_after(result, spec.stages[k].starts);
     std::vector<StartResult> starts;
-    const auto ran = run_stage(problem, *solvers[k], start, start_costs, spec.stages[k].starts,
-                               stage_settings, starts);
+    const auto ran = run_stage(problem, *solvers[k], start.points, start.costs,
+                               spec.stages[k].starts, stage_settings, starts);
     if (!ran) {
       record.not_run = "its " + std::to_string(spec.stages[k].starts) +
                        " starts would get less than one evaluation each";

@@ -21,17 +21,13 @@ namespace {
 
 using ::testing::HasSubstr;
 
-// g(x) = x_0 - 0.5 <= 0; cost = f + 10 * max(0, g); f = |x|^2 (or NaN where x_0 > 0.9).
-double objective(ConstVectorRef x) {
-  return x[0] > 0.9 ? std::numeric_limits<double>::quiet_NaN() : x.squaredNorm();
-}
-double cost_of(ConstVectorRef x) { return objective(x) + 10.0 * std::max(0.0, x[0] - 0.5); }
-
-// The same problem with or without a batch form, counting its calls.
+// The same problem with or without a batch form, counting its calls: f = |x|^2 (NaN where
+// x_0 > nan_above), g(x) = x_0 - 0.5 <= 0, cost = f + 10 * max(0, g).
 class Quadratic : public Problem {
  public:
-  explicit Quadratic(Eigen::Index dimension)
-      : bounds_{Vector::Constant(dimension, -1.0), Vector::Constant(dimension, 1.0)} {}
+  explicit Quadratic(Eigen::Index dimension, double nan_above = 2.0)
+      : bounds_{Vector::Constant(dimension, -1.0), Vector::Constant(dimension, 1.0)},
+        nan_above_(nan_above) {}
   std::string name() const override { return "quadratic"; }
   const Bounds& bounds() const override { return bounds_; }
   double evaluate(ConstVectorRef x) const override {
@@ -47,8 +43,15 @@ class Quadratic : public Problem {
   }
   mutable std::atomic<long> single_calls{0};
 
+ protected:
+  double objective(ConstVectorRef x) const {
+    return x[0] > nan_above_ ? std::numeric_limits<double>::quiet_NaN() : x.squaredNorm();
+  }
+  double cost_of(ConstVectorRef x) const { return objective(x) + 10.0 * std::max(0.0, x[0] - 0.5); }
+
  private:
   Bounds bounds_;
+  double nan_above_;
 };
 
 class BatchQuadratic final : public Quadratic, public BatchForm {
@@ -124,7 +127,7 @@ TEST(BatchForm, AConstrainedPopulationIsOneCallWithTheSameObjectivesAndViolation
 TEST(BatchForm, ABadCostInABatchIsTheSameErrorNamingThePoint) {
   Population p = points(2, 5);
   p(0, 3) = 0.95;  // objective NaN there
-  BatchQuadratic batch(2);
+  BatchQuadratic batch(2, 0.9);
   Evaluator evaluator(batch, {}, nullptr);
   const Error e = test::expect_error([&] { evaluator.evaluate_batch(p); });
   EXPECT_THAT(e.what(), HasSubstr("problem 'quadratic' returned NaN at x = [0.94999999999999996"));

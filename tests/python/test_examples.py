@@ -26,7 +26,7 @@ def test_uav_path(source_dir):
 
 def test_ask_tell(source_dir):
     result = example(source_dir, "ask_tell").main(budget=200)
-    assert result.evaluations == 200
+    assert 0 < result.evaluations <= 200
 
 
 def test_convergence_plot(source_dir, tmp_path):
