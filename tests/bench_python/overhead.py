@@ -60,7 +60,7 @@ def columba_outside(problem_class):
     return (total - timer.inside) / result.evaluations, result.evaluations, total
 
 
-def scipy_outside(evaluations):
+def scipy_outside(evaluations, updating):
     timer = Timed()
     sphere = ScalarSphere(timer)
     popsize = 5  # 5 x 30 = 150 points per generation, AOQPIO's N
@@ -68,9 +68,21 @@ def scipy_outside(evaluations):
     start = time.perf_counter()
     result = scipy.optimize.differential_evolution(
         lambda x: sphere.fitness(x)[0], [(-100.0, 100.0)] * DIM, popsize=popsize,
-        maxiter=generations, tol=0, polish=False, seed=1, init="random")
+        maxiter=generations, tol=0, polish=False, seed=1, init="random", updating=updating)
     total = time.perf_counter() - start
     return (total - timer.inside) / result.nfev, result.nfev, total
+
+
+def loop_outside(evaluations):
+    """The reference: a plain Python loop calling the same fitness on random points."""
+    timer = Timed()
+    sphere = ScalarSphere(timer)
+    points = np.random.default_rng(1).uniform(-100, 100, (evaluations, DIM))
+    start = time.perf_counter()
+    for x in points:
+        sphere.fitness(x)
+    total = time.perf_counter() - start
+    return (total - timer.inside) / evaluations, evaluations, total
 
 
 def main():
@@ -83,20 +95,28 @@ def main():
         runs = [measure() for _ in range(repeats)]
         figures[name] = (statistics.median(r[0] for r in runs), runs[0][1],
                          statistics.median(r[2] for r in runs))
-    runs = [scipy_outside(figures["scalar"][1]) for _ in range(repeats)]
-    figures["scipy"] = (statistics.median(r[0] for r in runs), runs[0][1],
-                        statistics.median(r[2] for r in runs))
+    evaluations = figures["scalar"][1]
+    for name, measure in (("scipy", lambda: scipy_outside(evaluations, "immediate")),
+                          ("scipy_deferred", lambda: scipy_outside(evaluations, "deferred")),
+                          ("loop", lambda: loop_outside(evaluations))):
+        runs = [measure() for _ in range(repeats)]
+        figures[name] = (statistics.median(r[0] for r in runs), runs[0][1],
+                         statistics.median(r[2] for r in runs))
     rows = [("AOQPIO, batch_fitness (numpy)", "batch", "<= 1 us"),
             ("AOQPIO, scalar fitness", "scalar", "<= 3 us"),
-            ("SciPy differential_evolution, scalar", "scipy", "")]
+            ("SciPy differential_evolution, scalar (updating='immediate', its default)",
+             "scipy", ""),
+            ("SciPy differential_evolution, scalar (updating='deferred')", "scipy_deferred", ""),
+            ("reference: a Python loop calling the same fitness", "loop", "")]
     print("| sphere-30 in Python | evaluations | run (s) | outside the function per "
           "evaluation | goal |")
     print("|---|---|---|---|---|")
     for label, key, goal in rows:
         outside, evaluations, total = figures[key]
         print(f"| {label} | {evaluations} | {total:.3f} | {outside * 1e6:.2f} us | {goal} |")
-    ratio = figures["scalar"][0] / figures["scipy"][0]
-    print(f"\nColumba's scalar overhead / SciPy's: {ratio:.3f} (goal <= 0.5)")
+    for key in ("scipy", "scipy_deferred"):
+        ratio = figures["scalar"][0] / figures[key][0]
+        print(f"\nColumba's scalar overhead / SciPy's ({key}): {ratio:.3f} (goal <= 0.5)")
 
 
 if __name__ == "__main__":
