@@ -219,3 +219,22 @@ def test_a_bad_fitness_value_stops_the_run_with_a_run_error():
         columba.run(Short(2), "pso", seed=1, budget_evals=100)
     with pytest.raises(columba.RunError, match=r"'Sphere Function' returned NaN at x ="):
         columba.run(NotANumber(2), "pso", seed=1, budget_evals=100)
+
+
+def test_has_methods_returning_false_withdraw_a_capability_as_in_pygmo():
+    class Withdrawn(sphere_function_batch):
+        def gradient(self, x):
+            return 2 * x
+
+        def has_gradient(self):
+            return False
+
+        def batch_fitness(self, dvs):
+            raise AssertionError("batch_fitness withdrawn, never called")
+
+        def has_batch_fitness(self):
+            return False
+
+    problem = columba.Problem(Withdrawn(2))
+    assert not problem.has_gradient
+    assert columba.run(problem, "pso", seed=1, budget_evals=300).evaluations == 300

@@ -13,6 +13,18 @@ std::string type_name(py::handle object) {
   return py::str(py::type::handle_of(object).attr("__name__"));
 }
 
+}  // namespace
+
+// pygmo's rule: a UDP offers `method` when it has it, unless it also has has_<method>() and that
+// returns False.
+bool offers(const py::object& udp, const std::string& method) {
+  if (!py::hasattr(udp, method.c_str())) return false;
+  const std::string probe = "has_" + method;
+  return !py::hasattr(udp, probe.c_str()) || udp.attr(probe.c_str())().cast<bool>();
+}
+
+namespace {
+
 // get_nec(), get_nic(), get_nobj(), get_nix(): the method's count, or `absent` without one.
 Eigen::Index count_of(const py::object& udp, const char* method, Eigen::Index absent,
                       const std::string& who) {
@@ -66,7 +78,7 @@ std::vector<std::pair<Eigen::Index, Eigen::Index>> sparsity_of(const py::object&
                                                                Eigen::Index n,
                                                                const std::string& who) {
   std::vector<std::pair<Eigen::Index, Eigen::Index>> entries;
-  if (!py::hasattr(udp, "gradient_sparsity")) return entries;
+  if (!offers(udp, "gradient_sparsity")) return entries;
   for (py::handle entry : udp.attr("gradient_sparsity")()) {
     const auto pair = entry.cast<std::pair<long long, long long>>();
     if (pair.first < 0 || pair.first >= layout.size() || pair.second < 0 || pair.second >= n)
@@ -124,7 +136,7 @@ PythonProblem::PythonProblem(py::object udp, py::handle c_tol, double penalty)
   if (!(penalty >= 0.0) || !std::isfinite(penalty))
     throw usage_error(who + ": penalty must be finite and >= 0, got " + std::to_string(penalty));
   layout_ = FitnessLayout(nec, nic, tolerances_of(c_tol, nec + nic, who), penalty);
-  has_gradient_ = py::hasattr(udp_, "gradient");
+  has_gradient_ = offers(udp_, "gradient");
   if (has_gradient_) gradient_sparsity_ = sparsity_of(udp_, layout_, dimension(), who);
 }
 
@@ -236,7 +248,7 @@ void PythonBatchProblem::evaluate_constrained_batch(Eigen::Ref<const Population>
 
 std::shared_ptr<PythonProblem> make_python_problem(py::object udp, py::handle c_tol,
                                                    double penalty) {
-  if (py::hasattr(udp, "batch_fitness"))
+  if (offers(udp, "batch_fitness"))
     return std::make_shared<PythonBatchProblem>(std::move(udp), c_tol, penalty);
   return std::make_shared<PythonProblem>(std::move(udp), c_tol, penalty);
 }

@@ -91,7 +91,12 @@ class PythonBatchProblem final : public PythonProblem, public BatchForm {
                                   Eigen::Ref<Eigen::MatrixXd> constraints) const override;
 };
 
-// The Python problem for a pygmo-style object: a PythonBatchProblem when it has batch_fitness.
+// Whether a pygmo-style object offers `method` (gradient, gradient_sparsity, batch_fitness):
+// it has it, and has_<method>(), where it has one, returns True (pygmo's rule).
+bool offers(const py::object& udp, const std::string& method);
+
+// The Python problem for a pygmo-style object: a PythonBatchProblem when it offers
+// batch_fitness.
 std::shared_ptr<PythonProblem> make_python_problem(py::object udp, py::handle c_tol,
                                                    double penalty);
 
