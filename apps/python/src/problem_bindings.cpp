@@ -58,8 +58,9 @@ ProblemHandle make_handle(py::object what, const py::kwargs& options) {
   return python_problem(std::move(what), c_tol, penalty);
 }
 
-// A direct call into the problem: a Python exception propagates as it is (and no longer waits
-// for a run to unwind), a plugin's failure becomes a RunError naming the problem.
+// A direct call into the problem: a Python exception propagates as it is (and is forgotten by the
+// problem, which keeps one only while a run unwinds), a plugin's failure becomes a RunError
+// naming the problem.
 template <class Call>
 auto direct(const ProblemHandle& handle, Call&& call) {
   try {
