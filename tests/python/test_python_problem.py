@@ -234,3 +234,30 @@ def test_has_methods_returning_false_withdraw_a_capability_as_in_pygmo():
     problem = columba.Problem(Withdrawn(2))
     assert not problem.has_gradient
     assert columba.run(problem, "pso", seed=1, budget_evals=300).evaluations == 300
+
+
+def test_a_time_budget_stops_a_python_problems_run():
+    class Slow(sphere_function_batch):
+        def batch_fitness(self, dvs):
+            time.sleep(0.01)
+            return super().batch_fitness(dvs)
+
+    start = time.monotonic()
+    r = columba.run(Slow(3), "pso", seed=1, budget_seconds=0.3, options={"population": 10})
+    assert r.stop_reason == "seconds" and time.monotonic() - start < 1.0
+
+
+def test_a_direct_call_raises_the_functions_exception_and_the_next_call_works():
+    class Once(sphere_function):
+        raised = False
+
+        def fitness(self, x):
+            if not Once.raised:
+                Once.raised = True
+                raise Failing("first call")
+            return [sum(x * x)]
+
+    problem = columba.Problem(Once(2))
+    with pytest.raises(Failing, match="first call"):
+        problem.evaluate([1.0, 1.0])
+    assert problem.evaluate([1.0, 1.0]) == 2.0
