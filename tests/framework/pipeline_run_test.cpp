@@ -77,6 +77,23 @@ TEST(RunPipeline, LaterStagesGetDerivedSeedsAndStartFromTheBestSoFar) {
   EXPECT_EQ(out.result.best_cost, std::min(one.best_cost, two.best_cost));
 }
 
+TEST(RunPipeline, TheFirstStageStartsFromGivenPointsAsALaterStageWould) {
+  const Vector start = Vector::Constant(3, 0.25);
+  RunSettings settings;
+  settings.seed = 9;
+  const PipelineResult out =
+      run_pipeline(registry(), sphere(), spec_of("random_search"), settings, {start});
+  const auto solver = registry().make_solver("random_search", {{"batch", 5}, {"iterations", 4}});
+  const Result plain = run_solver(sphere(), *solver, {start}, settings);
+  EXPECT_EQ(out.result.best_x, plain.best_x);
+  EXPECT_EQ(out.result.evaluations, 21);  // the start, then 4 batches of 5
+  EXPECT_LE(out.result.best_cost, sphere().evaluate(start));
+  EXPECT_EQ(out.stages[0].cost_in, std::numeric_limits<double>::infinity());  // not evaluated
+  const PipelineResult cold =
+      run_pipeline(registry(), sphere(), spec_of("random_search"), settings, {});
+  EXPECT_EQ(cold.result.best_x, run(spec_of("random_search")).result.best_x);
+}
+
 TEST(RunPipeline, AStageThatMakesThingsWorseIsRecordedButItsPointIsNotKept) {
   const PipelineResult out = run(spec_of("random_search -> far_corner"));
   ASSERT_EQ(out.stages.size(), 2u);

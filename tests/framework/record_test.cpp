@@ -169,6 +169,23 @@ TEST(Trace, RoundTripsThroughJsonAndWritesCsvWithAHeader) {
   EXPECT_THAT(e.what(), HasSubstr("cannot write trace file"));
 }
 
+TEST(RunRecord, AProblemThatIsNoPluginIsRecordedByNameAndOptionsAsGiven) {
+  const test::FunctionProblem problem("from_python", 2, test::sum_of_squares);
+  RunDescription run;
+  run.problem = "from_python";
+  run.problem_options = {{"c_tol", {0.0}}, {"penalty", 1e6}};
+  run.problem_is_plugin = false;
+  run.pipeline = parse_pipeline("random_search");
+  run.pipeline.stages[0].options = {{"batch", 3}, {"iterations", 2}};
+  RunSettings settings;
+  const PipelineResult out = run_pipeline(registry(), problem, run.pipeline, settings);
+  const nlohmann::json record = make_run_record(registry(), problem, run, out);
+  EXPECT_EQ(record["problem"], "from_python");
+  EXPECT_EQ(record["options"]["problem"], run.problem_options);
+  ASSERT_EQ(record["plugins"].size(), 1u);
+  EXPECT_EQ(record["plugins"][0]["name"], "random_search");
+}
+
 TEST(StopReasons, RoundTripThroughTheirNames) {
   for (const StopReason reason :
        {StopReason::finished, StopReason::converged, StopReason::evaluations,
