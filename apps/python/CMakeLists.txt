@@ -13,7 +13,8 @@ set(COLUMBA_PYTHON_INSTALL_DIR ${columba_python_site} CACHE STRING
     "Where the columba package is installed, relative to the prefix")
 set(COLUMBA_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/columba)
 
-pybind11_add_module(columba_python MODULE
+# NO_EXTRAS: no link-time optimisation (the calls that matter go into libcolumba) and no strip.
+pybind11_add_module(columba_python MODULE NO_EXTRAS
   src/ask_tell.cpp
   src/asked_problem.cpp
   src/campaign_bindings.cpp
