@@ -26,6 +26,7 @@ option(COLUMBA_WITH_OMPL "Build the OMPL planners (plugins/ompl)" ON)
 option(COLUMBA_WITH_PAGMO "Build the pagmo 2 algorithms (plugins/pagmo)" ON)
 option(COLUMBA_WITH_IPOPT "Build the IPOPT refiner (plugins/ipopt)" ON)
 option(COLUMBA_WITH_VIEWER "Bundle the page of `columba view` (apps/viewer: Node.js, three.js from npm)" ON)
+option(COLUMBA_WITH_PYTHON "Build the Python module columba (apps/python; pybind11, numpy)" ON)
 
 # Our warnings, linked PRIVATE to every target of this tree (see the end of this file), so that
 # neither a third party building against the SDK nor Eigen's headers inherit them.
@@ -118,6 +119,7 @@ if(COLUMBA_WITH_VIEWER)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(ColumbaPython)
 include(ColumbaPlugin)
 
 add_subdirectory(framework)

@@ -1,2 +1,5 @@
 add_subdirectory(viewer)
 add_subdirectory(columba)
+if(COLUMBA_HAVE_PYTHON)
+  add_subdirectory(python)
+endif()

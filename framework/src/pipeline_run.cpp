@@ -102,6 +102,23 @@ std::optional<Result> run_stage(const Problem& problem, Solver& solver,
   return out;
 }
 
+// The points a stage after the first starts from: the previous stage's best and, for a
+// multi-start stage, its candidates after it, with their costs.
+struct StagePoints {
+  std::vector<Vector> points;
+  std::vector<double> costs;
+};
+
+StagePoints points_after(const Result& previous, int starts) {
+  StagePoints out{{previous.best_x}, {previous.best_cost}};
+  if (starts > 1) {
+    out.points.insert(out.points.end(), previous.candidates.begin(), previous.candidates.end());
+    out.costs.insert(out.costs.end(), previous.candidate_costs.begin(),
+                     previous.candidate_costs.end());
+  }
+  return out;
+}
+
 // A stage's row before it runs: who it is, and cost_out = cost_in until it improves on it.
 StageResult describe_stage(const Registry& registry, const StageSpec& spec, const Solver& solver,
                            double cost_in) {
@@ -164,11 +181,17 @@ Budget stage_budget(const PipelineSpec& spec, std::size_t k, const Budget& left)
 
 PipelineResult run_pipeline(const Registry& registry, const Problem& problem,
                             const PipelineSpec& spec, const RunSettings& settings) {
+  return run_pipeline(registry, problem, spec, settings, {});
+}
+
+PipelineResult run_pipeline(const Registry& registry, const Problem& problem,
+                            const PipelineSpec& spec, const RunSettings& settings,
+                            const std::vector<Vector>& first_start) {
   if (spec.stages.empty()) throw usage_error("empty pipeline");
   std::vector<std::shared_ptr<Solver>> solvers;
   for (std::size_t k = 0; k < spec.stages.size(); ++k) {
     solvers.push_back(registry.make_solver(spec.stages[k].solver, spec.stages[k].options));
-    check_requirements(*solvers.back(), problem, k > 0);
+    check_requirements(*solvers.back(), problem, k > 0 || !first_start.empty());
   }
   const Budget total = spec.budget.tightened_by(settings.budget);
   const auto clock_start = std::chrono::steady_clock::now();
@@ -190,20 +213,14 @@ PipelineResult run_pipeline(const Registry& registry, const Problem& problem,
     RunSettings stage_settings = settings;
     stage_settings.seed = k == 0 ? settings.seed : derive_seed(settings.seed, {"stage"}, k);
     stage_settings.budget = stage_budget(spec, k, left);
-    std::vector<Vector> start;
-    std::vector<double> start_costs;
-    if (k > 0) {
-      start.push_back(result.best_x);
-      start_costs.push_back(result.best_cost);
-      if (spec.stages[k].starts > 1) {
-        start.insert(start.end(), result.candidates.begin(), result.candidates.end());
-        start_costs.insert(start_costs.end(), result.candidate_costs.begin(),
-                           result.candidate_costs.end());
-      }
-    }
+    const StagePoints start =
+        k == 0
+            ? StagePoints{first_start, std::vector<double>(first_start.size(),
+                                                           std::numeric_limits<double>::infinity())}
+            : points_after(result, spec.stages[k].starts);
     std::vector<StartResult> starts;
-    const auto ran = run_stage(problem, *solvers[k], start, start_costs, spec.stages[k].starts,
-                               stage_settings, starts);
+    const auto ran = run_stage(problem, *solvers[k], start.points, start.costs,
+                               spec.stages[k].starts, stage_settings, starts);
     if (!ran) {
       record.not_run = "its " + std::to_string(spec.stages[k].starts) +
                        " starts would get less than one evaluation each";
