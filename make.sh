@@ -48,10 +48,14 @@ as_root() {
 }
 
 # Installed, or provided by an installed package (NodeSource's nodejs provides npm).
+# The lists are read whole before grep looks at them: grep -q stops at the first match, and under
+# pipefail the writer it leaves behind (killed by SIGPIPE) would fail the test.
 package_present() {
-  dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed" && return 0
-  dpkg-query -W -f='${Status} ${Provides}\n' 2>/dev/null |
-    grep "^install ok installed" | grep -qE "[ ,]$1( |,|$)"
+  local status provided
+  status=$(dpkg-query -W -f='${Status}' "$1" 2>/dev/null || true)
+  [ "$status" = "install ok installed" ] && return 0
+  provided=$(dpkg-query -W -f='${Status} ${Provides}\n' 2>/dev/null || true)
+  grep -qE "^install ok installed .*[ ,]$1( |,|$)" <<<"$provided"
 }
 
 install_missing_packages() {
@@ -109,6 +113,9 @@ run_main_job() {
 }
 
 readonly RESULTS_DOCS=docs/results
+# Pages written without figures: the scenario suite's 32 scenarios would bring some 20 MB of
+# figures a page into the tree; `columba plot` or `columba view` draws them from the results.
+readonly RESULTS_WITHOUT_FIGURES=(suite suite-battery)
 
 campaign_names() {
   local file
@@ -152,10 +159,13 @@ run_results() {
   build
   local columba="$BUILD_DIR/bin/columba"
   mkdir -p "$RESULTS_DOCS"
+  local figures
   for name in "${names[@]}"; do
+    figures=()
+    [[ " ${RESULTS_WITHOUT_FIGURES[*]} " == *" $name "* ]] && figures=(--no-figures)
     "$columba" bench "campaigns/$name.json" --out "results/$name"
     "$columba" report "results/$name/results.jsonl" --campaign "campaigns/$name.json" \
-      --out "$RESULTS_DOCS/$name.md" --command "./make.sh results $name"
+      --out "$RESULTS_DOCS/$name.md" --command "./make.sh results $name" "${figures[@]}"
   done
   write_results_index
 }
