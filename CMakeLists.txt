@@ -123,6 +123,7 @@ set(columba_needs_plugins/nlopt NLOPT)
 set(columba_needs_plugins/ompl OMPL)
 set(columba_needs_plugins/pagmo PAGMO)
 set(columba_needs_problems/spso_uav GDAL)
+set(columba_needs_problems/uav_fleet GDAL)
 set(columba_needs_problems/uav_path GDAL)
 
 # Every plugin folder with a CMakeLists.txt builds itself; adding one needs no edit here.

@@ -20,7 +20,7 @@ std::shared_ptr<const Terrain> make_terrain(const Scenario& s) {
   return std::make_shared<RasterTerrain>(read_raster_terrain(spec, s.source), wall);
 }
 
-void check_endpoint(const Model& m, const Point3& p, const char* key) {
+void check_endpoint(const Model& m, const Point3& p, const std::string& key) {
   const Scenario& s = m.scenario;
   if (!m.terrain->defined_at(p.x, p.y)) {
     throw usage_error("scenario '" + s.source + "': key '" + key + "': (" + format_number(p.x) +
@@ -46,7 +46,8 @@ void check_endpoint(const Model& m, const Point3& p, const char* key) {
 
 }  // namespace
 
-Model build_model(Scenario scenario, std::optional<int> waypoints) {
+Model build_model(Scenario scenario, std::optional<int> waypoints,
+                  const std::string& endpoint_parent) {
   Model m;
   m.scenario = std::move(scenario);
   const Scenario& s = m.scenario;
@@ -71,8 +72,8 @@ Model build_model(Scenario scenario, std::optional<int> waypoints) {
   m.clearance = s.clearance;
   m.penalty = s.penalty;
   m.terrain = make_terrain(s);
-  check_endpoint(m, m.start, "start");
-  check_endpoint(m, m.goal, "goal");
+  check_endpoint(m, m.start, JsonReader::child(endpoint_parent, "start"));
+  check_endpoint(m, m.goal, JsonReader::child(endpoint_parent, "goal"));
   return m;
 }
 

@@ -11,6 +11,7 @@
 #include <array>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "scenario.hpp"
@@ -49,7 +50,9 @@ struct Model {
 
 // Builds the model, with `waypoints` overriding the scenario's W when given. Rejects (usage error
 // naming the scenario and the key) a start or goal inside a threat or below terrain + clearance,
-// where no path could be feasible.
-Model build_model(Scenario scenario, std::optional<int> waypoints);
+// where no path could be feasible. endpoint_parent is the object holding start and goal in the
+// file, for those messages ("vehicles[1]" in a fleet's scenario; the root by default).
+Model build_model(Scenario scenario, std::optional<int> waypoints,
+                  const std::string& endpoint_parent = "");
 
 }  // namespace columba::uav

@@ -6,6 +6,7 @@
 
 #include "columba/error.hpp"
 #include "json_reader.hpp"
+#include "scenario_parts.hpp"
 
 namespace columba::uav {
 
@@ -30,22 +31,28 @@ constexpr double kMaxCost = 1e300;
 
 using nlohmann::json;
 
-Point3 read_point(const JsonReader& reader, const json& root, const char* name) {
-  const json& value = reader.array(root, "", name);
+}  // namespace
+
+Point3 read_point(const JsonReader& reader, const json& object, const std::string& parent,
+                  const char* name) {
+  const std::string key = JsonReader::child(parent, name);
+  const json& value = reader.array(object, parent, name);
   if (value.size() != 3) {
-    reader.fail(name, "must be an array of 3 numbers [x, y, z] (got " +
-                          std::to_string(value.size()) + " entries)");
+    reader.fail(key, "must be an array of 3 numbers [x, y, z] (got " +
+                         std::to_string(value.size()) + " entries)");
   }
   double xyz[3];
   for (std::size_t i = 0; i < 3; ++i) {
-    const std::string key = JsonReader::element(name, i);
-    if (!value[i].is_number()) reader.fail(key, "must be a number");
+    const std::string element = JsonReader::element(key, i);
+    if (!value[i].is_number()) reader.fail(element, "must be a number");
     xyz[i] = value[i].get<double>();
-    if (!std::isfinite(xyz[i])) reader.fail(key, "must be finite");
-    reader.require_magnitude(xyz[i], key, kMaxScenarioLength);
+    if (!std::isfinite(xyz[i])) reader.fail(element, "must be finite");
+    reader.require_magnitude(xyz[i], element, kMaxScenarioLength);
   }
   return {xyz[0], xyz[1], xyz[2]};
 }
+
+namespace {
 
 std::array<double, 2> read_pair(const JsonReader& reader, const json& object, const char* name) {
   const std::string key = JsonReader::child("terrain", name);
@@ -152,14 +159,19 @@ void read_bounds(const JsonReader& reader, const json& root, Scenario& s) {
   }
 }
 
-int read_waypoints(const JsonReader& reader, const json& root) {
-  const long long w = reader.integer(root, "", "waypoints");
+}  // namespace
+
+int read_waypoints(const JsonReader& reader, const json& object, const std::string& parent) {
+  const long long w = reader.integer(object, parent, "waypoints");
   if (w < 1 || w > kMaxWaypoints) {
-    reader.fail("waypoints", "must be in [1, " + std::to_string(kMaxWaypoints) + "] (got " +
-                                 std::to_string(w) + ")");
+    reader.fail(JsonReader::child(parent, "waypoints"),
+                "must be in [1, " + std::to_string(kMaxWaypoints) + "] (got " +
+                    std::to_string(w) + ")");
   }
   return static_cast<int>(w);
 }
+
+namespace {
 
 // "geo": {"origin": [latitude_deg, longitude_deg, altitude_m]} or {"crs": "raster"[,
 // "altitude_m": A]}; docs/spec.md §2.6.
@@ -226,15 +238,30 @@ void read_optional(const JsonReader& reader, const json& root, Scenario& s) {
   if (root.contains("geo")) s.geo = read_geo(reader, root, s);
 }
 
-void check_endpoints_apart(const JsonReader& reader, const Scenario& s) {
-  if (s.start.x == s.goal.x && s.start.y == s.goal.y) {
-    reader.fail("goal",
+}  // namespace
+
+void check_endpoints_apart(const JsonReader& reader, const Point3& start, const Point3& goal,
+                           const std::string& goal_key) {
+  if (start.x == goal.x && start.y == goal.y) {
+    reader.fail(goal_key,
                 "must differ from start in x or y (the along-track axis points from "
                 "start to goal)");
   }
 }
 
-}  // namespace
+void read_world(const JsonReader& reader, const json& root, const std::filesystem::path& base_dir,
+                Scenario& s) {
+  s.source = reader.source();
+  s.name = reader.text(root, "", "name");
+  s.terrain = read_terrain(reader, root, base_dir);
+  s.threats = read_threats(reader, root);
+  read_weights(reader, root, s);
+  read_bounds(reader, root, s);
+  s.clearance = reader.number(root, "", "clearance");
+  reader.require_non_negative(s.clearance, "clearance");
+  reader.require_magnitude(s.clearance, "clearance", kMaxScenarioLength);
+  read_optional(reader, root, s);
+}
 
 Scenario parse_scenario(std::string_view text, const std::string& source,
                         const std::filesystem::path& base_dir) {
@@ -245,33 +272,29 @@ Scenario parse_scenario(std::string_view text, const std::string& source,
                         "bounds", "clearance"},
                        {"description", "penalty", "best_known_cost", "geo"});
   Scenario s;
-  s.source = source;
-  s.name = reader.text(root, "", "name");
-  s.start = read_point(reader, root, "start");
-  s.goal = read_point(reader, root, "goal");
-  s.terrain = read_terrain(reader, root, base_dir);
-  s.threats = read_threats(reader, root);
-  read_weights(reader, root, s);
-  s.waypoints = read_waypoints(reader, root);
-  read_bounds(reader, root, s);
-  s.clearance = reader.number(root, "", "clearance");
-  reader.require_non_negative(s.clearance, "clearance");
-  reader.require_magnitude(s.clearance, "clearance", kMaxScenarioLength);
-  read_optional(reader, root, s);
-  check_endpoints_apart(reader, s);
+  s.start = read_point(reader, root, "", "start");
+  s.goal = read_point(reader, root, "", "goal");
+  s.waypoints = read_waypoints(reader, root, "");
+  read_world(reader, root, base_dir, s);
+  check_endpoints_apart(reader, s.start, s.goal, "goal");
   return s;
 }
 
-Scenario load_scenario_file(const std::filesystem::path& file) {
+std::string read_text_file(const std::filesystem::path& file, const char* what) {
   std::error_code ignored;
+  const std::string name = std::string(what) + " '" + file.string() + "'";
   if (std::filesystem::is_directory(file, ignored))
-    throw usage_error("scenario '" + file.string() + "': is a directory, not a file");
+    throw usage_error(name + ": is a directory, not a file");
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw usage_error("scenario '" + file.string() + "': cannot open the file");
+  if (!in) throw usage_error(name + ": cannot open the file");
   std::ostringstream text;
   text << in.rdbuf();
-  if (in.bad()) throw usage_error("scenario '" + file.string() + "': cannot read the file");
-  return parse_scenario(text.str(), file.string(), file.parent_path());
+  if (in.bad()) throw usage_error(name + ": cannot read the file");
+  return text.str();
+}
+
+Scenario load_scenario_file(const std::filesystem::path& file) {
+  return parse_scenario(read_text_file(file, "scenario"), file.string(), file.parent_path());
 }
 
 }  // namespace columba::uav

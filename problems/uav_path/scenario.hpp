@@ -81,4 +81,8 @@ Scenario parse_scenario(std::string_view text, const std::string& source,
 // Reads a file; an unreadable file is a usage error naming it.
 Scenario load_scenario_file(const std::filesystem::path& file);
 
+// The whole text of a file; a directory, or a file that cannot be opened or read, is a usage
+// error naming `what` ("scenario") and the file.
+std::string read_text_file(const std::filesystem::path& file, const char* what);
+
 }  // namespace columba::uav

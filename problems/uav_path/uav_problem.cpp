@@ -16,9 +16,7 @@
 
 namespace columba::uav {
 
-namespace {
-
-Bounds bounds_of(const Model& m) {
+Bounds decision_bounds(const Model& m) {
   const Eigen::Index w = m.waypoints;
   Bounds b{Vector(3 * w), Vector(3 * w)};
   b.lower << Vector::Zero(w), Vector::Constant(w, -m.scenario.half_width),
@@ -27,8 +25,6 @@ Bounds bounds_of(const Model& m) {
       Vector::Constant(w, m.scenario.z_max);
   return b;
 }
-
-}  // namespace
 
 OptionSet UavPathProblem::options() {
   const std::vector<std::string> maps = bundled_map_names();
@@ -57,7 +53,7 @@ UavPathProblem::UavPathProblem(const Options& options)
 UavPathProblem::UavPathProblem(Model model, bool order_constraints)
     : model_(std::move(model)),
       order_constraints_(order_constraints),
-      bounds_(bounds_of(model_)),
+      bounds_(decision_bounds(model_)),
       path_form_(std::make_unique<UavPathForm>(model_)),
       world_(describe_world(model_)),
       geo_(describe_geo(model_)) {}

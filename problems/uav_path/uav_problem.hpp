@@ -79,6 +79,10 @@ class UavPathProblem final : public Problem {
   nlohmann::json geo_;                      // describe_geo(model_), added when not null
 };
 
+// The box of the decision vector (docs/spec.md §2.2): u in [0, L], |v| <= half_width, h in
+// [z_min, z_max].
+Bounds decision_bounds(const Model& model);
+
 // The model the options describe: the scenario file when given, else the bundled map.
 Model model_from_options(const Options& options);
 

@@ -23,25 +23,29 @@ struct Box {
 
 // The corridor (the box around every point the bounds allow) and the threat circles, with a
 // margin, so that a figure framed on the paths and the threats lies inside the grid.
-Box figure_box(const Model& m) {
-  const double w = m.scenario.half_width;
+Box figure_box(const std::vector<const Model*>& models) {
   Box box{INFINITY, -INFINITY, INFINITY, -INFINITY};
   auto cover = [&](double x, double y, double r) {
     box.x0 = std::min(box.x0, x - r), box.x1 = std::max(box.x1, x + r);
     box.y0 = std::min(box.y0, y - r), box.y1 = std::max(box.y1, y + r);
   };
-  for (const double side : {w, -w}) {
-    cover(m.start.x + side * m.nx, m.start.y + side * m.ny, 0);
-    cover(m.goal.x + side * m.nx, m.goal.y + side * m.ny, 0);
+  for (const Model* path : models) {
+    const double w = path->scenario.half_width;
+    for (const double side : {w, -w}) {
+      cover(path->start.x + side * path->nx, path->start.y + side * path->ny, 0);
+      cover(path->goal.x + side * path->nx, path->goal.y + side * path->ny, 0);
+    }
   }
+  const Model& m = *models.front();
   for (int k = 0; k < m.threat_count(); ++k)
     cover(m.threat_x[k], m.threat_y[k], m.threat_radius[k]);
   const double margin = 0.05 * std::max(box.x1 - box.x0, box.y1 - box.y0);
   return {box.x0 - margin, box.x1 + margin, box.y0 - margin, box.y1 + margin};
 }
 
-nlohmann::json terrain_grid(const Model& m) {
-  const Box box = figure_box(m);
+nlohmann::json terrain_grid(const std::vector<const Model*>& models) {
+  const Model& m = *models.front();
+  const Box box = figure_box(models);
   std::vector<double> xs(kGridPoints), ys(kGridPoints);
   for (int i = 0; i < kGridPoints; ++i) {
     xs[i] = rounded(box.x0 + (box.x1 - box.x0) * i / (kGridPoints - 1));
@@ -58,14 +62,18 @@ nlohmann::json terrain_grid(const Model& m) {
 
 }  // namespace
 
-nlohmann::json describe_world(const Model& m) {
+nlohmann::json describe_shared_world(const std::vector<const Model*>& models) {
   nlohmann::json threats = nlohmann::json::array();
-  for (const auto& t : m.scenario.threats)
+  for (const auto& t : models.front()->scenario.threats)
     threats.push_back({{"x", t.x}, {"y", t.y}, {"radius", t.radius}, {"level", t.level}});
-  return {{"terrain_grid", terrain_grid(m)},
-          {"threats", std::move(threats)},
-          {"start", {m.start.x, m.start.y, m.start.z}},
-          {"goal", {m.goal.x, m.goal.y, m.goal.z}}};
+  return {{"terrain_grid", terrain_grid(models)}, {"threats", std::move(threats)}};
+}
+
+nlohmann::json describe_world(const Model& m) {
+  nlohmann::json world = describe_shared_world({&m});
+  world["start"] = {m.start.x, m.start.y, m.start.z};
+  world["goal"] = {m.goal.x, m.goal.y, m.goal.z};
+  return world;
 }
 
 }  // namespace columba::uav

@@ -6,11 +6,16 @@
 // per problem and added to every report, so a figure needs no terrain formula of its own.
 
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "model.hpp"
 
 namespace columba::uav {
 
 nlohmann::json describe_world(const Model& model);
+
+// The world under several paths over one terrain (a fleet's vehicles): the grid covers every
+// model's corridor and the threats; without start and goal, which each path carries itself.
+nlohmann::json describe_shared_world(const std::vector<const Model*>& models);
 
 }  // namespace columba::uav
