@@ -40,6 +40,7 @@ set(columba_tests_need_plugins/lattice GDAL)  # planned on uav_path
 set(columba_tests_need_plugins/ompl GDAL)  # planned on uav_path
 set(columba_tests_need_mission GDAL)  # missions of uav_path scenarios
 set(columba_tests_need_raster GDAL)
+set(columba_tests_need_problems/uav_fleet NLOPT)  # its planner test polishes with SLSQP
 
 # Every folder below with a CMakeLists.txt adds its own tests (tests/plugins/pio, tests/cli, ...).
 file(GLOB_RECURSE test_lists ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)

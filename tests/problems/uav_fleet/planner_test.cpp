@@ -1,0 +1,75 @@
+// fleet:priority on two vehicles whose straight lines cross at the same time (so separation
+// binds): a feasible fleet, separated and arriving together; the same bits on 1 and 2 threads.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "columba/registry.hpp"
+#include "columba/run.hpp"
+#include "fleet_test_util.hpp"
+#include "test_support.hpp"
+
+namespace columba::fleet {
+namespace {
+
+std::shared_ptr<Problem> crossing_problem(const std::string& file_name) {
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / file_name;
+  test::write_file(file, test::crossing_fleet().dump());
+  return test::bundled_registry().make_problem("uav_fleet", {{"scenario", file.string()}});
+}
+
+Result plan(const Problem& problem, ThreadPool* pool) {
+  const auto solver = test::bundled_registry().make_solver(
+      "fleet:priority", {{"alone", "lattice[levels=2] -> nlopt:LD_SLSQP"}});
+  RunSettings settings;
+  settings.seed = 11;
+  settings.pool = pool;
+  settings.budget.evaluations = 200000;
+  return run_solver(problem, *solver, {}, settings);
+}
+
+TEST(PriorityPlanner, SeparatesCrossingVehiclesArrivingTogether) {
+  const auto problem = crossing_problem("columba_fleet_planner.json");
+  const auto alone = test::bundled_registry().make_solver(
+      "fleet:priority", {{"alone", "lattice[levels=2] -> nlopt:LD_SLSQP"}, {"against", ""},
+                         {"polish", ""}});
+  RunSettings settings;
+  settings.seed = 11;
+  const Result unseparated = run_solver(*problem, *alone, {}, settings);
+  EXPECT_LT(problem->report(unseparated.best_x)["min_separation"].get<double>(), 2)
+      << "the scenario should make the vehicles meet when each is planned alone";
+
+  const Result one = plan(*problem, nullptr);
+  const nlohmann::json report = problem->report(one.best_x);
+  EXPECT_TRUE(report["feasible"].get<bool>()) << report.dump();
+  EXPECT_GE(report["min_separation"].get<double>(), 2);
+  EXPECT_LE(report["arrival_spread"].get<double>(), 5);
+  EXPECT_LE(one.evaluations, 200000);
+  EXPECT_EQ(one.iterations, 3);
+
+  ThreadPool two(2);
+  const Result parallel = plan(*problem, &two);
+  EXPECT_EQ(parallel.best_x, one.best_x);
+  EXPECT_EQ(parallel.best_cost, one.best_cost);
+}
+
+TEST(PriorityPlanner, RefusesAnotherProblem) {
+  const auto problem = test::bundled_registry().make_problem("uav_path");
+  const auto solver = test::bundled_registry().make_solver("fleet:priority");
+  RunSettings settings;
+  EXPECT_THROW(
+      {
+        try {
+          run_solver(*problem, *solver, {}, settings);
+        } catch (const Error& e) {
+          EXPECT_NE(std::string(e.what()).find("plans the problem 'uav_fleet'"), std::string::npos)
+              << e.what();
+          throw;
+        }
+      },
+      Error);
+}
+
+}  // namespace
+}  // namespace columba::fleet
