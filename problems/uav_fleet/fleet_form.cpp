@@ -98,8 +98,7 @@ double interaction_penalty(const FleetForm& form, FleetScratch& s, double* gradi
   double violation = 0;
   for (const VehiclePair& pair : form.pairs())
     for (int r = 0; r < m.pair_rows(); ++r) {
-      const double row =
-          pair_row(m, s.trajectories, pair, r, 0.0, nullptr, nullptr, s.pair);
+      const double row = pair_row(m, s.trajectories, pair, r, 0.0, nullptr, nullptr, s.pair);
       if (!(row > 0)) continue;
       violation += row;
       if (gradient != nullptr)
@@ -116,7 +115,8 @@ double FleetForm::cost(ConstVectorRef x) const {
   expand_into(x, s.full);
   double total = 0;
   for (const int k : free_)
-    total += uav::cost(vehicle(*model_, k), s.full.data() + model_->offsets[static_cast<std::size_t>(k)]);
+    total += uav::cost(vehicle(*model_, k),
+                       s.full.data() + model_->offsets[static_cast<std::size_t>(k)]);
   if (pairs_.empty()) return total;
   place_active(*this, s.full, s);
   return total + interaction_penalty(*this, s, nullptr);
@@ -129,8 +129,8 @@ double FleetForm::cost_and_gradient(ConstVectorRef x, VectorRef gradient) const 
   for (const int k : free_) {
     const uav::Model& vk = vehicle(*model_, k);
     double* block = gradient.data() + column_of(k);
-    total += uav::cost_and_gradient(vk, s.full.data() + model_->offsets[static_cast<std::size_t>(k)],
-                                    block);
+    total += uav::cost_and_gradient(
+        vk, s.full.data() + model_->offsets[static_cast<std::size_t>(k)], block);
     block[vk.dimension()] = 0.0;
   }
   if (pairs_.empty()) return total;
@@ -245,8 +245,10 @@ ConstrainedValue FleetForm::constrained_sparse(ConstVectorRef x, VectorRef g,
       g[row] = pair_row(m, s.trajectories, pair, r, 1.0, free_i ? s.row_i.data() : nullptr,
                         free_j ? s.row_j.data() : nullptr, s.pair);
       violation += std::max(g[row], 0.0);
-      if (free_i) next = std::copy(s.row_i.begin(), s.row_i.end(), values.data() + next) - values.data();
-      if (free_j) next = std::copy(s.row_j.begin(), s.row_j.end(), values.data() + next) - values.data();
+      if (free_i)
+        next = std::copy(s.row_i.begin(), s.row_i.end(), values.data() + next) - values.data();
+      if (free_j)
+        next = std::copy(s.row_j.begin(), s.row_j.end(), values.data() + next) - values.data();
     }
   }
   value.cost += m.penalty * violation;

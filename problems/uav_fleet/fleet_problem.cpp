@@ -94,10 +94,10 @@ FleetProblem::FleetProblem(const Options& options)
 FleetProblem::FleetProblem(std::shared_ptr<const FleetModel> model, Selection selection,
                            Vector fixed)
     : model_(std::move(model)),
-      form_(model_,
-            selection.active.empty() ? Selection::all(model_->vehicle_count())
-                                     : std::move(selection),
-            fixed.size() == 0 ? middle_of_bounds(*model_) : std::move(fixed)),
+      form_(
+          model_,
+          selection.active.empty() ? Selection::all(model_->vehicle_count()) : std::move(selection),
+          fixed.size() == 0 ? middle_of_bounds(*model_) : std::move(fixed)),
       bounds_(bounds_of(form_)),
       path_form_(path_form_of(form_)),
       world_(world_of(*model_)),
@@ -106,7 +106,8 @@ FleetProblem::FleetProblem(std::shared_ptr<const FleetModel> model, Selection se
 std::string FleetProblem::extra_info() const {
   std::string free;
   for (const int k : form_.free_vehicles())
-    free += (free.empty() ? "" : ", ") + model_->scenario.vehicles[static_cast<std::size_t>(k)].name;
+    free +=
+        (free.empty() ? "" : ", ") + model_->scenario.vehicles[static_cast<std::size_t>(k)].name;
   return name() + ", " + model_->scenario.world.name + ", " +
          std::to_string(model_->vehicle_count()) + " vehicles (free: " + free + "), " +
          std::to_string(model_->time_samples) + " time samples per pair";
@@ -128,7 +129,8 @@ std::unique_ptr<FleetProblem> FleetProblem::part(int k, ConstVectorRef full,
                                                  const std::vector<int>& others) const {
   Selection selection{std::vector<bool>(model_->vehicles.size(), false),
                       std::vector<bool>(model_->vehicles.size(), false)};
-  selection.active[static_cast<std::size_t>(k)] = selection.free[static_cast<std::size_t>(k)] = true;
+  selection.active[static_cast<std::size_t>(k)] = selection.free[static_cast<std::size_t>(k)] =
+      true;
   for (const int other : others) selection.active[static_cast<std::size_t>(other)] = true;
   return std::make_unique<FleetProblem>(model_, std::move(selection), Vector(full));
 }

@@ -65,11 +65,10 @@ nlohmann::json fleet_report(const FleetForm& form, ConstVectorRef x) {
       {"arrival_spread", last - first},
       {"separation_violation", pairs.separation_violation},
       {"arrival_violation", pairs.arrival_violation},
-      {"feasible",
-       feasible && pairs.separation_violation == 0 && pairs.arrival_violation == 0},
+      {"feasible", feasible && pairs.separation_violation == 0 && pairs.arrival_violation == 0},
   };
-  report["min_separation"] = form.pairs().empty() ? nlohmann::json(nullptr)
-                                                  : nlohmann::json(pairs.min_separation);
+  report["min_separation"] =
+      form.pairs().empty() ? nlohmann::json(nullptr) : nlohmann::json(pairs.min_separation);
   return report;
 }
 

@@ -15,8 +15,8 @@ struct Adjoints {
   double length = 0, speed = 0;  // ∂row/∂S and ∂row/∂v of one vehicle
 };
 
-void apply(const uav::Model& model, const Trajectory& t, VertexAdjoint& vertices,
-           const Adjoints& a, double* grad) {
+void apply(const uav::Model& model, const Trajectory& t, VertexAdjoint& vertices, const Adjoints& a,
+           double* grad) {
   if (grad == nullptr) return;
   add_length_adjoint(model, t, a.length, vertices);
   add_to_block(model, t, vertices, grad);
@@ -48,8 +48,7 @@ double separation_row(const FleetModel& m, const std::vector<Trajectory>& traj, 
   scratch.first.reset(mi);
   scratch.second.reset(mj);
   const double w = weight / distance;
-  const double along_i =
-      add_point_adjoint(mi, ti, pi, -w * ox, -w * oy, -w * oz, scratch.first);
+  const double along_i = add_point_adjoint(mi, ti, pi, -w * ox, -w * oy, -w * oz, scratch.first);
   const double along_j = add_point_adjoint(mj, tj, pj, w * ox, w * oy, w * oz, scratch.second);
   const double along_a = i_first ? along_i : along_j, along_b = i_first ? along_j : along_i;
   Adjoints a{tau * along_a, 0.0}, b;

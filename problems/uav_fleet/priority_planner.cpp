@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "columba/error.hpp"
+#include "columba/json_text.hpp"
 #include "columba/pipeline_spec.hpp"
 #include "columba/registry.hpp"
 #include "columba/run.hpp"
@@ -18,6 +19,16 @@ namespace {
 // The fleet evaluations kept for the trace rows (after timing, priority and polish).
 constexpr std::int64_t kTraceEvaluations = 3;
 
+// An option's pipeline: the text form ("lattice -> nlopt:LD_SLSQP") or, when it opens with '[' or
+// '{', the JSON form, whose stages may carry options (columba/pipeline_spec.hpp).
+PipelineSpec pipeline_of(const std::string& option, const std::string& text) {
+  const std::string where = "solver 'fleet:priority': option '" + option + "'";
+  const auto first = text.find_first_not_of(" \t\n");
+  if (first == std::string::npos || (text[first] != '[' && text[first] != '{'))
+    return parse_pipeline(text);
+  return pipeline_from_json(parse_json(text, where), where);
+}
+
 // Runs the steps' pipelines on sub-problems, each with an equal share of what the run has left.
 class Steps {
  public:
@@ -25,7 +36,8 @@ class Steps {
 
   // The best point of `pipeline` run on `problem` from `start` (empty: a cold start), or start
   // when no stage improved on it.
-  Vector run(const std::string& pipeline, const Problem& problem, Vector start);
+  Vector run(const std::string& option, const std::string& pipeline, const Problem& problem,
+             Vector start);
 
  private:
   Budget share();
@@ -46,10 +58,11 @@ Budget Steps::share() {
   return b;
 }
 
-Vector Steps::run(const std::string& pipeline, const Problem& problem, Vector start) {
+Vector Steps::run(const std::string& option, const std::string& pipeline, const Problem& problem,
+                  Vector start) {
   const Budget budget = share();
   if (pipeline.empty()) return start;
-  const PipelineSpec spec = parse_pipeline(pipeline);
+  const PipelineSpec spec = pipeline_of(option, pipeline);
   double best_cost = std::numeric_limits<double>::infinity();
   std::int64_t used = 0;
   if (start.size() > 0) {
@@ -81,15 +94,16 @@ Vector Steps::run(const std::string& pipeline, const Problem& problem, Vector st
 const FleetProblem& fleet_of(const Problem& problem) {
   const auto* fleet = dynamic_cast<const FleetProblem*>(&problem);
   if (fleet == nullptr || fleet->form().free_vehicles().size() != fleet->model()->vehicles.size())
-    throw usage_error("solver 'fleet:priority' plans the problem 'uav_fleet' (every vehicle free); "
-                      "got '" + problem.name() + "'");
+    throw usage_error(
+        "solver 'fleet:priority' plans the problem 'uav_fleet' (every vehicle free); "
+        "got '" +
+        problem.name() + "'");
   return *fleet;
 }
 
 std::vector<Trajectory> trajectories_of(const FleetModel& m, const Vector& x) {
   std::vector<Trajectory> t(m.vehicles.size());
-  for (std::size_t k = 0; k < t.size(); ++k)
-    place(m.vehicles[k], x.data() + m.offsets[k], t[k]);
+  for (std::size_t k = 0; k < t.size(); ++k) place(m.vehicles[k], x.data() + m.offsets[k], t[k]);
   return t;
 }
 
@@ -138,7 +152,8 @@ void record(Context& context, const Vector& x, const char* phase) {
 
 OptionSet PriorityPlanner::options() {
   return OptionSet()
-      .text("alone", "lattice -> nlopt:LD_SLSQP", "pipeline planning each vehicle by itself")
+      .text("alone", "lattice -> nlopt:LD_SLSQP",
+            "pipeline planning each vehicle by itself (text, or JSON with stage options)")
       .text("against", "nlopt:LD_SLSQP",
             "pipeline replanning a vehicle against the vehicles before it; empty: none")
       .text("polish", "nlopt:LD_SLSQP", "pipeline polishing every vehicle together; empty: none")
@@ -151,9 +166,11 @@ PriorityPlanner::PriorityPlanner(const Options& o)
       against_(o.text("against")),
       polish_(o.text("polish")),
       longest_first_(o.text("order") == "longest_first") {
-  if (alone_.empty()) throw usage_error("solver 'fleet:priority': option 'alone' must name a pipeline");
-  for (const std::string* text : {&alone_, &against_, &polish_})
-    if (!text->empty()) parse_pipeline(*text);
+  if (alone_.empty())
+    throw usage_error("solver 'fleet:priority': option 'alone' must name a pipeline");
+  pipeline_of("alone", alone_);
+  if (!against_.empty()) pipeline_of("against", against_);
+  if (!polish_.empty()) pipeline_of("polish", polish_);
 }
 
 std::string PriorityPlanner::extra_info() const {
@@ -173,7 +190,7 @@ Result PriorityPlanner::solve(const Problem& problem, const std::vector<Vector>&
   Steps steps(context, 2 * vehicles);
   for (int k = 0; k < vehicles; ++k) {
     const auto alone = fleet.part(k, x, {});
-    const Vector planned = steps.run(alone_, *alone, Vector());
+    const Vector planned = steps.run("alone", alone_, *alone, Vector());
     if (planned.size() > 0) set_block(m, k, planned, x);
   }
   time_arrivals(m, x);
@@ -182,10 +199,10 @@ Result PriorityPlanner::solve(const Problem& problem, const std::vector<Vector>&
   for (int r = 1; r < vehicles; ++r) {
     const int k = order[static_cast<std::size_t>(r)];
     const auto against = fleet.part(k, x, std::vector<int>(order.begin(), order.begin() + r));
-    set_block(m, k, steps.run(against_, *against, block_of(m, k, x)), x);
+    set_block(m, k, steps.run("against", against_, *against, block_of(m, k, x)), x);
   }
   record(context, x, "priority");
-  x = steps.run(polish_, fleet, x);
+  x = steps.run("polish", polish_, fleet, x);
   record(context, x, "polish");
   return context.finish(StopReason::finished);
 }

@@ -6,7 +6,8 @@
 //                included, so the planners of a single path run on it unchanged;
 //   2. timing    simultaneous arrival: one arrival time T* for all, the middle of the times every
 //                vehicle can reach at its speeds, [max_k S_k/v_max,k, min_k S_k/v_min,k] (the
-//                middle of the two ends when that is empty), and each speed S_k/T* within its range;
+//                middle of the two ends when that is empty), and each speed S_k/T* within its
+//                range;
 //   3. priority  in priority order (option `order`), each vehicle after the first replanned
 //                (option `against`, default `nlopt:LD_SLSQP`) from its own path against the
 //                space-time paths of the vehicles before it, fixed: separation and arrival rows
@@ -33,8 +34,7 @@ class PriorityPlanner final : public Solver {
 
   std::string name() const override { return "fleet:priority"; }
   std::string extra_info() const override;
-  Result solve(const Problem& problem, const std::vector<Vector>& start,
-               Context& context) override;
+  Result solve(const Problem& problem, const std::vector<Vector>& start, Context& context) override;
 
  private:
   std::string alone_, against_, polish_;

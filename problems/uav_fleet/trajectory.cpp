@@ -36,7 +36,8 @@ PathPoint point_at(const Trajectory& t, double sigma) {
   sigma = std::clamp(sigma, 0.0, t.length);
   // The first segment that ends at or beyond sigma; only a first segment of zero length can end
   // there too (at sigma = 0), and the point then lies at the start of the next.
-  int e = static_cast<int>(std::lower_bound(t.arc.begin() + 1, t.arc.end(), sigma) - t.arc.begin()) - 1;
+  int e =
+      static_cast<int>(std::lower_bound(t.arc.begin() + 1, t.arc.end(), sigma) - t.arc.begin()) - 1;
   e = std::clamp(e, 0, segments - 1);
   while (e + 1 < segments && t.arc[e + 1] == t.arc[e]) ++e;
   const double l = t.arc[e + 1] - t.arc[e];
@@ -88,7 +89,7 @@ double add_point_adjoint(const uav::Model& m, const Trajectory& t, const PathPoi
   vz[e + 1] += lambda * az;
   const double along = ax * t.dx[s] + ay * t.dy[s] + az * t.dz[s];
   if (along == 0) return 0.0;
-  add_segment_length(t, n, e, -along * lambda, a);        // −λ·dl_e
+  add_segment_length(t, n, e, -along * lambda, a);                     // −λ·dl_e
   for (int c = 0; c < e; ++c) add_segment_length(t, n, c, -along, a);  // −dL_e
   return along;
 }

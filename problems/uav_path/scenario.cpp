@@ -164,9 +164,9 @@ void read_bounds(const JsonReader& reader, const json& root, Scenario& s) {
 int read_waypoints(const JsonReader& reader, const json& object, const std::string& parent) {
   const long long w = reader.integer(object, parent, "waypoints");
   if (w < 1 || w > kMaxWaypoints) {
-    reader.fail(JsonReader::child(parent, "waypoints"),
-                "must be in [1, " + std::to_string(kMaxWaypoints) + "] (got " +
-                    std::to_string(w) + ")");
+    reader.fail(
+        JsonReader::child(parent, "waypoints"),
+        "must be in [1, " + std::to_string(kMaxWaypoints) + "] (got " + std::to_string(w) + ")");
   }
   return static_cast<int>(w);
 }

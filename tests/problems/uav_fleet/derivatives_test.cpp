@@ -56,7 +56,9 @@ void expect_derivatives(const Problem& problem, const Vector& x) {
   EXPECT_EQ(sparse.cost, problem.evaluate(x));
   for (Eigen::Index r = 0; r < analytic.rows(); ++r)
     for (Eigen::Index c = 0; c < analytic.cols(); ++c)
-      if (analytic(r, c) != 0) ASSERT_EQ(listed(r, c), 1) << "(" << r << ", " << c << ")";
+      if (analytic(r, c) != 0) {
+        ASSERT_EQ(listed(r, c), 1) << "(" << r << ", " << c << ")";
+      }
   for (std::size_t k = 0; k < structure.size(); ++k)
     ASSERT_EQ(values[static_cast<Eigen::Index>(k)],
               analytic(structure[k].row, structure[k].column));
@@ -66,8 +68,9 @@ TEST(FleetDerivatives, MatchCentralDifferencesWithSeparationAndArrivalViolated) 
   const auto fleet = test::fleet_of(test::crossing_fleet());
   std::mt19937_64 engine(5);
   for (int trial = 0; trial < 4; ++trial) {
-    const Vector x = fleet->canonical_point(
-        test::near_straight_lines(*fleet->model(), 1.5, 0.8, engine));
+    Vector x = fleet->canonical_point(test::near_straight_lines(*fleet->model(), 1.5, 0.8, engine));
+    x[12] = 0.07;  // a and b meet near (20, 20), with arrival times a few seconds apart
+    x[25] = 0.07 + 0.002 * trial;
     const nlohmann::json report = fleet->report(x);
     EXPECT_GT(report["separation_violation"].get<double>(), 0) << "trial " << trial;
     expect_derivatives(*fleet, x);

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 
+#include "columba/error.hpp"
 #include "columba/registry.hpp"
 #include "columba/run.hpp"
 #include "fleet_test_util.hpp"
@@ -13,15 +14,19 @@
 namespace columba::fleet {
 namespace {
 
+// A coarser lattice than the default, for a test's time.
+constexpr const char* kAlone =
+    R"([{"solver": "lattice", "options": {"levels": 2}}, {"solver": "nlopt:LD_SLSQP"}])";
+
 std::shared_ptr<Problem> crossing_problem(const std::string& file_name) {
   const std::filesystem::path file = std::filesystem::temp_directory_path() / file_name;
-  test::write_file(file, test::crossing_fleet().dump());
-  return test::bundled_registry().make_problem("uav_fleet", {{"scenario", file.string()}});
+  columba::test::write_file(file, test::crossing_fleet().dump());
+  return columba::test::bundled_registry().make_problem("uav_fleet", {{"scenario", file.string()}});
 }
 
 Result plan(const Problem& problem, ThreadPool* pool) {
-  const auto solver = test::bundled_registry().make_solver(
-      "fleet:priority", {{"alone", "lattice[levels=2] -> nlopt:LD_SLSQP"}});
+  const auto solver =
+      columba::test::bundled_registry().make_solver("fleet:priority", {{"alone", kAlone}});
   RunSettings settings;
   settings.seed = 11;
   settings.pool = pool;
@@ -31,9 +36,8 @@ Result plan(const Problem& problem, ThreadPool* pool) {
 
 TEST(PriorityPlanner, SeparatesCrossingVehiclesArrivingTogether) {
   const auto problem = crossing_problem("columba_fleet_planner.json");
-  const auto alone = test::bundled_registry().make_solver(
-      "fleet:priority", {{"alone", "lattice[levels=2] -> nlopt:LD_SLSQP"}, {"against", ""},
-                         {"polish", ""}});
+  const auto alone = columba::test::bundled_registry().make_solver(
+      "fleet:priority", {{"alone", kAlone}, {"against", ""}, {"polish", ""}});
   RunSettings settings;
   settings.seed = 11;
   const Result unseparated = run_solver(*problem, *alone, {}, settings);
@@ -55,8 +59,8 @@ TEST(PriorityPlanner, SeparatesCrossingVehiclesArrivingTogether) {
 }
 
 TEST(PriorityPlanner, RefusesAnotherProblem) {
-  const auto problem = test::bundled_registry().make_problem("uav_path");
-  const auto solver = test::bundled_registry().make_solver("fleet:priority");
+  const auto problem = columba::test::bundled_registry().make_problem("uav_path");
+  const auto solver = columba::test::bundled_registry().make_solver("fleet:priority");
   RunSettings settings;
   EXPECT_THROW(
       {

@@ -35,7 +35,7 @@ TEST(FleetScenario, ReadsVehiclesSpeedsSeparationAndArrival) {
   const FleetModel m = build_fleet_model(parsed, std::nullopt, std::nullopt);
   EXPECT_EQ(m.dimension, 2 * (3 * 4 + 1));
   EXPECT_EQ(m.offsets[1], 13);
-  EXPECT_EQ(m.time_samples, 29);  // ceil(2·√(40² + 40²)/2)
+  EXPECT_EQ(m.time_samples, 57);  // ceil(2·√(40² + 40²)/2)
 }
 
 TEST(FleetScenario, MistakesNameTheKey) {
@@ -44,8 +44,9 @@ TEST(FleetScenario, MistakesNameTheKey) {
     s[nlohmann::json::json_pointer(pointer)] = value;
     return error_of(s);
   };
-  EXPECT_NE(with("/vehicles", nlohmann::json::array()).find("key 'vehicles': must hold at least one"),
-            std::string::npos);
+  EXPECT_NE(
+      with("/vehicles", nlohmann::json::array()).find("key 'vehicles': must hold at least one"),
+      std::string::npos);
   EXPECT_NE(with("/vehicles/1/name", "a").find("key 'vehicles[1].name': 'a' names another"),
             std::string::npos);
   EXPECT_NE(with("/speed/max", 0.01).find("key 'speed': min must be < max"), std::string::npos);
@@ -62,8 +63,9 @@ TEST(FleetScenario, MistakesNameTheKey) {
             std::string::npos);
   EXPECT_NE(with("/vehicles/1/goal", {0, 40, 3}).find("key 'vehicles[1].goal': must differ"),
             std::string::npos);
-  EXPECT_NE(with("/vehicles/0/start", {30, 8, 1}).find("key 'vehicles[0].start': the point lies "
-                                                       "inside threats[0]"),
+  EXPECT_NE(with("/vehicles/0/start", {30, 8, 1})
+                .find("key 'vehicles[0].start': the point lies "
+                      "inside threats[0]"),
             std::string::npos);
   EXPECT_NE(with("/vehicles/0/waypoints", 0).find("key 'vehicles[0].waypoints': must be in"),
             std::string::npos);

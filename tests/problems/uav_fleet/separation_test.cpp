@@ -17,7 +17,9 @@ struct Flight {
   double speed = 0, length = 0;
 };
 
-Eigen::Vector3d point(const nlohmann::json& p) { return {p[0], p[1], p[2]}; }
+Eigen::Vector3d point(const nlohmann::json& p) {
+  return Eigen::Vector3d(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
+}
 
 Flight flight_of(const nlohmann::json& vehicle) {
   Flight f;
@@ -34,7 +36,8 @@ Eigen::Vector3d position(const Flight& f, double t) {
   double left = std::min(f.speed * t, f.length);
   for (std::size_t i = 1; i < f.vertices.size(); ++i) {
     const double l = (f.vertices[i] - f.vertices[i - 1]).norm();
-    if (left <= l && l > 0) return f.vertices[i - 1] + (left / l) * (f.vertices[i] - f.vertices[i - 1]);
+    if (left <= l && l > 0)
+      return f.vertices[i - 1] + (left / l) * (f.vertices[i] - f.vertices[i - 1]);
     left -= l;
   }
   return f.vertices.back();
@@ -72,10 +75,10 @@ TEST(FleetSeparation, MinimumAndSpreadAreTheBruteForceOnes) {
     EXPECT_NEAR(report["separation_violation"].get<double>(), violation, 1e-8);
     EXPECT_NEAR(report["arrival_spread"].get<double>(), last - first, 1e-9);
     EXPECT_NEAR(report["arrival_violation"].get<double>(), late, 1e-8);
-    EXPECT_EQ(report["feasible"].get<bool>(),
-              violation == 0 && late == 0 && report["vehicles"][0]["feasible"].get<bool>() &&
-                  report["vehicles"][1]["feasible"].get<bool>() &&
-                  report["vehicles"][2]["feasible"].get<bool>());
+    EXPECT_EQ(report["feasible"].get<bool>(), violation == 0 && late == 0 &&
+                                                  report["vehicles"][0]["feasible"].get<bool>() &&
+                                                  report["vehicles"][1]["feasible"].get<bool>() &&
+                                                  report["vehicles"][2]["feasible"].get<bool>());
   }
 }
 
