@@ -51,9 +51,39 @@ std::vector<mission::Format> MissionArguments::formats_for(
   return {mission::format_of(file)};
 }
 
+namespace {
+
+// One vehicle of a fleet's report (docs/plugins.md, "Report keys", several paths) as a report of
+// one path: the vehicle's own keys, with the fleet's geo and world (the no-fly circles).
+nlohmann::json vehicle_report(const nlohmann::json& fleet, const nlohmann::json& vehicle) {
+  nlohmann::json one = vehicle;
+  for (const char* key : {"geo", "world"})
+    if (fleet.contains(key)) one[key] = fleet[key];
+  return one;
+}
+
+// Where vehicle `name`'s mission goes: FILE-NAME.EXT beside a single file, or the folder NAME in
+// the folder of --format all.
+std::filesystem::path vehicle_path(const std::filesystem::path& out, const std::string& name,
+                                   bool single_file) {
+  if (!single_file) return out / name;
+  return out.parent_path() / (out.stem().string() + "-" + name + out.extension().string());
+}
+
+}  // namespace
+
 void MissionArguments::write_to(const nlohmann::json& report, const std::string& where,
                                 const std::filesystem::path& out) const {
   const auto formats = formats_for(out);
+  if (report.contains("vehicles") && report["vehicles"].is_array()) {
+    for (const nlohmann::json& vehicle : report["vehicles"]) {
+      const std::string name = vehicle.value("name", std::string());
+      if (name.empty()) throw usage_error(where + ": a vehicle of the report has no name");
+      write_to(vehicle_report(report, vehicle), where + ", vehicle '" + name + "'",
+               vehicle_path(out, name, formats.size() == 1));
+    }
+    return;
+  }
   if (formats.size() == 1) return write(report, where, formats.front(), out);
   std::filesystem::create_directories(out);
   for (const auto f : formats)

@@ -1,5 +1,7 @@
 #include "fleet_scenario.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <optional>
 #include <set>
@@ -42,7 +44,16 @@ VehicleSpec read_vehicle(const JsonReader& reader, const json& list, std::size_t
   reader.expect_object(object, key, {"name", "start", "goal", "waypoints"}, {"speed"});
   VehicleSpec v;
   v.name = reader.text(object, key, "name");
-  if (v.name.empty()) reader.fail(JsonReader::child(key, "name"), "must not be empty");
+  const bool safe =
+      !v.name.empty() && v.name.front() != '.' &&
+      std::all_of(v.name.begin(), v.name.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
+      });
+  if (!safe)
+    reader.fail(JsonReader::child(key, "name"),
+                "must be letters, digits, '-', '_' or '.', not starting with '.' (it names the "
+                "vehicle's mission files; got \"" +
+                    v.name + "\")");
   v.start = uav::read_point(reader, object, key, "start");
   v.goal = uav::read_point(reader, object, key, "goal");
   v.waypoints = uav::read_waypoints(reader, object, key);

@@ -49,6 +49,8 @@ TEST(FleetScenario, MistakesNameTheKey) {
       std::string::npos);
   EXPECT_NE(with("/vehicles/1/name", "a").find("key 'vehicles[1].name': 'a' names another"),
             std::string::npos);
+  EXPECT_NE(with("/vehicles/0/name", "../up").find("key 'vehicles[0].name': must be letters"),
+            std::string::npos);
   EXPECT_NE(with("/speed/max", 0.01).find("key 'speed': min must be < max"), std::string::npos);
   EXPECT_NE(with("/vehicles/0/speed", {{"min", -1}, {"max", 1}})
                 .find("key 'vehicles[0].speed.min': must be > 0"),
