@@ -103,3 +103,46 @@ TEST(CliMission, AScenarioWithoutGeoIsRefusedNamingTheKey) {
 
 }  // namespace
 }  // namespace columba::mission
+
+namespace columba::mission {
+namespace {
+
+// The uav_path scenario of one vehicle of a fleet scenario: the world, the vehicle's endpoints
+// and W.
+nlohmann::json vehicle_scenario(nlohmann::json fleet, const nlohmann::json& vehicle) {
+  for (const char* key : {"vehicles", "speed", "separation", "arrival"}) fleet.erase(key);
+  fleet["start"] = vehicle["start"];
+  fleet["goal"] = vehicle["goal"];
+  fleet["waypoints"] = vehicle["waypoints"];
+  return fleet;
+}
+
+TEST(CliMission, RunWritesOneMissionPerVehicleThatUavPathScoresAtTheVehiclesCost) {
+  const TempDir dir("cli_mission_fleet");
+  const auto record = dir / "run.json";
+  const std::string fleet = (columba::test::source_dir() / "examples/fleet/crossing.json").string();
+  const auto r = columba_cli("run --problem uav_fleet --problem-opt scenario=" + fleet +
+                             " --solver pso --budget-evals 400 --seed 3 --threads 1 --json " +
+                             record.string() + " --mission-out " + (dir / "fleet.plan").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json report = nlohmann::json::parse(read_file(record))["report"];
+  const nlohmann::json scenario = nlohmann::json::parse(read_file(fleet));
+  ASSERT_EQ(report["vehicles"].size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    const nlohmann::json& vehicle = report["vehicles"][k];
+    const std::string name = vehicle["name"];
+    const auto plan = dir / ("fleet-" + name + ".plan");
+    EXPECT_THAT(r.out, HasSubstr("wrote " + plan.string() + " (plan, 14 vertices"));
+    const auto single = dir / (name + ".json");
+    columba::test::write_file(single, vehicle_scenario(scenario, scenario["vehicles"][k]).dump());
+    const auto e =
+        columba_cli("evaluate --problem uav_path --problem-opt scenario=" + single.string() +
+                    " --mission " + plan.string());
+    ASSERT_EQ(e.exit_code, 0) << e.err;
+    const double cost = vehicle["cost"];
+    EXPECT_NEAR(nlohmann::json::parse(e.out)["cost"].get<double>(), cost, 1e-6 * cost) << name;
+  }
+}
+
+}  // namespace
+}  // namespace columba::mission
