@@ -93,6 +93,14 @@ FleetProblem::FleetProblem(const Options& options)
 
 FleetProblem::FleetProblem(std::shared_ptr<const FleetModel> model, Selection selection,
                            Vector fixed)
+    : FleetProblem(
+          model, std::move(selection), std::move(fixed),
+          std::make_shared<const nlohmann::json>(world_of(*model)),
+          std::make_shared<const nlohmann::json>(uav::describe_geo(model->vehicles.front()))) {}
+
+FleetProblem::FleetProblem(std::shared_ptr<const FleetModel> model, Selection selection,
+                           Vector fixed, std::shared_ptr<const nlohmann::json> world,
+                           std::shared_ptr<const nlohmann::json> geo)
     : model_(std::move(model)),
       form_(
           model_,
@@ -100,8 +108,8 @@ FleetProblem::FleetProblem(std::shared_ptr<const FleetModel> model, Selection se
           fixed.size() == 0 ? middle_of_bounds(*model_) : std::move(fixed)),
       bounds_(bounds_of(form_)),
       path_form_(path_form_of(form_)),
-      world_(world_of(*model_)),
-      geo_(uav::describe_geo(model_->vehicles.front())) {}
+      world_(std::move(world)),
+      geo_(std::move(geo)) {}
 
 std::string FleetProblem::extra_info() const {
   std::string free;
@@ -115,8 +123,8 @@ std::string FleetProblem::extra_info() const {
 
 nlohmann::json FleetProblem::report(ConstVectorRef x) const {
   nlohmann::json metrics = fleet_report(form_, x);
-  metrics["world"] = world_;
-  if (!geo_.is_null()) metrics["geo"] = geo_;
+  metrics["world"] = *world_;
+  if (!geo_->is_null()) metrics["geo"] = *geo_;
   return metrics;
 }
 
@@ -132,7 +140,7 @@ std::unique_ptr<FleetProblem> FleetProblem::part(int k, ConstVectorRef full,
   selection.active[static_cast<std::size_t>(k)] = selection.free[static_cast<std::size_t>(k)] =
       true;
   for (const int other : others) selection.active[static_cast<std::size_t>(other)] = true;
-  return std::make_unique<FleetProblem>(model_, std::move(selection), Vector(full));
+  return std::make_unique<FleetProblem>(model_, std::move(selection), Vector(full), world_, geo_);
 }
 
 }  // namespace columba::fleet

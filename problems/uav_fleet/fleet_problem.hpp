@@ -49,7 +49,13 @@ class FleetProblem final : public Problem {
   // scenario (a fleet scenario file, required), waypoints (every vehicle's W), time_samples (M).
   static OptionSet options();
   explicit FleetProblem(const Options& options);
+  // The problem over `selection` (empty: every vehicle free), the vehicles not free held at
+  // `fixed` (a whole fleet's vector; empty: the middle of every vehicle's bounds).
   FleetProblem(std::shared_ptr<const FleetModel> model, Selection selection, Vector fixed);
+  // The same, with the world and geo of the reports already described (a part's parent's).
+  FleetProblem(std::shared_ptr<const FleetModel> model, Selection selection, Vector fixed,
+               std::shared_ptr<const nlohmann::json> world,
+               std::shared_ptr<const nlohmann::json> geo);
   FleetProblem(const FleetProblem&) = delete;
   FleetProblem& operator=(const FleetProblem&) = delete;
 
@@ -105,7 +111,8 @@ class FleetProblem final : public Problem {
   FleetForm form_;
   Bounds bounds_;
   std::unique_ptr<VehiclePathForm> path_form_;
-  nlohmann::json world_, geo_;
+  // What every report adds (the world, geo), computed once and shared with the parts.
+  std::shared_ptr<const nlohmann::json> world_, geo_;
 };
 
 }  // namespace columba::fleet
