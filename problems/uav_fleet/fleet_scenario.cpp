@@ -126,13 +126,14 @@ void check_starts_apart(const JsonReader& reader, const FleetScenario& s) {
 
 FleetScenario parse_fleet_scenario(std::string_view text, const std::string& source,
                                    const std::filesystem::path& base_dir) {
-  const JsonReader reader(source);
+  const JsonReader reader("scenario", source);
   const json root = reader.parse(text);
   reader.expect_object(root, "",
                        {"name", "terrain", "threats", "weights", "bounds", "clearance", "vehicles",
                         "separation", "arrival"},
                        {"description", "penalty", "best_known_cost", "geo", "speed"});
   FleetScenario s;
+  s.world.source = source;
   uav::read_world(reader, root, base_dir, s.world);
   s.vehicles = read_vehicles(reader, root);
   s.separation = reader.number(root, "", "separation");

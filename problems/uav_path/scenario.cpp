@@ -257,7 +257,6 @@ void check_endpoints_apart(const JsonReader& reader, const Point3& start, const 
 
 void read_world(const JsonReader& reader, const json& root, const std::filesystem::path& base_dir,
                 Scenario& s) {
-  s.source = reader.source();
   s.name = reader.text(root, "", "name");
   s.terrain = read_terrain(reader, root, base_dir);
   s.threats = read_threats(reader, root);
@@ -278,6 +277,7 @@ Scenario parse_scenario(std::string_view text, const std::string& source,
                         "bounds", "clearance"},
                        {"description", "penalty", "best_known_cost", "geo"});
   Scenario s;
+  s.source = source;
   s.start = read_point(reader, root, "", "start");
   s.goal = read_point(reader, root, "", "goal");
   s.waypoints = read_waypoints(reader, root, "");

@@ -12,9 +12,9 @@
 
 namespace columba::uav {
 
-// Reads the world of `root` into s: name, terrain, threats, weights, bounds, clearance and the
-// optional description, penalty, best_known_cost and geo. Leaves start, goal and waypoints alone;
-// the caller checks the object's keys.
+// Reads the world of `root` into s (the caller sets s.source): name, terrain, threats, weights,
+// bounds, clearance and the optional description, penalty, best_known_cost and geo. Leaves start,
+// goal and waypoints alone; the caller checks the object's keys.
 void read_world(const JsonReader& reader, const nlohmann::json& root,
                 const std::filesystem::path& base_dir, Scenario& s);
 
