@@ -66,6 +66,7 @@ struct Run {
   SearchControl control;
   Node from, to;
   std::int64_t reserve = 1;  // evaluations kept back for paths still to be scored
+  bool refused = false;      // a charge went beyond the evaluation budget
 };
 
 class Lattice final : public Solver {
@@ -134,7 +135,7 @@ class Lattice final : public Solver {
     for (const Vector& point : start) evaluator.evaluate(point);  // a given start competes too
     require_memory(level_bytes(grid, form), memory_settings(grid));
 
-    Run run{form, grid, evaluator, {}, {}, {}, corridors_};
+    Run run{form, grid, evaluator, {}, {}, {}, corridors_, false};
     run.from = {0.0, altitude_of(grid, form.start()), form.start()};
     run.to = {grid.lateral_of(form.goal()), altitude_of(grid, form.goal()), form.goal()};
     run.control = control_of(run);
@@ -162,9 +163,9 @@ class Lattice final : public Solver {
         corridors[i].signature = passages->signature(corridors[i].path, run.from, run.to);
     }
     if (corridors.empty()) {
-      // The first level could not finish: what it kept back for its paths is spent with it.
-      if (!evaluator.time_up())
-        evaluator.charge(std::max<std::int64_t>(evaluator.remaining() - 1, 0));
+      // The evaluation budget stopped the first level: what it kept back for its paths is
+      // spent with it.
+      if (run.refused) evaluator.charge(std::max<std::int64_t>(evaluator.remaining() - 1, 0));
       evaluator.evaluate(decision_of(form, straight_line(grid)));
     }
     keep_corridors(run, corridors, costs, spread, context);
@@ -194,7 +195,8 @@ class Lattice final : public Solver {
           std::max<std::int64_t>(run.evaluator.remaining() - run.reserve, 0);
       *unpaid %= per_evaluation;
       run.evaluator.charge(std::min(due, affordable));
-      return due <= affordable && !run.evaluator.time_up();
+      if (due > affordable) run.refused = true;
+      return !run.refused && !run.evaluator.time_up();
     };
     return control;
   }

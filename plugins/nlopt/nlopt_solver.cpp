@@ -1,6 +1,7 @@
 #include "nlopt_solver.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <memory>
 
@@ -313,9 +314,12 @@ nlopt_result NloptSolver::optimize(nlopt_opt optimizer, const Problem& problem, 
     if (!screen || objective.interrupted() || evaluator.exhausted()) return code;
     const std::size_t before = rows.size();
     if (x == from && before < static_cast<std::size_t>(g.size())) {
-      *screen *= 2;
-      rows = screened_rows(g_start, screen, rows);
-      continue;
+      while (rows.size() == before && std::isfinite(*screen)) {
+        *screen *= 2;
+        rows = screened_rows(g_start, screen, rows);
+      }
+      if (rows.size() > before) continue;
+      return code;  // no row is left to add (a NaN row never passes the screen)
     }
     evaluator.evaluate_constrained(x, g);
     // Rows near-active at the answer (every violated row among them) join those kept so far.

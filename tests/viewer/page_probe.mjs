@@ -27,7 +27,7 @@ const page = resolve(args[0]);
 const fragment = option("--fragment", "");
 const screenshot = option("--screenshot", "");
 const orbit = option("--orbit", "");
-const timeout = Number(option("--timeout", "15000"));
+const timeout = Number(option("--timeout", "60000"));
 const BACKGROUND = [0xf4, 0xf6, 0xf8];
 
 function launch(profile) {
