@@ -92,7 +92,7 @@ class Lattice final : public Solver {
         .real("corridor_spread", 4.0, Range::above(0.0),
               "first-level cells: two paths of one open space are distinct corridors when, on "
               "average over the stations, half this apart laterally or in altitude")
-        .real("corridor_slack", 0.5, Range::at_least(0.0),
+        .real("corridor_slack", 0.2, Range::at_least(0.0),
               "a refined corridor becomes a candidate when its cost is within this fraction of "
               "the best");
   }
