@@ -15,62 +15,6 @@
 namespace columba::test {
 namespace {
 
-// min (x0 − 2)² + (x1 − 1)²  s.t.  x0² − x1 <= 0,  x0 + x1 − 2 <= 0  on [−3, 3]²: the optimum is
-// (1, 1), f* = 1. With sparse = true the problem lists its Jacobian's entries itself; each kind
-// of call is counted.
-class TwoConstraints final : public Problem {
- public:
-  explicit TwoConstraints(bool sparse) : sparse_(sparse) {}
-  std::string name() const override { return "two_constraints"; }
-  const Bounds& bounds() const override { return bounds_; }
-  double evaluate(ConstVectorRef x) const override {
-    Vector g(2);
-    return values(x, g).cost;
-  }
-  bool has_constraints() const override { return true; }
-  Eigen::Index constraint_count() const override { return 2; }
-  ConstrainedValue evaluate_constrained(ConstVectorRef x, VectorRef g) const override {
-    return values(x, g);
-  }
-  bool has_constraint_derivatives() const override { return true; }
-  ConstrainedValue evaluate_constrained_with_derivatives(ConstVectorRef x, VectorRef g,
-                                                         VectorRef gradient,
-                                                         double* jacobian) const override {
-    dense_calls_.fetch_add(1);
-    gradient << 2 * (x[0] - 2), 2 * (x[1] - 1);
-    const double rows[4] = {2 * x[0], -1, 1, 1};
-    std::copy_n(rows, 4, jacobian);
-    return values(x, g);
-  }
-  bool has_sparse_constraint_jacobian() const override { return sparse_; }
-  std::vector<JacobianEntry> constraint_jacobian_structure() const override {
-    if (!sparse_) return Problem::constraint_jacobian_structure();
-    return {{0, 0}, {0, 1}, {1, 0}, {1, 1}};
-  }
-  ConstrainedValue evaluate_constrained_with_sparse_jacobian(ConstVectorRef x, VectorRef g,
-                                                             VectorRef gradient,
-                                                             VectorRef jacobian) const override {
-    if (!sparse_)
-      return Problem::evaluate_constrained_with_sparse_jacobian(x, g, gradient, jacobian);
-    sparse_calls_.fetch_add(1);
-    gradient << 2 * (x[0] - 2), 2 * (x[1] - 1);
-    jacobian << 2 * x[0], -1, 1, 1;
-    return values(x, g);
-  }
-  long dense_calls() const { return dense_calls_.load(); }
-  long sparse_calls() const { return sparse_calls_.load(); }
-
- private:
-  static ConstrainedValue values(ConstVectorRef x, VectorRef g) {
-    g << x[0] * x[0] - x[1], x[0] + x[1] - 2;
-    const double f = (x[0] - 2) * (x[0] - 2) + (x[1] - 1) * (x[1] - 1);
-    return {f, f + 1e3 * g.cwiseMax(0.0).sum()};
-  }
-  bool sparse_;
-  Bounds bounds_{Vector::Constant(2, -3.0), Vector::Constant(2, 3.0)};
-  mutable std::atomic<long> dense_calls_{0}, sparse_calls_{0};
-};
-
 TEST(IpoptPlugin, DeclaresIpoptsOptionsAndRefusesBadValuesNamingTheKey) {
   const auto& registry = bundled_registry();
   EXPECT_NO_THROW((void)registry.make_solver(

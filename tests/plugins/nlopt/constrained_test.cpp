@@ -15,42 +15,6 @@
 namespace columba::test {
 namespace {
 
-class TwoConstraints final : public Problem {
- public:
-  std::string name() const override { return "two_constraints"; }
-  const Bounds& bounds() const override { return bounds_; }
-  double evaluate(ConstVectorRef x) const override {
-    Vector g(2);
-    return values(x, g).cost;
-  }
-  bool has_constraints() const override { return true; }
-  Eigen::Index constraint_count() const override { return 2; }
-  ConstrainedValue evaluate_constrained(ConstVectorRef x, VectorRef g) const override {
-    calls_.fetch_add(1);
-    return values(x, g);
-  }
-  bool has_constraint_derivatives() const override { return true; }
-  ConstrainedValue evaluate_constrained_with_derivatives(ConstVectorRef x, VectorRef g,
-                                                         VectorRef gradient,
-                                                         double* jacobian) const override {
-    calls_.fetch_add(1);
-    gradient << 2 * (x[0] - 2), 2 * (x[1] - 1);
-    const double rows[4] = {2 * x[0], -1, 1, 1};
-    std::copy_n(rows, 4, jacobian);
-    return values(x, g);
-  }
-  long calls() const { return calls_.load(); }
-
- private:
-  static ConstrainedValue values(ConstVectorRef x, VectorRef g) {
-    g << x[0] * x[0] - x[1], x[0] + x[1] - 2;
-    const double f = (x[0] - 2) * (x[0] - 2) + (x[1] - 1) * (x[1] - 1);
-    return {f, f + 1e3 * g.cwiseMax(0.0).sum()};
-  }
-  Bounds bounds_{Vector::Constant(2, -3.0), Vector::Constant(2, 3.0)};
-  mutable std::atomic<long> calls_{0};
-};
-
 class ConstrainedAlgorithm : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ConstrainedAlgorithm, ReachesTheConstrainedOptimumAndCountsEachPointOnce) {

@@ -2,11 +2,13 @@
 // Test problems for the local refiners (the nlopt and ceres suites share this header):
 // a shifted sphere whose optimum can be put outside a narrowed box, with switchable capabilities
 // and a count of the points evaluated outside the box; and a faulty problem that throws or
-// returns NaN after a number of healthy evaluations. Rosenbrock itself comes from the benchmarks
+// returns NaN after a number of healthy evaluations; a small problem with two constraints (the
+// ipopt suite uses it too). Rosenbrock itself comes from the benchmarks
 // plugin through the registry, like any user would get it.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <limits>
@@ -169,5 +171,70 @@ inline Vector straight_uav_start(const Problem& uav) {
   }
   return x;
 }
+
+}  // namespace columba::test
+
+namespace columba::test {
+
+// min (x0 − 2)² + (x1 − 1)²  s.t.  x0² − x1 <= 0,  x0 + x1 − 2 <= 0  on [−3, 3]²: both
+// constraints are active at the optimum (1, 1), f* = 1 (multipliers 2/3 and 2/3 > 0). With
+// sparse = true the problem lists its Jacobian's entries itself. calls() counts every point the
+// constrained form is asked for; dense_calls() and sparse_calls() each kind of derivative call.
+class TwoConstraints final : public Problem {
+ public:
+  explicit TwoConstraints(bool sparse = false) : sparse_(sparse) {}
+  std::string name() const override { return "two_constraints"; }
+  const Bounds& bounds() const override { return bounds_; }
+  double evaluate(ConstVectorRef x) const override {
+    Vector g(2);
+    return values(x, g).cost;
+  }
+  bool has_constraints() const override { return true; }
+  Eigen::Index constraint_count() const override { return 2; }
+  ConstrainedValue evaluate_constrained(ConstVectorRef x, VectorRef g) const override {
+    calls_.fetch_add(1);
+    return values(x, g);
+  }
+  bool has_constraint_derivatives() const override { return true; }
+  ConstrainedValue evaluate_constrained_with_derivatives(ConstVectorRef x, VectorRef g,
+                                                         VectorRef gradient,
+                                                         double* jacobian) const override {
+    calls_.fetch_add(1);
+    dense_calls_.fetch_add(1);
+    gradient << 2 * (x[0] - 2), 2 * (x[1] - 1);
+    const double rows[4] = {2 * x[0], -1, 1, 1};
+    std::copy_n(rows, 4, jacobian);
+    return values(x, g);
+  }
+  bool has_sparse_constraint_jacobian() const override { return sparse_; }
+  std::vector<JacobianEntry> constraint_jacobian_structure() const override {
+    if (!sparse_) return Problem::constraint_jacobian_structure();
+    return {{0, 0}, {0, 1}, {1, 0}, {1, 1}};
+  }
+  ConstrainedValue evaluate_constrained_with_sparse_jacobian(ConstVectorRef x, VectorRef g,
+                                                             VectorRef gradient,
+                                                             VectorRef jacobian) const override {
+    if (!sparse_)
+      return Problem::evaluate_constrained_with_sparse_jacobian(x, g, gradient, jacobian);
+    calls_.fetch_add(1);
+    sparse_calls_.fetch_add(1);
+    gradient << 2 * (x[0] - 2), 2 * (x[1] - 1);
+    jacobian << 2 * x[0], -1, 1, 1;
+    return values(x, g);
+  }
+  long calls() const { return calls_.load(); }
+  long dense_calls() const { return dense_calls_.load(); }
+  long sparse_calls() const { return sparse_calls_.load(); }
+
+ private:
+  static ConstrainedValue values(ConstVectorRef x, VectorRef g) {
+    g << x[0] * x[0] - x[1], x[0] + x[1] - 2;
+    const double f = (x[0] - 2) * (x[0] - 2) + (x[1] - 1) * (x[1] - 1);
+    return {f, f + 1e3 * g.cwiseMax(0.0).sum()};
+  }
+  bool sparse_;
+  Bounds bounds_{Vector::Constant(2, -3.0), Vector::Constant(2, 3.0)};
+  mutable std::atomic<long> calls_{0}, dense_calls_{0}, sparse_calls_{0};
+};
 
 }  // namespace columba::test
