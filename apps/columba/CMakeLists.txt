@@ -21,6 +21,8 @@ add_library(columba_cli STATIC
   plot/figures.cpp
   plot/gnuplot.cpp
   plot/paths.cpp
+  plot/separation.cpp
+  plot/separation_figure.cpp
   plot/world.cpp
   view/page.cpp
   view/page_data.cpp

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <limits>
 
+#include "columba/campaign/results.hpp"
 #include "columba/error.hpp"
 #include "columba/json_text.hpp"
 #include "columba/options.hpp"
@@ -86,6 +87,12 @@ void add_input_file_argument(CLI::App& command, const std::string& name, std::st
 void add_results_argument(CLI::App& command, std::string& results) {
   add_input_file_argument(command, "results", results,
                           "DIR/results.jsonl written by `columba bench`");
+}
+
+std::vector<nlohmann::json> read_run_records(const std::filesystem::path& input) {
+  if (std::filesystem::is_directory(input)) return campaign::read_results(input / "results.jsonl");
+  if (input.extension() == ".jsonl") return campaign::read_results(input);
+  return {read_json(input)};
 }
 
 CLI::Validator thread_count_check() {

@@ -49,6 +49,9 @@ void add_input_file_argument(CLI::App& command, const std::string& name, std::st
                              const std::string& description);
 // The one of the commands that read a campaign's results (table, plot, report): DIR/results.jsonl.
 void add_results_argument(CLI::App& command, std::string& results);
+// The run records of a result: a campaign's folder or .jsonl, every record; anything else, the
+// one record of a run (`run --json`).
+std::vector<nlohmann::json> read_run_records(const std::filesystem::path& input);
 
 // The check of a thread-count option: 0 (every core) up to ThreadPool::kMaxThreads; beyond it a
 // usage error naming the option and the limit.

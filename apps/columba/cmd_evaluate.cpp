@@ -1,9 +1,11 @@
 // `columba evaluate`: the report of one point, given as the decision vector or as a path.
 
+#include <filesystem>
 #include <iostream>
 
 #include "cli_support.hpp"
 #include "columba/error.hpp"
+#include "columba/mission/fleet.hpp"
 #include "columba/mission/loader.hpp"
 #include "columba/record.hpp"
 #include "commands.hpp"
@@ -24,6 +26,23 @@ struct EvaluateArguments {
   const CLI::Option* format_option = nullptr;  // --format, which needs --mission
 };
 
+// A fleet (its report has "vehicles") reads every vehicle's path: from FILE-NAME.EXT for each
+// vehicle NAME (.plan, .waypoints), so FILE itself need not exist, or from FILE.
+Vector mission_point(const EvaluateArguments& args, const Problem& problem) {
+  args.import.validate();
+  const auto format = args.mission_format.empty()
+                          ? mission::format_of(args.mission_file)
+                          : mission::parse_format(args.mission_format, "--format");
+  const Vector centre = (problem.bounds().lower + problem.bounds().upper) / 2;
+  const bool fleet = mission::is_fleet_report(problem.report(centre));
+  if ((!fleet || mission::holds_fleet(format)) &&
+      !std::filesystem::is_regular_file(args.mission_file))
+    throw usage_error("--mission: File does not exist: " + args.mission_file);
+  if (fleet)
+    return mission::import_fleet_mission_file(problem, args.mission_file, format, args.import);
+  return mission::import_mission_file(problem, args.mission_file, format, args.import);
+}
+
 Vector point_of(const EvaluateArguments& args, const Problem& problem) {
   const int given =
       !args.x_file.empty() + !args.waypoints_file.empty() + !args.mission_file.empty();
@@ -31,13 +50,7 @@ Vector point_of(const EvaluateArguments& args, const Problem& problem) {
     throw usage_error("give exactly one of --x FILE and --waypoints FILE.csv (or --mission FILE)");
   if (args.mission_file.empty() && args.format_option->count() > 0)
     throw usage_error("--format says what --mission holds, but no --mission is given");
-  if (!args.mission_file.empty()) {
-    args.import.validate();
-    const auto format = args.mission_format.empty()
-                            ? mission::format_of(args.mission_file)
-                            : mission::parse_format(args.mission_format, "--format");
-    return mission::import_mission_file(problem, args.mission_file, format, args.import);
-  }
+  if (!args.mission_file.empty()) return mission_point(args, problem);
   if (!args.waypoints_file.empty()) {
     if (!problem.can_import())
       throw usage_error("problem '" + problem.name() + "' does not take --waypoints; use --x");
@@ -77,8 +90,9 @@ void add_evaluate_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--mission", args->mission_file,
                   "Mission file (.plan, .waypoints, .kml, .geojson, .gpx) to score: its first and "
-                  "last vertex must be the problem's start and goal")
-      ->check(CLI::ExistingFile);
+                  "last vertex must be the problem's start and goal; for a fleet, the FILE that "
+                  "run --mission-out was given (each vehicle's FILE-NAME.plan or .waypoints, or "
+                  "every vehicle in FILE.kml, .geojson, .gpx)");
   args->format_option = cmd->add_option(
       "--format", args->mission_format,
       "Format of --mission: plan, wpl, kml, geojson, gpx (default: from the extension)");

@@ -8,6 +8,7 @@
 #include "cli_support.hpp"
 #include "columba/campaign/results.hpp"
 #include "columba/error.hpp"
+#include "columba/mission/fleet.hpp"
 #include "commands.hpp"
 #include "mission_arguments.hpp"
 
@@ -22,13 +23,6 @@ struct ExportArguments {
   bool best_per_pipeline = false;
   MissionArguments mission;
 };
-
-// A campaign folder or .jsonl: every record; anything else: one record (`run --json`).
-std::vector<nlohmann::json> read_records(const std::filesystem::path& input) {
-  if (std::filesystem::is_directory(input)) return campaign::read_results(input / "results.jsonl");
-  if (input.extension() == ".jsonl") return campaign::read_results(input);
-  return {read_json(input)};
-}
 
 std::string text_of(const nlohmann::json& record, const char* key, const char* fallback) {
   if (record.contains(key) && record[key].is_string()) return record[key].get<std::string>();
@@ -54,11 +48,13 @@ const nlohmann::json& report_of(const nlohmann::json& record, const std::string&
   return record["report"];
 }
 
+// A path, or a fleet's paths (a "vehicles" array).
 bool has_path(const nlohmann::json& record) {
   if (!record.is_object() || !record.contains("report")) return false;
   const nlohmann::json& report = record["report"];
-  return report.is_object() && report.contains("start") && report.contains("waypoints") &&
-         report.contains("goal");
+  return mission::is_fleet_report(report) ||
+         (report.is_object() && report.contains("start") && report.contains("waypoints") &&
+          report.contains("goal"));
 }
 
 bool better(const nlohmann::json& a, const nlohmann::json* b) {
@@ -112,7 +108,7 @@ void export_best(const ExportArguments& args, const std::vector<nlohmann::json>&
 
 void run_export(const ExportArguments& args) {
   args.mission.require_target(*args.out_option, args.out);
-  const std::vector<nlohmann::json> records = read_records(args.input);
+  const std::vector<nlohmann::json> records = read_run_records(args.input);
   if (args.best_per_pipeline) return export_best(args, records);
   if (records.size() != 1)
     throw usage_error(args.input + " holds " + std::to_string(records.size()) +

@@ -17,8 +17,6 @@
 
 namespace columba::cli {
 
-using campaign::read_results;
-
 namespace {
 
 namespace fs = std::filesystem;
@@ -29,9 +27,25 @@ struct PlotArguments {
   std::vector<std::string> worlds;  // LABEL=FILE
 
   fs::path folder() const {
-    return out.empty() ? fs::path(results).parent_path() / "figures" : fs::path(out);
+    if (!out.empty()) return out;
+    const fs::path input(results);
+    return (fs::is_directory(input) ? input : input.parent_path()) / "figures";
   }
 };
+
+// The campaign's records, or a run's one record (`run --json`) labelled as a campaign labels
+// its runs: the problem and the solver.
+std::vector<nlohmann::json> plot_records(const std::string& input) {
+  std::vector<nlohmann::json> records = read_run_records(input);
+  if (records.size() != 1 || !records.front().is_object()) return records;
+  nlohmann::json& record = records.front();
+  for (const auto& [label, name] :
+       {std::pair{"problem_label", "problem"}, std::pair{"pipeline_label", "solver"}})
+    if (!record.contains(label) && record.contains(name) && record[name].is_string())
+      record[label] = record[name];
+  if (!record.contains("run")) record["run"] = 0;
+  return records;
+}
 
 std::map<std::string, World> read_worlds(const std::vector<std::string>& arguments) {
   std::map<std::string, World> worlds;
@@ -69,7 +83,7 @@ void check_labels(const PlotData& data, const std::map<std::string, World>& worl
 void plot(const PlotArguments& args) {
   require_gnuplot();
   const auto worlds = read_worlds(args.worlds);
-  const PlotData data = collect_plot_data(read_results(args.results), worlds);
+  const PlotData data = collect_plot_data(plot_records(args.results), worlds);
   check_labels(data, worlds);
   const bool any_finite = std::any_of(data.problems.begin(), data.problems.end(), has_finite_cost);
   if (!any_finite)
@@ -88,9 +102,14 @@ void add_plot_command(CLI::App& app) {
   auto args = std::make_shared<PlotArguments>();
   auto* cmd = app.add_subcommand(
       "plot",
-      "Figures of a campaign (gnuplot, PNG and SVG): convergence per problem; for path "
-      "problems the best paths from above and in 3-D, and their altitude profiles");
-  add_results_argument(*cmd, args->results);
+      "Figures of a campaign or a run (gnuplot, PNG and SVG): convergence per problem; for path "
+      "problems the best paths from above and in 3-D, and their altitude profiles; for fleets "
+      "every vehicle's path of each best run, and the closest pair of vehicles over time");
+  cmd->add_option("results", args->results,
+                  "A campaign's results: DIR/results.jsonl written by `columba bench`, or DIR; "
+                  "or a run's record (run --json)")
+      ->required()
+      ->check(CLI::ExistingPath);
   cmd->add_option("--out", args->out,
                   "Folder for the figures, scripts and data (default: DIR/figures)");
   cmd->add_option("--world", args->worlds,

@@ -4,6 +4,7 @@
 
 #include "cli_support.hpp"
 #include "columba/error.hpp"
+#include "columba/mission/fleet.hpp"
 #include "columba/mission/loader.hpp"
 
 namespace columba::cli {
@@ -71,21 +72,10 @@ std::vector<mission::Format> MissionArguments::formats_for(
 
 namespace {
 
-// One vehicle of a fleet's report (docs/plugins.md, "Report keys", several paths) as a report of
-// one path: the vehicle's own keys, with the fleet's geo and world (the no-fly circles).
-nlohmann::json vehicle_report(const nlohmann::json& fleet, const nlohmann::json& vehicle) {
-  nlohmann::json one = vehicle;
-  for (const char* key : {"geo", "world"})
-    if (fleet.contains(key)) one[key] = fleet[key];
-  return one;
-}
-
-// Where vehicle `name`'s mission goes: FILE-NAME.EXT beside a single file, or the folder NAME in
-// the folder of --format all.
-std::filesystem::path vehicle_path(const std::filesystem::path& out, const std::string& name,
-                                   bool single_file) {
-  if (!single_file) return out / name;
-  return out.parent_path() / (out.stem().string() + "-" + name + out.extension().string());
+void say_written(const std::filesystem::path& file, mission::Format format,
+                 const mission::Written& written, const std::string& vehicles) {
+  std::cout << "wrote " << file.string() << " (" << mission::to_string(format) << ", " << vehicles
+            << written.vertices << " vertices, " << written.threats << " no-fly circles)\n";
 }
 
 }  // namespace
@@ -94,15 +84,6 @@ void MissionArguments::write_to(const nlohmann::json& report, const std::string&
                                 const std::filesystem::path& out) const {
   check(out);
   const auto formats = formats_for(out);
-  if (report.contains("vehicles") && report["vehicles"].is_array()) {
-    for (const nlohmann::json& vehicle : report["vehicles"]) {
-      const std::string name = vehicle.value("name", std::string());
-      if (name.empty()) throw usage_error(where + ": a vehicle of the report has no name");
-      write_to(vehicle_report(report, vehicle), where + ", vehicle '" + name + "'",
-               vehicle_path(out, name, formats.size() == 1));
-    }
-    return;
-  }
   if (formats.size() == 1) return write(report, where, formats.front(), out);
   create_folder(out);
   for (const auto f : formats)
@@ -113,9 +94,30 @@ void MissionArguments::write(const nlohmann::json& report, const std::string& wh
                              mission::Format format, const std::filesystem::path& file) const {
   mission::ExportOptions resolved = options;
   resolved.altitude = altitude_reference();
-  const auto written = mission::write_report_mission(report, where, format, resolved, file);
-  std::cout << "wrote " << file.string() << " (" << mission::to_string(format) << ", "
-            << written.vertices << " vertices, " << written.threats << " no-fly circles)\n";
+  if (!mission::is_fleet_report(report)) {
+    say_written(file, format, mission::write_report_mission(report, where, format, resolved, file),
+                "");
+    return;
+  }
+  const nlohmann::json& vehicles = report["vehicles"];
+  if (mission::holds_fleet(format)) {
+    say_written(file, format,
+                mission::write_fleet_report_mission(report, where, format, resolved, file),
+                std::to_string(vehicles.size()) + " vehicles, ");
+    return;
+  }
+  for (const nlohmann::json& vehicle : vehicles) {
+    const std::string name =
+        vehicle.is_object() && vehicle.contains("name") && vehicle["name"].is_string()
+            ? vehicle["name"].get<std::string>()
+            : std::string();
+    const auto own = mission::vehicle_file(file, name, where);
+    say_written(
+        own, format,
+        mission::write_report_mission(mission::vehicle_report(report, vehicle),
+                                      where + ", vehicle '" + name + "'", format, resolved, own),
+        "");
+  }
 }
 
 }  // namespace columba::cli

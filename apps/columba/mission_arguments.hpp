@@ -36,11 +36,12 @@ struct MissionArguments {
   std::vector<mission::Format> formats_for(const std::filesystem::path& file) const;
   // Writes the report's mission to out: one file in its format, or, for --format all, the
   // folder out with mission.plan, mission.waypoints, mission.kml, mission.geojson, mission.gpx.
-  // A fleet's report (a "vehicles" array) gives one mission per vehicle: FILE-NAME.EXT beside
-  // out, or out/NAME/ for --format all.
   void write_to(const nlohmann::json& report, const std::string& where,
                 const std::filesystem::path& out) const;
-  // Writes the report's mission to file in format; prints one line saying what was written.
+  // Writes the report's mission to file in format; prints one line per file written. A fleet's
+  // report (a "vehicles" array, columba/mission/fleet.hpp) gives one file per vehicle,
+  // FILE-NAME.EXT beside file, in .plan and .waypoints, and every vehicle in file in KML,
+  // GeoJSON and GPX.
   void write(const nlohmann::json& report, const std::string& where, mission::Format format,
              const std::filesystem::path& file) const;
 

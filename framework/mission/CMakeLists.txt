@@ -10,7 +10,7 @@
 #                       says so when a mission is asked for
 #   columba_mission_io  libcolumba_mission_io.so beside it: the rest, with PROJ and GDAL
 #                       (src/io.hpp, src/io.cpp); built with COLUMBA_WITH_GDAL, linked by the tests
-add_library(columba_mission SHARED src/options.cpp src/loader.cpp)
+add_library(columba_mission SHARED src/options.cpp src/loader.cpp src/fleet.cpp)
 add_library(Columba::mission ALIAS columba_mission)
 target_include_directories(columba_mission PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -1,5 +1,7 @@
 #include "fleet_problem.hpp"
 
+#include <cmath>
+
 #include "columba/error.hpp"
 #include "fleet_report.hpp"
 #include "geo.hpp"
@@ -126,6 +128,63 @@ nlohmann::json FleetProblem::report(ConstVectorRef x) const {
   metrics["world"] = *world_;
   if (!geo_->is_null()) metrics["geo"] = *geo_;
   return metrics;
+}
+
+namespace {
+
+// Vehicle k's W waypoints of an import description, each three finite numbers.
+std::vector<Vector> imported_waypoints(const nlohmann::json& points, int w,
+                                       const std::string& key) {
+  if (!points.is_array() || points.size() != static_cast<std::size_t>(w))
+    throw usage_error("problem 'uav_fleet': " + key + " must be " + std::to_string(w) +
+                      " points [x, y, z] (start and goal excluded), got " +
+                      (points.is_array() ? std::to_string(points.size()) + " points"
+                                         : std::string(points.type_name())));
+  std::vector<Vector> waypoints;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const nlohmann::json& p = points[i];
+    Vector v(3);
+    for (std::size_t c = 0; c < 3 && p.is_array() && p.size() == 3 && p[c].is_number(); ++c)
+      v[static_cast<Eigen::Index>(c)] = p[c].get<double>();
+    if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() ||
+        !p[2].is_number() || !v.allFinite())
+      throw usage_error("problem 'uav_fleet': " + key + "[" + std::to_string(i) +
+                        "] is not three finite numbers");
+    waypoints.push_back(std::move(v));
+  }
+  return waypoints;
+}
+
+}  // namespace
+
+Vector FleetProblem::import_point(const nlohmann::json& description) const {
+  const std::size_t count = model_->vehicles.size();
+  if (!description.is_object() || !description.contains("vehicles") ||
+      !description["vehicles"].is_array() || description["vehicles"].size() != count)
+    throw usage_error(
+        "problem 'uav_fleet' imports every vehicle's path at once, {\"vehicles\": [{" +
+        std::string("\"name\", \"waypoints\", \"speed\"}, ...]} with ") + std::to_string(count) +
+        " vehicles in the scenario's order; give --x FILE or the fleet's --mission");
+  Vector x = form_.fixed();
+  for (std::size_t k = 0; k < count; ++k) {
+    const nlohmann::json& v = description["vehicles"][k];
+    const std::string& name = model_->scenario.vehicles[k].name;
+    const std::string key = "vehicles[" + std::to_string(k) + "]";
+    if (!v.is_object() || v.value("name", std::string()) != name)
+      throw usage_error("problem 'uav_fleet': " + key + " must be vehicle '" + name +
+                        "' (the scenario's order)");
+    if (!v.contains("speed") || !v["speed"].is_number() ||
+        !std::isfinite(v["speed"].get<double>()) || !(v["speed"].get<double>() > 0))
+      throw usage_error("problem 'uav_fleet': " + key + ".speed (vehicle '" + name +
+                        "') must be a positive number of km/s");
+    const uav::Model& model = model_->vehicles[k];
+    const Vector path = uav::UavPathForm(model).waypoints_to_decision(imported_waypoints(
+        v.value("waypoints", nlohmann::json()), model.waypoints, key + ".waypoints"));
+    const int offset = model_->offsets[k];
+    x.segment(offset, path.size()) = path;
+    x[offset + model_->speed_index(static_cast<int>(k))] = v["speed"].get<double>();
+  }
+  return x;
 }
 
 std::optional<double> FleetProblem::best_known_cost() const {

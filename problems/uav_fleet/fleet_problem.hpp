@@ -97,6 +97,14 @@ class FleetProblem final : public Problem {
   const PathForm* path_form() const override { return path_form_.get(); }
 
   nlohmann::json report(ConstVectorRef x) const override;
+  // {"vehicles": [{"name", "waypoints": [[x, y, z], ...], "speed"}, ...]}: every vehicle, in the
+  // scenario's order, its W waypoints (start and goal excluded) in world coordinates and its
+  // speed (km/s), as a report's "vehicles" hold them; what `evaluate --mission` builds from a
+  // fleet's flight plans. Refused (a usage error naming the vehicle) in any other form.
+  bool can_import() const override {
+    return form_.free_vehicles().size() == model_->vehicles.size();
+  }
+  Vector import_point(const nlohmann::json& description) const override;
   std::optional<double> best_known_cost() const override;
 
   const FleetForm& form() const { return form_; }

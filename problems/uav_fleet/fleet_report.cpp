@@ -62,6 +62,7 @@ nlohmann::json fleet_report(const FleetForm& form, ConstVectorRef x) {
       {"vehicles", std::move(vehicles)},
       {"cost", form.cost(x)},
       {"path_length", path_length},
+      {"separation", m.separation},
       {"arrival_spread", last - first},
       {"separation_violation", pairs.separation_violation},
       {"arrival_violation", pairs.arrival_violation},

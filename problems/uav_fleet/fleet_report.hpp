@@ -5,6 +5,7 @@
 //                     terms, violation, feasible, path_length, min_clearance, climb and turns)
 //   cost              the form's cost at x
 //   path_length       Σ of the vehicles' path lengths (km)
+//   separation        d (km), the scenario's, which min_separation is held to
 //   min_separation    min over the sampled common times of every pair of the 3-D distance (km);
 //                     null with fewer than two vehicles in the air
 //   arrival_spread    max − min of the arrival times (s)

@@ -4,8 +4,9 @@
 columba_add_test(campaign_test
   SOURCES statistics_test.cpp spec_test.cpp results_test.cpp table_test.cpp schedule_test.cpp
           path_output_test.cpp campaign_cli_test.cpp findings_test.cpp report_cli_test.cpp
-  LIBRARIES Columba::campaign columba_cli GTest::gmock
-  DEPENDS columba columba_plugin_pso columba_plugin_benchmarks)
+          plot_fleet_test.cpp
+  LIBRARIES Columba::campaign columba_cli columba_uav_fleet_core GTest::gmock
+  DEPENDS columba columba_plugin_pso columba_plugin_benchmarks columba_plugin_uav_fleet)
 
 if(COLUMBA_HAVE_MPI)
   columba_add_test(campaign_mpi_test SOURCES campaign_mpi_test.cpp

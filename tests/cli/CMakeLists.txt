@@ -22,9 +22,9 @@ if(TARGET columba_plugin_uav_path AND TARGET columba_mission_io)
 endif()
 
 # The bad-input suite: a table of bad inputs across every command and file the CLI reads. Cases on
-# uav_path, pio, nlopt, pagmo, lattice or ompl are skipped when that plugin is not built.
+# uav_path, uav_fleet, pio, nlopt, pagmo, lattice or ompl are skipped when that plugin is not built.
 set(bad_input_plugins columba columba_plugin_pso columba_plugin_benchmarks columba_test_plugins)
-foreach(plugin pio uav_path nlopt pagmo lattice ompl)
+foreach(plugin pio uav_path uav_fleet nlopt pagmo lattice ompl)
   if(TARGET columba_plugin_${plugin})
     list(APPEND bad_input_plugins columba_plugin_${plugin})
   endif()

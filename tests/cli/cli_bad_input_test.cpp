@@ -141,6 +141,41 @@ const std::string kGeoRecord =
          "local_to_crs": [0, 1, 0, 0, 0, 1], "altitude_m": 450}}}
 )";
 
+// A fleet of two vehicles, a and b, placed on the Earth; evaluate --mission of its mission.
+const std::string kGeoFleet =
+    R"({"name": "f", "terrain": {"alpha": 0.2, "beta": 0.3, "amplitude": 0},
+ "threats": [{"x": 30, "y": 8, "radius": 2, "level": 5}],
+ "weights": {"length": 0.5, "threat": 0.3, "altitude": 0.2},
+ "bounds": {"half_width": 10, "z_min": 0, "z_max": 6}, "clearance": 0.5, "penalty": 100,
+ "geo": {"origin": [47, 7, 450]}, "speed": {"min": 0.04, "max": 0.1}, "separation": 2,
+ "arrival": {"mode": "free"},
+ "vehicles": [{"name": "a", "start": [0, 0, 1], "goal": [40, 40, 1], "waypoints": 4},
+              {"name": "b", "start": [0, 40, 1], "goal": [40, 0, 1], "waypoints": 4}]}
+)";
+const std::string kEvaluateFleetMission =
+    "evaluate --problem uav_fleet --problem-opt scenario={d}/f.json --mission {d}/";
+
+// A KML of the given placemarks, each a path named NAME.
+std::string kml_of(const std::vector<std::string>& names) {
+  std::string placemarks;
+  for (const auto& name : names)
+    placemarks += "<Placemark><name>" + name +
+                  "</name><LineString><altitudeMode>absolute</altitudeMode><coordinates>"
+                  "7,47,550 7.01,47.01,570</coordinates></LineString></Placemark>\n";
+  return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<kml "
+         "xmlns=\"http://www.opengis.net/kml/2.2\"><Document>\n" +
+         placemarks + "</Document></kml>\n";
+}
+
+BadInput fleet_case(std::string name, std::string mission,
+                    std::vector<std::pair<std::string, std::string>> files, std::string fragment) {
+  files.emplace_back("f.json", kGeoFleet);
+  return {std::move(name),     kEvaluateFleetMission + mission,
+          std::move(files),    2,
+          std::move(fragment), "",
+          "uav_fleet"};
+}
+
 // `columba export` of kGeoRecord spoiled (from → to), with the options after it.
 BadInput export_case(std::string name, const std::string& from, const std::string& to,
                      const std::string& options, int exit_code, std::string fragment,
@@ -253,6 +288,38 @@ std::vector<BadInput> mission_cases() {
        "--format says what --mission holds, but no --mission is given",
        "",
        "uav_path"},
+      // ---- a fleet's mission read by evaluate --mission ----
+      fleet_case("FleetMissionVehicleFileMissing", "m.plan", {},
+                 "mission '{d}/m-a.plan' of vehicle 'a': no such file; a fleet's plan mission is "
+                 "one file per vehicle, FILE-NAME.plan for --mission FILE.plan"),
+      fleet_case("FleetMissionWithoutSpeed", "m.plan",
+                 {{"m-a.plan", mission_seed("mission_plan", "minimal.plan")},
+                  {"m-b.plan", mission_seed("mission_plan", "minimal.plan")}},
+                 "mission '{d}/m-a.plan' sets no speed for vehicle 'a' (a "
+                 "MAV_CMD_DO_CHANGE_SPEED item"),
+      fleet_case("FleetMissionTooFewPaths", "m.kml", {{"m.kml", kml_of({"a"})}},
+                 "mission '{d}/m.kml' holds 1 path, problem 'uav_fleet' has 2 vehicles (a, b)"),
+      fleet_case("FleetMissionUnknownVehicle", "m.kml", {{"m.kml", kml_of({"a", "z"})}},
+                 "mission '{d}/m.kml': path 1 ('z') names no vehicle of problem 'uav_fleet' (a, "
+                 "b)"),
+      fleet_case("FleetMissionVehicleTwice", "m.kml", {{"m.kml", kml_of({"b", "b"})}},
+                 "mission '{d}/m.kml': path 1 ('b'): vehicle 'b' has a path already (path 0 "
+                 "('b'))"),
+      fleet_case("FleetMissionOneFileMissing", "m.gpx", {},
+                 "--mission: File does not exist: {d}/m.gpx"),
+      {"FleetWaypointsOfOnePath",
+       "evaluate --problem uav_fleet --problem-opt scenario={d}/f.json --waypoints {d}/w.csv",
+       {{"f.json", kGeoFleet}, {"w.csv", "x,y,z\n1,2,3\n4,5,6\n7,8,9\n10,11,12\n"}},
+       2,
+       "problem 'uav_fleet' imports every vehicle's path at once",
+       "",
+       "uav_fleet"},
+      export_case("ExportFleetVehicleNameIsAPath", R"("report": {"cost": 1.5,)",
+                  R"("report": {"cost": 1.5, "vehicles": [{"name": "../x", "speed": 0.05,
+ "start": [0, 0, 1], "waypoints": [[1, 1, 1], [2, 2, 1]], "goal": [3, 3, 1], "ground": [0, 0, 0, 0]}],)",
+                  "--out {d}/m.plan", 2,
+                  "the vehicle name '../x' cannot name a mission file (letters, digits, '-', '_' "
+                  "and '.', not starting with '.')"),
       // ---- a scenario's geo and run --mission-out ----
       scenario_case("ScenarioGeoOriginAltitudeHuge", "\"penalty\": 10000.0",
                     "\"penalty\": 10000.0, \"geo\": {\"origin\": [47, 7, 1e308]}",

@@ -13,8 +13,8 @@ endforeach()
 
 columba_add_test(mission_test
   SOURCES choices_test.cpp geodesy_test.cpp formats_test.cpp import_test.cpp reader_test.cpp
-          cli_mission_test.cpp
-  LIBRARIES columba_mission_io columba_uav_path_core GTest::gmock
+          cli_mission_test.cpp fleet_test.cpp
+  LIBRARIES columba_mission_io columba_uav_path_core columba_uav_fleet_core GTest::gmock
   DEPENDS columba columba_plugin_uav_path columba_plugin_uav_fleet columba_plugin_pso)
 target_compile_definitions(mission_test PRIVATE
   COLUMBA_CS2CS="${COLUMBA_CS2CS}" COLUMBA_OGRINFO="${COLUMBA_OGRINFO}")

@@ -5,8 +5,10 @@
 #include <limits>
 
 #include "columba/campaign/report_keys.hpp"
+#include "columba/campaign/text_table.hpp"
 #include "columba/error.hpp"
 #include "path_output.hpp"
+#include "plot/gnuplot.hpp"
 
 namespace columba::cli {
 
@@ -107,17 +109,51 @@ double cost_of(const Json& record) {
   return cost.is_number() ? cost.get<double>() : std::numeric_limits<double>::infinity();
 }
 
-std::optional<BestPath> best_path(std::size_t pipeline, const std::vector<const Json*>& runs) {
-  const Json* best = *std::min_element(runs.begin(), runs.end(), [](const Json* a, const Json* b) {
-    return cost_of(*a) < cost_of(*b);
-  });
+const Json* best_run(const std::vector<const Json*>& runs) {
+  return *std::min_element(runs.begin(), runs.end(),
+                           [](const Json* a, const Json* b) { return cost_of(*a) < cost_of(*b); });
+}
+
+std::vector<Point3D> points_of(const Json& vertices) {
+  std::vector<Point3D> points;
+  for (const auto& vertex : vertices)
+    points.push_back({vertex[0].get<double>(), vertex[1].get<double>(), vertex[2].get<double>()});
+  return points;
+}
+
+std::optional<BestPath> best_path(const PlotData& data, std::size_t pipeline,
+                                  const std::vector<const Json*>& runs) {
+  const Json* best = best_run(runs);
   if (!reports_path(*best)) return std::nullopt;
-  BestPath path{pipeline, (*best)["run"].get<std::int64_t>(), cost_of(*best), {}};
-  for (const auto& vertex :
-       path_from_report((*best)["report"], (*best).value("problem", std::string())))
-    path.vertices.push_back(
-        {vertex[0].get<double>(), vertex[1].get<double>(), vertex[2].get<double>()});
+  BestPath path{pipeline, (*best)["run"].get<std::int64_t>(), cost_of(*best), {}, pipeline,
+                "",       file_stem(data.pipelines[pipeline])};
+  path.title = data.pipelines[pipeline] + " (run " + std::to_string(path.run) +
+               ", J = " + campaign::format_number(path.cost, 6) + ")";
+  path.vertices =
+      points_of(path_from_report((*best)["report"], (*best).value("problem", std::string())));
   return path;
+}
+
+std::optional<BestFleet> best_fleet(std::size_t pipeline, const std::vector<const Json*>& runs) {
+  const Json* best = best_run(runs);
+  if (!reports_fleet(*best)) return std::nullopt;
+  const Json& report = (*best)["report"];
+  const std::string problem = (*best).value("problem", std::string());
+  BestFleet fleet{pipeline,
+                  (*best)["run"].get<std::int64_t>(),
+                  cost_of(*best),
+                  report.value(campaign::report_keys::separation, 0.0),
+                  {}};
+  for (const Json& vehicle : report[campaign::report_keys::vehicles]) {
+    const std::string name = vehicle.value("name", std::string());
+    if (!vehicle.contains("speed") || !vehicle["speed"].is_number() ||
+        !(vehicle["speed"].get<double>() > 0))
+      throw usage_error("the report of a " + problem + " run: vehicle '" + name +
+                        "' has no positive \"speed\" (km/s)");
+    fleet.vehicles.push_back(
+        {name, vehicle["speed"].get<double>(), points_of(path_from_report(vehicle, problem))});
+  }
+  return fleet;
 }
 
 World world_of(const std::string& label, const std::vector<const Json*>& records,
@@ -133,6 +169,31 @@ World world_of(const std::string& label, const std::vector<const Json*>& records
 }
 
 }  // namespace
+
+bool reports_fleet(const Json& record) {
+  const auto& report = record["report"];
+  return report.is_object() && report.contains(campaign::report_keys::vehicles) &&
+         report[campaign::report_keys::vehicles].is_array() &&
+         !report[campaign::report_keys::vehicles].empty();
+}
+
+ProblemPlots fleet_view(const PlotData& data, const ProblemPlots& problem, const BestFleet& fleet) {
+  const std::string& pipeline = data.pipelines[fleet.pipeline];
+  ProblemPlots view;
+  view.label = problem.label;
+  view.stem = problem.stem + "__" + file_stem(pipeline);
+  view.subject = "Every vehicle of " + pipeline + "'s best run (run " + std::to_string(fleet.run) +
+                 ", J = " + campaign::format_number(fleet.cost, 6) + ")";
+  view.world = problem.world;
+  for (std::size_t k = 0; k < fleet.vehicles.size(); ++k) {
+    const FleetVehicle& v = fleet.vehicles[k];
+    BestPath path{fleet.pipeline, fleet.run, fleet.cost, v.path, k, "", file_stem(v.name)};
+    path.title = v.name + " (" + campaign::format_number(1000 * v.speed, 4) + " m/s, lands at " +
+                 campaign::format_number(arrival_time(v), 5) + " s)";
+    view.paths.push_back(std::move(path));
+  }
+  return view;
+}
 
 bool reports_path(const Json& record) {
   namespace keys = campaign::report_keys;
@@ -159,13 +220,16 @@ PlotData collect_plot_data(const std::vector<Json>& records,
   for (std::size_t p = 0; p < problems.size(); ++p) {
     ProblemPlots plots;
     plots.label = problems[p];
+    plots.stem = file_stem(plots.label);
+    plots.subject = "Best path of each pipeline";
     std::vector<const Json*> all;
     for (std::size_t s = 0; s < data.pipelines.size(); ++s) {
       const auto it = groups.find({p, s});
       if (it == groups.end()) continue;
       plots.curves.push_back(convergence(s, it->second));
       add_phase_starts((*it->second.front())["trace"], plots.phases);
-      if (auto path = best_path(s, it->second)) plots.paths.push_back(std::move(*path));
+      if (auto path = best_path(data, s, it->second)) plots.paths.push_back(std::move(*path));
+      if (auto fleet = best_fleet(s, it->second)) plots.fleets.push_back(std::move(*fleet));
       all.insert(all.end(), it->second.begin(), it->second.end());
     }
     std::sort(plots.phases.begin(), plots.phases.end(),

@@ -20,13 +20,19 @@ std::vector<std::string> plot_problem(const PlotData& data, const ProblemPlots& 
     return {};
   }
   std::vector<std::string> names{plot_convergence(data, problem, folder)};
-  if (problem.paths.empty()) return names;
+  if (problem.paths.empty() && problem.fleets.empty()) return names;
   if (!problem.world.terrain && problem.world.threats.empty())
     std::cerr << "columba: note: " << problem.label << ": no world (terrain, threats) in the "
               << "reports; give one with --world " << problem.label << "=FILE.json\n";
-  names.push_back(plot_top_view(data, problem, folder));
-  names.push_back(plot_3d_view(data, problem, folder));
-  names.push_back(plot_altitude(data, problem, folder));
+  const auto path_figures = [&](const ProblemPlots& view) {
+    names.push_back(plot_top_view(view, folder));
+    names.push_back(plot_3d_view(view, folder));
+    names.push_back(plot_altitude(view, folder));
+  };
+  if (!problem.paths.empty()) path_figures(problem);
+  for (const BestFleet& fleet : problem.fleets) path_figures(fleet_view(data, problem, fleet));
+  if (const std::string name = plot_separation(data, problem, folder); !name.empty())
+    names.push_back(name);
   return names;
 }
 

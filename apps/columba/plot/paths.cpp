@@ -2,13 +2,10 @@
 #include <cmath>
 #include <numbers>
 
-#include "columba/campaign/text_table.hpp"
 #include "plot/figures.hpp"
 #include "plot/gnuplot.hpp"
 
 namespace columba::cli {
-
-using campaign::format_number;
 
 namespace {
 
@@ -51,14 +48,14 @@ std::string path_data(const BestPath& path) {
   return text;
 }
 
-std::string path_title(const PlotData& data, const BestPath& path) {
-  return data.pipelines[path.pipeline] + " (run " + std::to_string(path.run) +
-         ", J = " + format_number(path.cost, 6) + ")";
-}
-
-std::pair<Point3D, Point3D> start_and_goal(const ProblemPlots& problem) {
-  const auto& first = problem.paths.front().vertices;
-  return {problem.world.start.value_or(first.front()), problem.world.goal.value_or(first.back())};
+// The world's start and goal, or every path's own (a fleet's vehicles each have theirs).
+std::vector<Point3D> endpoints(const ProblemPlots& problem) {
+  if (problem.world.start && problem.world.goal) return {*problem.world.start, *problem.world.goal};
+  std::vector<Point3D> ends;
+  for (const auto& path : problem.paths)
+    for (const Point3D& p : {path.vertices.front(), path.vertices.back()})
+      if (std::find(ends.begin(), ends.end(), p) == ends.end()) ends.push_back(p);
+  return ends;
 }
 
 // The same colours for the same heights in the top view and the 3-D view.
@@ -78,28 +75,24 @@ void terrain_palette(std::ostream& script, const ProblemPlots& problem, const Ex
 }
 
 // Every path of the figure, one plot clause each; `columns` picks 2-D or 3-D.
-std::string path_clauses(const PlotData& data, const ProblemPlots& problem, GnuplotFigure& figure,
+std::string path_clauses(const ProblemPlots& problem, GnuplotFigure& figure,
                          const std::string& columns) {
   std::string clauses;
   for (const auto& path : problem.paths)
-    clauses +=
-        ", \\\n     " +
-        figure.data_file("path_" + file_stem(data.pipelines[path.pipeline]), path_data(path)) +
-        " using " + columns +
-        " with linespoints linewidth 2.5 pointtype 7 pointsize 0.6 linecolor rgb " +
-        gnuplot_quote(pipeline_colour(path.pipeline)) + " title " +
-        gnuplot_quote(path_title(data, path));
+    clauses += ", \\\n     " + figure.data_file("path_" + path.stem, path_data(path)) + " using " +
+               columns +
+               " with linespoints linewidth 2.5 pointtype 7 pointsize 0.6 linecolor rgb " +
+               gnuplot_quote(pipeline_colour(path.colour)) + " title " + gnuplot_quote(path.title);
   return clauses;
 }
 
 std::string endpoint_clause(const ProblemPlots& problem, GnuplotFigure& figure, bool three_d) {
-  const auto [start, goal] = start_and_goal(problem);
-  auto row = [&](const Point3D& p) {
-    return data_number(p[0]) + " " + data_number(p[1]) + (three_d ? " " + data_number(p[2]) : "") +
-           "\n";
-  };
-  return ", \\\n     " + figure.data_file(three_d ? "ends3d" : "ends", row(start) + row(goal)) +
-         " using " + (three_d ? "1:2:3" : "1:2") +
+  std::string rows;
+  for (const Point3D& p : endpoints(problem))
+    rows += data_number(p[0]) + " " + data_number(p[1]) + (three_d ? " " + data_number(p[2]) : "") +
+            "\n";
+  return ", \\\n     " + figure.data_file(three_d ? "ends3d" : "ends", rows) + " using " +
+         (three_d ? "1:2:3" : "1:2") +
          " with points pointtype 5 pointsize 1.8 linecolor rgb '#000000' title 'start, goal'";
 }
 
@@ -134,9 +127,8 @@ void axes(std::ostream& script, const Extent& e) {
 
 }  // namespace
 
-std::string plot_top_view(const PlotData& data, const ProblemPlots& problem,
-                          const std::filesystem::path& folder) {
-  const std::string name = "topview_" + file_stem(problem.label);
+std::string plot_top_view(const ProblemPlots& problem, const std::filesystem::path& folder) {
+  const std::string name = "topview_" + problem.stem;
   // The key goes below the map, one row per entry (the paths, the threats, start and goal); the
   // bottom margin leaves it those rows under the x axis's tick labels and title, so that it
   // covers neither them nor the map.
@@ -145,8 +137,7 @@ std::string plot_top_view(const PlotData& data, const ProblemPlots& problem,
   GnuplotFigure figure(folder, name, 1000, height);
   auto& script = figure.script();
   const Extent e = extent_of(problem);
-  script << "set title "
-         << gnuplot_quote("Best path of each pipeline on " + problem.label + ", from above")
+  script << "set title " << gnuplot_quote(problem.subject + " on " + problem.label + ", from above")
          << "\nset size ratio -1\nset lmargin at screen 0.09\nset rmargin at screen 0.84\n"
          << "set bmargin at screen " << data_number((100.0 + 20.0 * key_rows) / height)
          << "\nset tmargin at screen " << data_number(1 - 45.0 / height) << "\n"
@@ -169,23 +160,21 @@ std::string plot_top_view(const PlotData& data, const ProblemPlots& problem,
         " using 1:2:3 with circles linewidth 2 linecolor rgb '#c00000' fillstyle transparent "
         "solid 0.25 border title 'threat (no-fly cylinder)'";
   }
-  clauses += path_clauses(data, problem, figure, "1:2") + endpoint_clause(problem, figure, false);
+  clauses += path_clauses(problem, figure, "1:2") + endpoint_clause(problem, figure, false);
   script << "plot " << clauses.substr(8) << "\n";
   figure.render();
   return name;
 }
 
-std::string plot_3d_view(const PlotData& data, const ProblemPlots& problem,
-                         const std::filesystem::path& folder) {
-  const std::string name = "view3d_" + file_stem(problem.label);
+std::string plot_3d_view(const ProblemPlots& problem, const std::filesystem::path& folder) {
+  const std::string name = "view3d_" + problem.stem;
   GnuplotFigure figure(folder, name, 1100, 850);
   auto& script = figure.script();
   const Extent e = extent_of(problem);
   double top = 0;
   for (const auto& path : problem.paths)
     for (const auto& v : path.vertices) top = std::max(top, v[2]);
-  script << "set title "
-         << gnuplot_quote("Best path of each pipeline on " + problem.label + ", in 3-D")
+  script << "set title " << gnuplot_quote(problem.subject + " on " + problem.label + ", in 3-D")
          << "\nset view 48, 33, 1, 1.1\nset key at screen 0.98, screen 0.93 box opaque\n"
          << "set zlabel 'altitude (km)' rotate parallel\nset xyplane at 0\nset zrange [0:*]\n"
          << "set pm3d depthorder noborder lighting primary 0.45 specular 0.1\n"
@@ -203,7 +192,7 @@ std::string plot_3d_view(const PlotData& data, const ProblemPlots& problem,
                figure.data_file("threats", cylinder_data(problem.world.threats, 1.15 * top)) +
                " using 1:2:3 with lines linewidth 1.5 linecolor rgb '#c00000' title 'threat "
                "(no-fly cylinder)'";
-  clauses += path_clauses(data, problem, figure, "1:2:3") + endpoint_clause(problem, figure, true);
+  clauses += path_clauses(problem, figure, "1:2:3") + endpoint_clause(problem, figure, true);
   script << "splot " << clauses.substr(8) << "\n";
   figure.render();
   return name;
@@ -254,9 +243,8 @@ std::string vertex_profile(const BestPath& path) {
 
 }  // namespace
 
-std::string plot_altitude(const PlotData& data, const ProblemPlots& problem,
-                          const std::filesystem::path& folder) {
-  const std::string name = "altitude_" + file_stem(problem.label);
+std::string plot_altitude(const ProblemPlots& problem, const std::filesystem::path& folder) {
+  const std::string name = "altitude_" + problem.stem;
   const int panels = static_cast<int>(problem.paths.size());
   GnuplotFigure figure(folder, name, 1000, 120 + 210 * panels);
   auto& script = figure.script();
@@ -266,8 +254,8 @@ std::string plot_altitude(const PlotData& data, const ProblemPlots& problem,
     longest = std::max(longest, along_track_length(path));
   }
   script << "set multiplot layout " << panels << ",1 title "
-         << gnuplot_quote("Altitude of each best path on " + problem.label +
-                          " against along-track distance")
+         << gnuplot_quote("Altitude against along-track distance: " + problem.subject + " on " +
+                          problem.label)
          << " margins 0.08, 0.97, " << data_number(60.0 / (120 + 210 * panels)) << ", "
          << data_number(1 - 45.0 / (120 + 210 * panels)) << " spacing 0, "
          << data_number(30.0 / (120 + 210 * panels))
@@ -277,7 +265,7 @@ std::string plot_altitude(const PlotData& data, const ProblemPlots& problem,
          << "set style fill solid 0.6 noborder\n";
   for (int k = 0; k < panels; ++k) {
     const auto& path = problem.paths[static_cast<std::size_t>(k)];
-    const auto stem = file_stem(data.pipelines[path.pipeline]);
+    const auto& stem = path.stem;
     const auto samples = figure.data_file("profile_" + stem, profile_data(path, problem.world));
     const auto vertices = figure.data_file("vertices_" + stem, vertex_profile(path));
     if (k + 1 == panels) script << "set xlabel 'along-track distance (km)'\n";
@@ -287,10 +275,9 @@ std::string plot_altitude(const PlotData& data, const ProblemPlots& problem,
              << " using 1:3 with filledcurves y1=0 fillcolor rgb '#b39b72' title 'terrain under "
                 "the path', ";
     script << samples << " using 1:2 with lines linewidth 2.5 linecolor rgb "
-           << gnuplot_quote(pipeline_colour(path.pipeline)) << " title "
-           << gnuplot_quote(path_title(data, path)) << ", " << vertices
-           << " using 1:2 with points pointtype 7 pointsize 0.7 linecolor rgb "
-           << gnuplot_quote(pipeline_colour(path.pipeline)) << " notitle\n";
+           << gnuplot_quote(pipeline_colour(path.colour)) << " title " << gnuplot_quote(path.title)
+           << ", " << vertices << " using 1:2 with points pointtype 7 pointsize 0.7 linecolor rgb "
+           << gnuplot_quote(pipeline_colour(path.colour)) << " notitle\n";
   }
   script << "unset multiplot\n";
   figure.render();

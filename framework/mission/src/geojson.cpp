@@ -1,6 +1,7 @@
 // GeoJSON (RFC 7946): positions [longitude, latitude, height], the height in metres above the
-// WGS 84 ellipsoid (§4), converted from mean sea level through the EGM96 geoid. The path is a
-// LineString feature; each threat a Polygon feature.
+// WGS 84 ellipsoid (§4), converted from mean sea level through the EGM96 geoid. Each path (every
+// vehicle of a fleet) is a LineString feature named by its vehicle, with its speed_mps; each
+// threat a Polygon feature.
 
 #include <nlohmann/json.hpp>
 
@@ -20,12 +21,13 @@ json path_feature(const Mission& m) {
         {v.position.longitude_deg, v.position.latitude_deg, ellipsoidal_height(v.position)});
     amsl.push_back(v.position.amsl_m);
   }
+  json properties = {{"name", m.name.empty() ? std::string("path") : m.name},
+                     {"height", "metres above the WGS 84 ellipsoid (RFC 7946)"},
+                     {"amsl_m", std::move(amsl)}};
+  if (m.speed_mps) properties[kSpeedKey] = *m.speed_mps;
   return {{"type", "Feature"},
           {"geometry", {{"type", "LineString"}, {"coordinates", std::move(coordinates)}}},
-          {"properties",
-           {{"name", "path"},
-            {"height", "metres above the WGS 84 ellipsoid (RFC 7946)"},
-            {"amsl_m", std::move(amsl)}}}};
+          {"properties", std::move(properties)}};
 }
 
 json threat_feature(const NoFlyZone& z, std::size_t k) {
@@ -68,6 +70,10 @@ void check_geometries(const JsonReader& reader, const json& value, const std::st
     return;
   }
   if (!value.is_object()) return;
+  if (value.contains("properties") && value["properties"].is_object() &&
+      value["properties"].contains(kSpeedKey))  // a path's speed, read by GDAL as a field
+    reader.number(value["properties"][kSpeedKey],
+                  JsonReader::child(JsonReader::child(key, "properties"), kSpeedKey));
   if (value.contains("coordinates")) {
     const json& type = value.value("type", json());
     const bool path = type == "LineString" || type == "MultiLineString";
@@ -84,10 +90,12 @@ void check_geojson_numbers(const MissionReader& reader, const std::string& text)
   check_geometries(reader.json(), reader.json().parse(text), "");
 }
 
-std::string write_geojson(const Mission& m, const ExportOptions&) {
-  json features = json::array({path_feature(m)});
-  for (std::size_t k = 0; k < m.threats.size(); ++k)
-    features.push_back(threat_feature(m.threats[k], k));
+std::string write_geojson(const std::vector<Mission>& missions, const ExportOptions&) {
+  json features = json::array();
+  for (const Mission& m : missions) features.push_back(path_feature(m));
+  const auto& threats = missions.front().threats;
+  for (std::size_t k = 0; k < threats.size(); ++k)
+    features.push_back(threat_feature(threats[k], k));
   return json{{"type", "FeatureCollection"}, {"features", std::move(features)}}.dump(2) + "\n";
 }
 

@@ -1,6 +1,6 @@
-// KML 2.2 (OGC 07-147r2): the path as a LineString whose altitudeMode is written out — absolute
-// (metres above mean sea level) or relativeToGround (metres above the terrain) — and each threat
-// as a Polygon clamped to the ground.
+// KML 2.2 (OGC 07-147r2): each path (every vehicle of a fleet) as a Placemark with a LineString
+// whose altitudeMode is written out — absolute (metres above mean sea level) or relativeToGround
+// (metres above the terrain) — and each threat as a Polygon clamped to the ground.
 
 #include <sstream>
 
@@ -32,25 +32,35 @@ void threat(std::ostringstream& out, const NoFlyZone& z, std::size_t k) {
   out << "</coordinates></LinearRing></outerBoundaryIs></Polygon>\n    </Placemark>\n";
 }
 
-}  // namespace
-
-std::string write_kml(const Mission& m, const ExportOptions& options) {
-  const char* mode = altitude_mode(options);
-  const AltitudeReference ref = options.altitude.value_or(AltitudeReference::kAmsl);
-  std::ostringstream out;
-  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      << "<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n  <Document>\n"
-      << "    <name>Columba mission</name>\n"
-      << "    <Placemark>\n      <name>path</name>\n"
+// The path's Placemark: named by its vehicle (a lone path: "path"), the speed as ExtendedData.
+void path(std::ostringstream& out, const Mission& m, AltitudeReference ref, const char* mode) {
+  out << "    <Placemark>\n      <name>" << (m.name.empty() ? "path" : m.name) << "</name>\n"
       << "      <description>altitudes in metres "
       << (ref == AltitudeReference::kAmsl ? "above mean sea level (EGM96)" : "above the terrain")
-      << "</description>\n      <LineString>\n        <altitudeMode>" << mode
+      << "</description>\n";
+  if (m.speed_mps)
+    out << "      <ExtendedData><Data name=\"" << kSpeedKey << "\"><value>" << exact(*m.speed_mps)
+        << "</value></Data></ExtendedData>\n";
+  out << "      <LineString>\n        <altitudeMode>" << mode
       << "</altitudeMode>\n        <coordinates>";
   for (const Vertex& v : m.path)
     out << exact(v.position.longitude_deg) << ',' << exact(v.position.latitude_deg) << ','
         << exact(m.height(v, ref)) << ' ';
   out << "</coordinates>\n      </LineString>\n    </Placemark>\n";
-  for (std::size_t k = 0; k < m.threats.size(); ++k) threat(out, m.threats[k], k);
+}
+
+}  // namespace
+
+std::string write_kml(const std::vector<Mission>& missions, const ExportOptions& options) {
+  const char* mode = altitude_mode(options);
+  const AltitudeReference ref = options.altitude.value_or(AltitudeReference::kAmsl);
+  std::ostringstream out;
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      << "<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n  <Document>\n"
+      << "    <name>Columba mission</name>\n";
+  for (const Mission& m : missions) path(out, m, ref, mode);
+  const auto& threats = missions.front().threats;
+  for (std::size_t k = 0; k < threats.size(); ++k) threat(out, threats[k], k);
   out << "  </Document>\n</kml>\n";
   return out.str();
 }

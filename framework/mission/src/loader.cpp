@@ -39,6 +39,19 @@ Written write_report_mission(const nlohmann::json& report, const std::string& wh
   return write(report, where, format, options, file);
 }
 
+Written write_fleet_report_mission(const nlohmann::json& report, const std::string& where,
+                                   Format format, const ExportOptions& options,
+                                   const std::filesystem::path& file) {
+  static auto* const write = entry_point<io::WriteReport>(io::kWriteFleet);
+  return write(report, where, format, options, file);
+}
+
+Vector import_fleet_mission_file(const Problem& problem, const std::filesystem::path& file,
+                                 Format format, const ImportSettings& settings) {
+  static auto* const read = entry_point<io::Import>(io::kImportFleet);
+  return read(problem, file, format, settings);
+}
+
 Vector import_mission_file(const Problem& problem, const std::filesystem::path& file, Format format,
                            const ImportSettings& settings) {
   static auto* const read = entry_point<io::Import>(io::kImport);

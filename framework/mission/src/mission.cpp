@@ -7,6 +7,7 @@
 #include "columba/campaign/report_keys.hpp"
 #include "columba/error.hpp"
 #include "columba/json_reader.hpp"
+#include "columba/mission/fleet.hpp"
 
 namespace columba::mission {
 
@@ -20,6 +21,8 @@ constexpr int kRingPoints = 72;
 // A report's coordinates (local km) are bounded as a scenario's are (uav_path: 1e6 km), so that
 // every altitude and position computed from them is finite.
 constexpr double kMaxCoordinate = 1e6;
+// The fastest speed (km/s) a report may give a vehicle, a fleet scenario's bound.
+constexpr double kMaxSpeed = 1000;
 
 Eigen::Vector3d point(const JsonReader& reader, const nlohmann::json& p, const std::string& key) {
   reader.array(p, key);
@@ -139,6 +142,15 @@ Mission mission_from_report(const nlohmann::json& report, const std::string& whe
   }
   m.home = m.path.front().position;
   m.home.amsl_m = m.path.front().ground_amsl_m;
+  const JsonReader reader(where);
+  if (report.contains("name")) m.name = reader.text(report["name"], "name");
+  if (report.contains("speed")) {
+    const double speed = reader.number(report["speed"], "speed");
+    if (!(speed > 0 && speed <= kMaxSpeed))
+      reader.fail("speed",
+                  "must be a speed in (0, 1000] km/s (got " + report["speed"].dump() + ")");
+    m.speed_mps = 1000.0 * speed;
+  }
   if (report.contains(keys::world) && report[keys::world].is_object() &&
       report[keys::world].contains("threats")) {
     const std::string key = std::string(keys::world) + ".threats";
@@ -147,6 +159,25 @@ Mission mission_from_report(const nlohmann::json& report, const std::string& whe
       m.threats.push_back(zone(frame, threats[k], where, JsonReader::element(key, k)));
   }
   return m;
+}
+
+std::vector<Mission> missions_from_fleet_report(const nlohmann::json& report,
+                                                const std::string& where) {
+  const JsonReader reader(where);
+  if (!report.is_object() || !report.contains("vehicles"))
+    reader.fail("vehicles", "missing (a fleet's report lists its vehicles)");
+  const auto& vehicles = reader.array(report["vehicles"], "vehicles");
+  if (vehicles.empty()) reader.fail("vehicles", "a fleet's report lists at least one vehicle");
+  std::vector<Mission> missions;
+  for (std::size_t k = 0; k < vehicles.size(); ++k) {
+    const std::string key = JsonReader::element("vehicles", k);
+    if (!vehicles[k].is_object() || !vehicles[k].contains("name"))
+      reader.fail(key, "a vehicle of a fleet's report is an object with a \"name\"");
+    missions.push_back(mission_from_report(
+        vehicle_report(report, vehicles[k]),
+        where + ", vehicle '" + reader.text(vehicles[k]["name"], key + ".name") + "'"));
+  }
+  return missions;
 }
 
 }  // namespace columba::mission

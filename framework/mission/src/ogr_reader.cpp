@@ -1,5 +1,6 @@
-// Reading the path of a KML, GeoJSON or GPX file through GDAL's own drivers, so what we import
-// is what every GIS reads: the first LineString (a GPX route or track) of the file.
+// Reading the paths of a KML, GeoJSON or GPX file through GDAL's own drivers, so what we import
+// is what every GIS reads: every LineString (a GPX route or track) of the file, in order, with
+// its name and speed (a fleet's vehicles; a lone path is the first).
 
 #include <cpl_error.h>
 #include <cpl_vsi.h>
@@ -10,6 +11,7 @@
 #include <cmath>
 #include <cstring>
 #include <optional>
+#include <vector>
 
 #include "columba/error.hpp"
 #include "format_io.hpp"
@@ -77,12 +79,14 @@ AltitudeReference kml_reference(const std::string& file, const OGRFeature& featu
                  "; only absolute and relativeToGround carry the path's altitudes");
 }
 
+// Every LineString of the dataset, in order: the feature that holds it and its index.
 struct Found {
   OGRFeatureUniquePtr feature;
   const OGRLineString* line = nullptr;
 };
 
-Found first_line(GDALDataset& dataset, Format format) {
+std::vector<Found> every_line(GDALDataset& dataset, Format format) {
+  std::vector<Found> found;
   for (OGRLayer* layer : dataset.GetLayers()) {
     // The GPX driver also lists each point of a route as a layer of points; the route is the line.
     if (format == Format::kGpx && std::strcmp(layer->GetName(), "routes") != 0 &&
@@ -90,15 +94,34 @@ Found first_line(GDALDataset& dataset, Format format) {
       continue;
     layer->ResetReading();
     for (OGRFeatureUniquePtr f(layer->GetNextFeature()); f; f.reset(layer->GetNextFeature()))
-      if (const OGRLineString* line = line_of(f->GetGeometryRef())) return {std::move(f), line};
+      if (const OGRLineString* line = line_of(f->GetGeometryRef()))
+        found.push_back({std::move(f), line});
   }
-  return {};
+  return found;
+}
+
+// A field of the feature as text, or empty when it has none: KML's Placemark "Name", GeoJSON's
+// and GPX's "name".
+std::string text_field(const OGRFeature& feature, const char* name) {
+  const int field = feature.GetFieldIndex(name);
+  if (field < 0 || !feature.IsFieldSetAndNotNull(field)) return "";
+  return feature.GetFieldAsString(field);
+}
+
+// The path's speed (m/s): the KML Data, GeoJSON property or GPX extension speed_mps, whose text
+// check_numbers has held to the strict rules already.
+std::optional<double> speed_field(const OGRFeature& feature, Format format) {
+  const std::string name =
+      format == Format::kGpx ? std::string("columba_") + kSpeedKey : std::string(kSpeedKey);
+  const int field = feature.GetFieldIndex(name.c_str());
+  if (field < 0 || !feature.IsFieldSetAndNotNull(field)) return std::nullopt;
+  return feature.GetFieldAsDouble(field);
 }
 
 // The line's point i, checked before the GeoJSON height goes through the geoid.
 ImportedVertex vertex(const MissionReader& reader, const OGRLineString& line, int i, Format format,
-                      AltitudeReference ref) {
-  ImportedVertex v = reader.vertex("point " + std::to_string(i) + " of the path", line.getY(i),
+                      AltitudeReference ref, const std::string& path) {
+  ImportedVertex v = reader.vertex("point " + std::to_string(i) + " of " + path, line.getY(i),
                                    line.getX(i), line.getZ(i), ref);
   if (format == Format::kGeoJson) {  // RFC 7946 heights are ellipsoidal
     v.height_m = amsl_from_ellipsoidal(v.latitude_deg, v.longitude_deg, v.height_m);
@@ -159,29 +182,43 @@ void check_numbers(const MissionReader& reader, const std::string& text, Format 
 
 }  // namespace
 
-ImportedPath read_with_ogr(const std::string& file, const std::string& text, Format format) {
+std::vector<ImportedPath> read_with_ogr(const std::string& file, const std::string& text,
+                                        Format format) {
   const MissionReader reader(file);
   check_numbers(reader, text, format);
   GDALAllRegister();
   const char* const drivers[] = {driver_of(format), nullptr};
+  // The GPX driver reads a route's <extensions> (the speed) only when asked.
+  const char* const open_options[] = {"USE_EXTENSIONS=YES", nullptr};
   const GpxElevationsAsZ elevations;
   const QuietGdal quiet;
   const MemoryFile memory(text, format);
-  GDALDatasetUniquePtr dataset(
-      GDALDataset::Open(memory.name().c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, drivers));
+  GDALDatasetUniquePtr dataset(GDALDataset::Open(memory.name().c_str(),
+                                                 GDAL_OF_VECTOR | GDAL_OF_READONLY, drivers,
+                                                 format == Format::kGpx ? open_options : nullptr));
   if (!dataset)
     fail(file, std::string("GDAL's ") + drivers[0] + " driver cannot open it" +
                    quiet.reason(memory.name(), file));
-  const Found found = first_line(*dataset, format);
-  if (found.line == nullptr)
+  const std::vector<Found> lines = every_line(*dataset, format);
+  if (lines.empty())
     fail(file, "holds no LineString (the path)" + quiet.reason(memory.name(), file));
-  if (!found.line->Is3D()) fail(file, "the path has no altitudes (a 2-D LineString)");
-  const AltitudeReference ref =
-      format == Format::kKml ? kml_reference(file, *found.feature) : AltitudeReference::kAmsl;
-  ImportedPath path;
-  for (int i = 0; i < found.line->getNumPoints(); ++i)
-    path.vertices.push_back(vertex(reader, *found.line, i, format, ref));
-  return path;
+  std::vector<ImportedPath> paths;
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    const Found& found = lines[k];
+    ImportedPath path;
+    path.name = text_field(*found.feature, format == Format::kKml ? "Name" : "name");
+    path.item = "path " + std::to_string(k) + (path.name.empty() ? "" : " ('" + path.name + "')");
+    if (!found.line->Is3D())
+      fail(file, path.item + ": the path has no altitudes (a 2-D LineString)");
+    const AltitudeReference ref =
+        format == Format::kKml ? kml_reference(file, *found.feature) : AltitudeReference::kAmsl;
+    for (int i = 0; i < found.line->getNumPoints(); ++i)
+      path.vertices.push_back(
+          vertex(reader, *found.line, i, format, ref, lines.size() == 1 ? "the path" : path.item));
+    path.speed_mps = speed_field(*found.feature, format);
+    paths.push_back(std::move(path));
+  }
+  return paths;
 }
 
 }  // namespace columba::mission

@@ -31,13 +31,22 @@ json item(int sequence, int command, const json& first_three, const Mission& m, 
           {"params", params},     {"autoContinue", true}, {"doJumpId", sequence}};
 }
 
+// The vehicle's ground speed from the first waypoint on, in MAV_FRAME_MISSION (2), as QGC
+// writes a speed change.
+json speed_item(int sequence, double speed_mps) {
+  return {{"type", "SimpleItem"}, {"command", kDoChangeSpeed},
+          {"frame", 2},           {"params", {kGroundSpeed, speed_mps, -1, 0, 0, 0, 0}},
+          {"autoContinue", true}, {"doJumpId", sequence}};
+}
+
 json mission_object(const Mission& m, const ExportOptions& options) {
   const AltitudeReference ref = reference(options);
   json items = json::array();
   items.push_back(item(1, kNavTakeoff, {0, 0, 0}, m, m.path.front(), ref));
+  if (m.speed_mps) items.push_back(speed_item(2, *m.speed_mps));
   for (std::size_t j = 1; j < m.path.size(); ++j)
-    items.push_back(item(static_cast<int>(j) + 1, kNavWaypoint, {0, options.acceptance_radius_m, 0},
-                         m, m.path[j], ref));
+    items.push_back(item(static_cast<int>(items.size()) + 1, kNavWaypoint,
+                         {0, options.acceptance_radius_m, 0}, m, m.path[j], ref));
   return {{"version", 2},
           {"firmwareType", firmware_type(options.firmware)},
           {"vehicleType", vehicle_type(options.vehicle)},
@@ -99,6 +108,19 @@ double coordinate(const JsonReader& reader, const json& params, std::size_t inde
   return reader.number(params[index], JsonReader::element(key, index));
 }
 
+// A MAV_CMD_DO_CHANGE_SPEED: the path's speed, the last one set before the goal.
+void read_speed(const MissionReader& reader, const json& item, const std::string& where,
+                ImportedPath& path) {
+  const std::string key = JsonReader::child(where, "params");
+  const json& p = reader.json().array(
+      member(reader.json(), item, where, "params", "the seven parameters"), key);
+  if (p.size() < 2)
+    reader.json().fail(key, "a speed change needs param1 (the type) and param2 (the speed)");
+  const double type = reader.json().number(p[0], JsonReader::element(key, 0));
+  const double speed = reader.json().number(p[1], JsonReader::element(key, 1));
+  if (const auto set = path_speed(reader, where, type, speed)) path.speed_mps = set;
+}
+
 void read_item(const MissionReader& reader, const json& item, std::size_t index,
                const ImportedVertex& home, ImportedPath& path) {
   const JsonReader& json_reader = reader.json();
@@ -112,7 +134,8 @@ void read_item(const MissionReader& reader, const json& item, std::size_t index,
   const long long command =
       json_reader.integer(member(json_reader, item, where, "command", "the MAV_CMD"),
                           JsonReader::child(where, "command"));
-  if (command != kNavWaypoint && command != kNavTakeoff) return;  // speed changes and the like
+  if (command == kDoChangeSpeed) return read_speed(reader, item, where, path);
+  if (command != kNavWaypoint && command != kNavTakeoff) return;  // loiters and the like
   const long long frame =
       json_reader.integer(member(json_reader, item, where, "frame", "the MAV_FRAME"),
                           JsonReader::child(where, "frame"));

@@ -14,10 +14,15 @@ namespace columba::mission {
 
 namespace {
 
-void line(std::ostringstream& out, int index, int current, int frame, int command, double param2,
+struct Params {
+  double param1 = 0, param2 = 0, param3 = 0;
+};
+
+void line(std::ostringstream& out, int index, int current, int frame, int command, Params params,
           double latitude, double longitude, double altitude) {
-  out << index << '\t' << current << '\t' << frame << '\t' << command << "\t0\t" << exact(param2)
-      << "\t0\t0\t" << exact(latitude) << '\t' << exact(longitude) << '\t' << exact(altitude)
+  out << index << '\t' << current << '\t' << frame << '\t' << command << '\t'
+      << exact(params.param1) << '\t' << exact(params.param2) << '\t' << exact(params.param3)
+      << "\t0\t" << exact(latitude) << '\t' << exact(longitude) << '\t' << exact(altitude)
       << "\t1\n";
 }
 
@@ -54,6 +59,7 @@ std::vector<std::string_view> tokens(std::string_view row) {
 struct Item {
   long long index, frame, command;
   double latitude, longitude, altitude;
+  double param1, param2;
 };
 
 Item item_of(const MissionReader& reader, const std::string& where, std::string_view row) {
@@ -63,14 +69,18 @@ Item item_of(const MissionReader& reader, const std::string& where, std::string_
                 "expected 12 fields (INDEX CURRENT FRAME COMMAND PARAM1..4 LATITUDE "
                 "LONGITUDE ALTITUDE AUTOCONTINUE), got " +
                     std::to_string(f.size()));
-  for (std::size_t k = kParam1; k < kLatitude; ++k) reader.parameter(f[k], where, kFieldNames[k]);
+  double params[4];
+  for (std::size_t k = kParam1; k < kLatitude; ++k)
+    params[k - kParam1] = reader.parameter(f[k], where, kFieldNames[k]);
   for (const Field k : {kCurrent, kAutocontinue}) reader.integer(f[k], where, kFieldNames[k]);
   return {reader.integer(f[kIndex], where, kFieldNames[kIndex]),
           reader.integer(f[kFrame], where, kFieldNames[kFrame]),
           reader.integer(f[kCommand], where, kFieldNames[kCommand]),
           reader.number(f[kLatitude], where, kFieldNames[kLatitude]),
           reader.number(f[kLongitude], where, kFieldNames[kLongitude]),
-          reader.number(f[kAltitude], where, kFieldNames[kAltitude])};
+          reader.number(f[kAltitude], where, kFieldNames[kAltitude]),
+          params[0],
+          params[1]};
 }
 
 }  // namespace
@@ -80,13 +90,17 @@ std::string write_wpl(const Mission& m, const ExportOptions& options) {
   const int frame = static_cast<int>(ref);
   std::ostringstream out;
   out << "QGC WPL 110\n";
-  line(out, 0, 1, 0, kNavWaypoint, 0, m.home.latitude_deg, m.home.longitude_deg, m.home.amsl_m);
+  line(out, 0, 1, 0, kNavWaypoint, {}, m.home.latitude_deg, m.home.longitude_deg, m.home.amsl_m);
   const Vertex& start = m.path.front();
-  line(out, 1, 0, frame, kNavTakeoff, 0, start.position.latitude_deg, start.position.longitude_deg,
+  line(out, 1, 0, frame, kNavTakeoff, {}, start.position.latitude_deg, start.position.longitude_deg,
        m.height(start, ref));
+  int index = 2;
+  // The speed change in MAV_FRAME_MISSION (2), which has no position.
+  if (m.speed_mps)
+    line(out, index++, 0, 2, kDoChangeSpeed, {kGroundSpeed, *m.speed_mps, -1}, 0, 0, 0);
   for (std::size_t j = 1; j < m.path.size(); ++j) {
     const Vertex& v = m.path[j];
-    line(out, static_cast<int>(j) + 1, 0, frame, kNavWaypoint, options.acceptance_radius_m,
+    line(out, index++, 0, frame, kNavWaypoint, {0, options.acceptance_radius_m, 0},
          v.position.latitude_deg, v.position.longitude_deg, m.height(v, ref));
   }
   return out.str();
@@ -115,6 +129,11 @@ ImportedPath read_wpl(const std::string& file, const std::string& text) {
           reader
               .vertex(where, item.latitude, item.longitude, item.altitude, AltitudeReference::kAmsl)
               .height_m;
+      continue;
+    }
+    if (item.command == kDoChangeSpeed) {
+      if (const auto speed = path_speed(reader, where, item.param1, item.param2))
+        path.speed_mps = speed;
       continue;
     }
     if (item.command != kNavWaypoint && item.command != kNavTakeoff) continue;

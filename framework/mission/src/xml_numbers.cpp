@@ -94,8 +94,17 @@ void check_kml_tuples(const MissionReader& reader, const std::string& text, cons
 
 void check_kml_numbers(const MissionReader& reader, const std::string& text) {
   const Xml root = parse_xml(reader, text);
-  std::size_t lines = 0, others = 0;
+  std::size_t lines = 0, others = 0, speeds = 0;
   each_element(root.get(), false, [&](const CPLXMLNode& element, bool in_line_string) {
+    if (local_name(element) == "Data") {  // a path's speed, <Data name="speed_mps"><value>
+      const CPLXMLNode* name = child_named(element, "name", CXT_Attribute);
+      const CPLXMLNode* value = child_named(element, "value", CXT_Element);
+      if (name == nullptr || text_of(*name) != kSpeedKey) return;
+      const std::string item = "Data speed_mps " + std::to_string(speeds++);
+      if (value == nullptr) reader.fail(item, "no <value> (the path's speed, m/s)");
+      reader.number(text_of(*value), item, kSpeedKey);
+      return;
+    }
     if (local_name(element) != "coordinates") return;
     const std::string item = in_line_string ? "LineString " + std::to_string(lines++)
                                             : "coordinates " + std::to_string(others++);
@@ -106,8 +115,11 @@ void check_kml_numbers(const MissionReader& reader, const std::string& text) {
 void check_gpx_numbers(const MissionReader& reader, const std::string& text) {
   const Xml root = parse_xml(reader, text);
   std::size_t counts[2] = {0, 0};
+  std::size_t speeds = 0;
   each_element(root.get(), false, [&](const CPLXMLNode& element, bool) {
     const std::string_view name = local_name(element);
+    if (name == kSpeedKey)  // a route's speed, in its extensions
+      reader.number(text_of(element), "extension speed_mps " + std::to_string(speeds++), kSpeedKey);
     if (name != "rtept" && name != "trkpt") return;
     const std::string item = std::string(name) + " " + std::to_string(counts[name == "trkpt"]++);
     for (const char* key : {"lat", "lon"}) {

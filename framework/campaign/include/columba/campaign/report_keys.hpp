@@ -34,4 +34,11 @@ inline constexpr const char* ground = "ground";
 // Absent when the problem is not placed on the Earth.
 inline constexpr const char* geo = "geo";
 
+// Several paths (a fleet): an array of path reports, each with the keys above and "name" (unique),
+// "speed" (km/s) and "arrival_time" (s), in the problem's order; the top level then has no path.
+inline constexpr const char* vehicles = "vehicles";
+// A number (km): the least distance the vehicles must keep, which the report's "min_separation"
+// (the least distance at the problem's sampled common times) is held to.
+inline constexpr const char* separation = "separation";
+
 }  // namespace columba::campaign::report_keys

@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "columba/mission/mission.hpp"
 
@@ -73,6 +74,11 @@ void require_altitude_reference(Format format, std::optional<AltitudeReference> 
 // Writes the mission in the given format.
 void write_mission(const Mission& mission, Format format, const ExportOptions& options,
                    const std::filesystem::path& file);
+// Writes several vehicles' missions into one file of a format that holds several (KML, GeoJSON,
+// GPX: columba/mission/fleet.hpp), each path named by its mission's name, the threats once (the
+// first mission's); a usage error for a format of one path a file.
+void write_missions(const std::vector<Mission>& missions, Format format,
+                    const ExportOptions& options, const std::filesystem::path& file);
 
 // Reads the path of a mission file of any format; a usage error naming the file, the item and
 // the key on anything malformed (a number that is not one, a JSON value of the wrong type, a
@@ -80,5 +86,11 @@ void write_mission(const Mission& mission, Format format, const ExportOptions& o
 ImportedPath read_mission(const std::filesystem::path& file, Format format);
 // The same from the file's text; `file` names it in messages.
 ImportedPath read_mission_text(const std::string& file, const std::string& text, Format format);
+// Every path of the file, in the file's order, each with its name and speed where the file gives
+// them: a .plan or .waypoints holds one, a KML, GeoJSON or GPX file each LineString (route,
+// track) it has. The same refusals as read_mission, each naming the path.
+std::vector<ImportedPath> read_missions(const std::filesystem::path& file, Format format);
+std::vector<ImportedPath> read_missions_text(const std::string& file, const std::string& text,
+                                             Format format);
 
 }  // namespace columba::mission

@@ -47,4 +47,15 @@ std::vector<Eigen::Vector3d> resample_interior(const std::vector<Eigen::Vector3d
 Vector import_mission(const Problem& problem, const std::filesystem::path& file, Format format,
                       const ImportSettings& settings);
 
+// A fleet's mission (columba/mission/fleet.hpp) back to the fleet's decision vector: every
+// vehicle's path, from its own file FILE-NAME.EXT (.plan, .waypoints) or from the one file FILE
+// (KML, GeoJSON, GPX: the paths matched to the vehicles by name), through steps 1–3 against that
+// vehicle's start, goal and W, with the speed the file sets; then the problem's import_point
+// with {"vehicles": [{"name", "waypoints", "speed"}, ...]}. For problems whose report has
+// "vehicles" (docs/plugins.md, several paths). A usage error naming the file, the path and the
+// vehicle on any refusal: a missing file, a count or a name that is not the scenario's, a path
+// of another vehicle, no speed.
+Vector import_fleet_mission(const Problem& problem, const std::filesystem::path& file,
+                            Format format, const ImportSettings& settings);
+
 }  // namespace columba::mission

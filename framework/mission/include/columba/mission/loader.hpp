@@ -31,6 +31,16 @@ void require_missions();
 Written write_report_mission(const nlohmann::json& report, const std::string& where, Format format,
                              const ExportOptions& options, const std::filesystem::path& file);
 
+// The missions of a fleet's report (missions_from_fleet_report), every vehicle written into the
+// one file (write_missions: KML, GeoJSON, GPX); the vertices of every vehicle counted.
+Written write_fleet_report_mission(const nlohmann::json& report, const std::string& where,
+                                   Format format, const ExportOptions& options,
+                                   const std::filesystem::path& file);
+
+// import_fleet_mission: a fleet's mission files back to the fleet's decision vector.
+Vector import_fleet_mission_file(const Problem& problem, const std::filesystem::path& file,
+                                 Format format, const ImportSettings& settings);
+
 // import_mission: a mission file back to the problem's decision vector.
 Vector import_mission_file(const Problem& problem, const std::filesystem::path& file, Format format,
                            const ImportSettings& settings);

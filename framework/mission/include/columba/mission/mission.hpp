@@ -46,10 +46,13 @@ struct NoFlyZone {
 };
 
 struct Mission {
-  std::string name;
+  std::string name;          // a fleet's vehicle (the report's "name"); empty for a lone path
   std::vector<Vertex> path;  // P_0 .. P_{W+1}
   std::vector<NoFlyZone> threats;
   Geodetic home;  // the ground under P_0
+  // The vehicle's constant speed along its path (the report's "speed", km/s, in m/s), where the
+  // problem gives one (a fleet's vehicles); written as a speed change before the first waypoint.
+  std::optional<double> speed_mps;
 
   double height(const Vertex& v, AltitudeReference reference) const;
 };
@@ -72,6 +75,9 @@ struct ImportedVertex {
 struct ImportedPath {
   std::vector<ImportedVertex> vertices;
   std::optional<double> home_amsl_m;
+  std::string name;                 // the path's name, where the format has one (KML, GeoJSON, GPX)
+  std::optional<double> speed_mps;  // the speed the file sets, where it sets one
+  std::string item;                 // the path in the file, for messages: "path 1", "rte 0"
 };
 
 }  // namespace columba::mission
