@@ -38,8 +38,10 @@ TimedPath timed(const FleetVehicle& v) {
   return path;
 }
 
+// In the air until its landing time, give or take the rounding by which S/v and the sum of the
+// segments' times differ (the curve's last time is a landing).
 std::optional<Point> in_the_air(const TimedPath& path, double t) {
-  if (t > path.times.back()) return std::nullopt;
+  if (t > path.times.back() * (1 + 1e-12)) return std::nullopt;
   std::size_t j = 1;
   while (j + 1 < path.times.size() && path.times[j] < t) ++j;
   const double span = path.times[j] - path.times[j - 1];

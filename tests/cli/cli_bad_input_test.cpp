@@ -292,8 +292,14 @@ std::vector<BadInput> mission_cases() {
       fleet_case("FleetMissionVehicleFileMissing", "m.plan", {},
                  "mission '{d}/m-a.plan' of vehicle 'a': no such file; a fleet's plan mission is "
                  "one file per vehicle, FILE-NAME.plan for --mission FILE.plan"),
-      fleet_case("FleetMissionWithoutSpeed", "m.plan",
+      fleet_case("FleetMissionOffItsStart", "m.plan",
                  {{"m-a.plan", mission_seed("mission_plan", "minimal.plan")},
+                  {"m-b.plan", mission_seed("mission_plan", "minimal.plan")}},
+                 "mission '{d}/m-a.plan' (vehicle 'a'): its start lies 900 m from the vehicle's "
+                 "start (tolerance 1 m, --endpoint-tolerance)"),
+      fleet_case("FleetMissionWithoutSpeed", "m.plan",
+                 {{"m-a.plan", replaced(mission_seed("mission_plan", "minimal.plan"),
+                                        "\"command\": 178", "\"command\": 19")},
                   {"m-b.plan", mission_seed("mission_plan", "minimal.plan")}},
                  "mission '{d}/m-a.plan' sets no speed for vehicle 'a' (a "
                  "MAV_CMD_DO_CHANGE_SPEED item"),
