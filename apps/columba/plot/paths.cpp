@@ -69,6 +69,8 @@ void terrain_palette(std::ostream& script, const ProblemPlots& problem, const Ex
                                                      e.y0 + (e.y1 - e.y0) * j / (kProbes - 1));
       low = std::min(low, z), high = std::max(high, z);
     }
+  // Flat ground (a fleet's test field) still needs a range for the colours: a kilometre about it.
+  if (!(high > low)) low -= 0.5, high += 0.5;
   script << "set palette defined (0 '#31694b', 0.35 '#9dbf6f', 0.65 '#e3d29b', 1 '#9c7650')\n"
          << "set cbrange [" << data_number(low) << ":" << data_number(high) << "]\n"
          << "set format cb '%g'\nset cblabel 'terrain height (km)'\n";

@@ -33,15 +33,23 @@ std::string plot_separation(const PlotData& data, const ProblemPlots& problem,
   }
   if (curves.empty()) return "";
   const std::string name = "separation_" + problem.stem;
-  GnuplotFigure figure(folder, name, 1000, 650);
+  // The key goes below the plot, one row per entry (d, then each pipeline), as the top view's:
+  // the bottom margin leaves it those rows under the x axis's tick labels and title.
+  const int key_rows = static_cast<int>(curves.size()) + 1;
+  const int height = 600 + 20 * key_rows;
+  GnuplotFigure figure(folder, name, 1000, height);
   auto& script = figure.script();
-  // The key beside the plot, as the convergence figure's: it hides no curve and no axis.
+  script << "set lmargin at screen 0.09\nset rmargin at screen 0.96\n"
+         << "set bmargin at screen " << data_number((100.0 + 20.0 * key_rows) / height)
+         << "\nset tmargin at screen " << data_number(1 - 45.0 / height) << "\n"
+         << "set key at screen 0.5, screen " << data_number(8.0 / height)
+         << " center bottom vertical box opaque\n";
   script << "set title "
          << gnuplot_quote("Closest pair of vehicles over time on " + problem.label +
                           ": each pipeline's best run")
          << "\nset xlabel 'time since take-off (s)'\nset ylabel 'distance between the closest "
             "pair in the air (km)'\n"
-         << "set grid\nset key outside right top box\nset border back\n"
+         << "set grid\nset border back\n"
          << "set xrange [0:" << data_number(end) << "]\nset yrange [0:*]\n";
   script << "plot "
          << figure.data_file("d", "0 " + data_number(separation) + "\n" + data_number(end) + " " +
