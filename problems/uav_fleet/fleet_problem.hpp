@@ -100,7 +100,9 @@ class FleetProblem final : public Problem {
   // {"vehicles": [{"name", "waypoints": [[x, y, z], ...], "speed"}, ...]}: every vehicle, in the
   // scenario's order, its W waypoints (start and goal excluded) in world coordinates and its
   // speed (km/s), as a report's "vehicles" hold them; what `evaluate --mission` builds from a
-  // fleet's flight plans. Refused (a usage error naming the vehicle) in any other form.
+  // fleet's flight plans. The waypoints are flown in the given order: a waypoint whose u, back
+  // from x and y, falls behind the one before by rounding alone (up to 1 mm) takes its u, so
+  // that ties in u stay in order. Refused (a usage error naming the vehicle) in any other form.
   bool can_import() const override {
     return form_.free_vehicles().size() == model_->vehicles.size();
   }

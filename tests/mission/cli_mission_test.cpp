@@ -163,3 +163,49 @@ TEST(CliMission, RunWritesOneMissionPerVehicleThatUavPathScoresAtTheVehiclesCost
 
 }  // namespace
 }  // namespace columba::mission
+
+namespace columba::mission {
+namespace {
+
+// The fleet end to end: run --mission-out writes each vehicle's plan, export --format all every
+// format, and evaluate --mission reads each back as the fleet, at the run's cost.
+TEST(CliMission, EvaluateReadsAFleetsMissionsBackAtTheRunsCost) {
+  const TempDir dir("cli_mission_fleet_evaluate");
+  const auto record = dir / "run.json";
+  const std::string fleet = (columba::test::source_dir() / "examples/fleet/crossing.json").string();
+  const std::string problem = "--problem uav_fleet --problem-opt scenario=" + fleet;
+  ASSERT_EQ(columba_cli("run " + problem +
+                        " --solver pso --budget-evals 400 --seed 4 --threads 1 --json " +
+                        record.string() + " --mission-out " + (dir / "fleet.plan").string())
+                .exit_code,
+            0);
+  const nlohmann::json report = nlohmann::json::parse(read_file(record))["report"];
+  const auto all = dir / "all";
+  const auto r = columba_cli("export " + record.string() + " --out " + all.string() +
+                             " --format all --altitude amsl");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("wrote " + (all / "mission.kml").string() +
+                               " (kml, 3 vehicles, 42 vertices, 3 no-fly circles)"));
+  std::vector<std::filesystem::path> missions{dir / "fleet.plan"};
+  for (const char* ext : {".plan", ".waypoints", ".kml", ".geojson", ".gpx"})
+    missions.push_back(all / (std::string("mission") + ext));
+  for (const auto& mission : missions) {
+    const auto e = columba_cli("evaluate " + problem + " --mission " + mission.string());
+    ASSERT_EQ(e.exit_code, 0) << mission << ": " << e.err;
+    const nlohmann::json back = nlohmann::json::parse(e.out);
+    EXPECT_NEAR(back["cost"].get<double>(), report["cost"].get<double>(),
+                1e-9 * report["cost"].get<double>())
+        << mission;
+    EXPECT_NEAR(back["min_separation"].get<double>(), report["min_separation"].get<double>(), 1e-8)
+        << mission;
+    EXPECT_EQ(back["feasible"], report["feasible"]) << mission;
+    ASSERT_EQ(back["vehicles"].size(), 3u);
+    for (std::size_t k = 0; k < 3; ++k)
+      EXPECT_NEAR(back["vehicles"][k]["speed"].get<double>(),
+                  report["vehicles"][k]["speed"].get<double>(), 1e-15)
+          << mission << " " << k;
+  }
+}
+
+}  // namespace
+}  // namespace columba::mission

@@ -123,6 +123,31 @@ INSTANTIATE_TEST_SUITE_P(EveryFormat, FleetRoundTrip,
                                            Case{Format::kGpx, std::nullopt}),
                          case_name);
 
+// Waypoints that tie in u (on the bound u = L, as a swarm leaves them) are flown in index order;
+// read back, their u differ by rounding, and the fleet keeps the order the file gives.
+TEST(FleetTies, WaypointsOnTheBoundStayInTheirOrder) {
+  const auto problem = crossing();
+  const fleet::FleetModel& m = *problem.model();
+  Vector x = weaving_fleet(m);
+  for (int k = 0; k < m.vehicle_count(); ++k) {
+    const uav::Model& v = m.vehicles[static_cast<std::size_t>(k)];
+    const int o = m.offsets[static_cast<std::size_t>(k)];
+    for (int i = v.waypoints - 4; i < v.waypoints; ++i) x[o + i] = v.track_length;
+  }
+  const nlohmann::json report = problem.report(x);
+  for (const Format format : {Format::kPlan, Format::kGeoJson}) {
+    const TempDir dir("mission_fleet_ties");
+    const auto file = dir / (std::string("fleet") + extension(format));
+    write_fleet(report, format, {}, file);
+    const Vector back = import_fleet_mission(problem, file, format, {});
+    EXPECT_NEAR(problem.evaluate(back), problem.evaluate(x), 1e-9 * problem.evaluate(x))
+        << to_string(format);
+    EXPECT_NEAR(problem.report(back)["min_separation"].get<double>(),
+                report["min_separation"].get<double>(), kCentimetre)
+        << to_string(format);
+  }
+}
+
 // The refusals of a fleet's missions, each a usage error naming the file and the vehicle.
 class FleetRefusals : public ::testing::Test {
  protected:
