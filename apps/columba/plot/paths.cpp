@@ -262,8 +262,11 @@ std::string plot_altitude(const ProblemPlots& problem, const std::filesystem::pa
          << data_number(1 - 45.0 / (120 + 210 * panels)) << " spacing 0, "
          << data_number(30.0 / (120 + 210 * panels))
          << "\nset ylabel 'altitude (km)'\nset grid\nset key top right box opaque\n"
-         << "set xrange [0:" << data_number(longest)
-         << "]\nset yrange [0:" << data_number(1.1 * top) << "]\n"
+         << "set xrange [0:"
+         << data_number(longest)
+         // Headroom above the highest path for the key (two rows at the top right), so that it
+         // covers no path and no terrain.
+         << "]\nset yrange [0:" << data_number(1.45 * top) << "]\n"
          << "set style fill solid 0.6 noborder\n";
   for (int k = 0; k < panels; ++k) {
     const auto& path = problem.paths[static_cast<std::size_t>(k)];
