@@ -13,6 +13,7 @@ add_library(columba_framework SHARED
   src/error.cpp
   src/evaluator.cpp
   src/gradient_check.cpp
+  src/hessian_structure.cpp
   src/json_reader.cpp
   src/json_text.cpp
   src/memory.cpp

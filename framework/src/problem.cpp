@@ -3,6 +3,7 @@
 #include <string>
 
 #include "columba/error.hpp"
+#include "columba/hessian_structure.hpp"
 
 namespace columba {
 
@@ -60,13 +61,21 @@ ConstrainedValue Problem::evaluate_constrained_with_sparse_jacobian(ConstVectorR
   return evaluate_constrained_with_derivatives(x, constraints, objective_gradient, values.data());
 }
 
-void check_jacobian_structure(const Problem& problem, const std::vector<JacobianEntry>& structure) {
-  const Eigen::Index m = problem.constraint_count(), n = problem.dimension();
+namespace {
+
+// The contract both sparsity lists share: entries inside rows x columns, sorted by row then
+// column, without duplicates, and for a Hessian's lower triangle row >= column.
+void check_structure(const Problem& problem, const std::vector<JacobianEntry>& structure,
+                     const std::string& what, Eigen::Index rows, Eigen::Index columns,
+                     bool lower_triangle) {
   for (std::size_t k = 0; k < structure.size(); ++k) {
     const JacobianEntry& e = structure[k];
     std::string fault;
-    if (e.row < 0 || e.row >= m || e.column < 0 || e.column >= n) {
-      fault = "lies outside the " + std::to_string(m) + " x " + std::to_string(n) + " Jacobian";
+    if (e.row < 0 || e.row >= rows || e.column < 0 || e.column >= columns) {
+      fault =
+          "lies outside the " + std::to_string(rows) + " x " + std::to_string(columns) + " " + what;
+    } else if (lower_triangle && e.column > e.row) {
+      fault = "lies above the diagonal: list the lower triangle (row >= column)";
     } else if (k > 0) {
       const JacobianEntry& p = structure[k - 1];
       if (e == p) fault = "repeats the entry before it";
@@ -75,10 +84,21 @@ void check_jacobian_structure(const Problem& problem, const std::vector<Jacobian
                 "): entries must be sorted by row, then column";
     }
     if (!fault.empty())
-      throw Error("problem '" + problem.name() + "': constraint Jacobian entry " +
-                  std::to_string(k) + " (" + std::to_string(e.row) + ", " +
-                  std::to_string(e.column) + ") " + fault);
+      throw Error("problem '" + problem.name() + "': " + what + " entry " + std::to_string(k) +
+                  " (" + std::to_string(e.row) + ", " + std::to_string(e.column) + ") " + fault);
   }
+}
+
+}  // namespace
+
+void check_jacobian_structure(const Problem& problem, const std::vector<JacobianEntry>& structure) {
+  check_structure(problem, structure, "constraint Jacobian", problem.constraint_count(),
+                  problem.dimension(), false);
+}
+
+void check_hessian_structure(const Problem& problem, const std::vector<JacobianEntry>& structure) {
+  check_structure(problem, structure, "Lagrangian Hessian", problem.dimension(),
+                  problem.dimension(), true);
 }
 
 Vector Problem::import_point(const nlohmann::json&) const {

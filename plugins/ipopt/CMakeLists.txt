@@ -5,4 +5,5 @@ columba_add_plugin(ipopt
     plugin.cpp
     ipopt_solver.cpp
     nlp.cpp
+    difference_hessian.cpp
   LIBRARIES PkgConfig::IPOPT ${CMAKE_DL_LIBS})

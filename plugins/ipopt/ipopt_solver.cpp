@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "columba/error.hpp"
+#include "columba/hessian_structure.hpp"
 #include "nlp.hpp"
 
 namespace columba::ipopt {
@@ -14,6 +15,18 @@ namespace {
 
 const char* to_string(MuStrategy strategy) {
   return strategy == MuStrategy::adaptive ? "adaptive" : "monotone";
+}
+
+const char* to_string(HessianChoice choice) {
+  switch (choice) {
+    case HessianChoice::differences:
+      return "differences";
+    case HessianChoice::limited_memory:
+      return "limited-memory";
+    case HessianChoice::automatic:
+      break;
+  }
+  return "auto";
 }
 
 // IPOPT factorises with MUMPS, which calls BLAS. Debian's sequential MUMPS has no OpenMP, but
@@ -55,11 +68,15 @@ class IpoptOptions {
   std::string solver_;
 };
 
-void configure(Ipopt::IpoptApplication& app, const Settings& s, Context& context) {
+void configure(Ipopt::IpoptApplication& app, const Settings& s, bool differences,
+               Context& context) {
   IpoptOptions options(app, "ipopt");
   options.set("tol", s.tol)
+      .set("acceptable_tol", s.acceptable_tol)
+      .set("acceptable_iter", s.acceptable_iter)
+      .set("acceptable_obj_change_tol", s.acceptable_obj_change_tol)
       .set("max_iter", s.max_iter)
-      .set("hessian_approximation", std::string("limited-memory"))
+      .set("hessian_approximation", std::string(differences ? "exact" : "limited-memory"))
       .set("limited_memory_max_history", s.limited_memory_max_history)
       .set("mu_strategy", std::string(to_string(s.mu_strategy)))
       .set("mu_init", s.mu_init)
@@ -107,10 +124,23 @@ OptionSet IpoptSolver::options() {
   OptionSet set;
   set.real("tol", 1e-8, Range::above(0.0),
            "IPOPT's tol: converged when the scaled optimality error is below this")
+      .real("acceptable_tol", 1e-6, Range::above(0.0),
+            "IPOPT's acceptable_tol: an iteration is acceptable when its scaled optimality "
+            "error is below this (and the acceptable_* tests below hold)")
+      .integer("acceptable_iter", 15, 0, 1e9,
+               "IPOPT's acceptable_iter: stop after this many acceptable iterations in a row "
+               "(0: never on acceptable iterations)")
+      .real("acceptable_obj_change_tol", 1e20, 0.0, std::nullopt,
+            "IPOPT's acceptable_obj_change_tol: an iteration is acceptable only if the "
+            "objective changed by less than this, relative to max(1, |f|)")
       .integer("max_iter", 3000, 0, 1e9, "IPOPT's max_iter: at most this many iterations")
-      .choice("hessian_approximation", "limited-memory", {"limited-memory"},
-              "IPOPT's hessian_approximation; problems give no Hessian, so limited-memory "
-              "(L-BFGS) is the one choice")
+      .choice("hessian_approximation", HessianChoice::automatic,
+              {{"auto", HessianChoice::automatic},
+               {"differences", HessianChoice::differences},
+               {"limited-memory", HessianChoice::limited_memory}},
+              "the Lagrangian's Hessian: differences of its gradient (a few evaluations per "
+              "iteration where the problem lists its sparsity, n where not), IPOPT's "
+              "limited-memory L-BFGS, or auto: differences where the problem lists the sparsity")
       .integer("limited_memory_max_history", 6, 0, 1000,
                "IPOPT's limited_memory_max_history: L-BFGS pairs kept")
       .choice("mu_strategy", MuStrategy::monotone,
@@ -133,7 +163,11 @@ OptionSet IpoptSolver::options() {
 
 IpoptSolver::IpoptSolver(const Options& options) {
   settings_.tol = options.real("tol");
+  settings_.acceptable_tol = options.real("acceptable_tol");
+  settings_.acceptable_iter = options.integer("acceptable_iter");
+  settings_.acceptable_obj_change_tol = options.real("acceptable_obj_change_tol");
   settings_.max_iter = options.integer("max_iter");
+  settings_.hessian = options.choice<HessianChoice>("hessian_approximation");
   settings_.limited_memory_max_history = options.integer("limited_memory_max_history");
   settings_.mu_strategy = options.choice<MuStrategy>("mu_strategy");
   settings_.mu_init = options.real("mu_init");
@@ -144,9 +178,12 @@ IpoptSolver::IpoptSolver(const Options& options) {
 
 std::string IpoptSolver::extra_info() const {
   std::ostringstream out;
-  out << name() << ", tol = " << settings_.tol << ", max_iter = " << settings_.max_iter
-      << ", hessian_approximation = limited-memory, limited_memory_max_history = "
-      << settings_.limited_memory_max_history
+  out << name() << ", tol = " << settings_.tol << ", acceptable_tol = " << settings_.acceptable_tol
+      << ", acceptable_iter = " << settings_.acceptable_iter
+      << ", acceptable_obj_change_tol = " << settings_.acceptable_obj_change_tol
+      << ", max_iter = " << settings_.max_iter
+      << ", hessian_approximation = " << to_string(settings_.hessian)
+      << ", limited_memory_max_history = " << settings_.limited_memory_max_history
       << ", mu_strategy = " << to_string(settings_.mu_strategy)
       << ", mu_init = " << settings_.mu_init << ", linear_solver = " << settings_.linear_solver
       << ", constraint_margin = " << settings_.constraint_margin;
@@ -168,6 +205,20 @@ bool IpoptSolver::use_constraints(const Problem& problem) const {
       problem.name() + "' does not provide");
 }
 
+std::unique_ptr<DifferenceHessian> IpoptSolver::difference_hessian(const Problem& problem) const {
+  const HessianStructure* structure = hessian_structure(problem);
+  std::vector<JacobianEntry> lower;
+  if (structure != nullptr) {
+    lower = structure->lagrangian_hessian_structure();
+    check_hessian_structure(problem, lower);
+  }
+  const bool listed = !lower.empty();
+  if (settings_.hessian == HessianChoice::limited_memory ||
+      (settings_.hessian == HessianChoice::automatic && !listed))
+    return nullptr;
+  return std::make_unique<DifferenceHessian>(std::move(lower), problem.dimension());
+}
+
 Result IpoptSolver::solve(const Problem& problem, const std::vector<Vector>& start,
                           Context& context) {
   const bool constrained = use_constraints(problem);
@@ -176,15 +227,16 @@ Result IpoptSolver::solve(const Problem& problem, const std::vector<Vector>& sta
   Vector x = problem.bounds().clamp(constrained ? problem.canonical_point(start.front())
                                                 : Vector(start.front()));
   limit_blas_threads();
+  std::unique_ptr<DifferenceHessian> hessian = difference_hessian(problem);
   const Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication();
-  configure(*app, settings_, context);
+  configure(*app, settings_, hessian != nullptr, context);
   // An empty stream, not Initialize()'s default: that reads ./ipopt.opt, which would let a file
   // in the working directory change a run.
   std::istringstream no_options_file;
   if (app->Initialize(no_options_file) != Ipopt::Solve_Succeeded)
     throw Error("ipopt: IPOPT could not start (its options were refused)");
-  auto* nlp =
-      new ProblemNlp(problem, context, constrained, settings_.constraint_margin, std::move(x));
+  auto* nlp = new ProblemNlp(problem, context, constrained, settings_.constraint_margin,
+                             std::move(x), std::move(hessian));
   const Ipopt::SmartPtr<Ipopt::TNLP> owner = nlp;
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(owner);
   nlp->rethrow_if_failed();

@@ -5,8 +5,13 @@
 // On a problem with a constrained form and its derivatives, IPOPT minimises the objective f
 // subject to g(x) + constraint_margin <= 0 and the bounds, with the constraint Jacobian in the
 // problem's sparse structure (the dense one's entries where a problem offers no sparse form);
-// on any other problem with a gradient, the cost under the bounds. Problems give no Hessian, so
-// IPOPT runs its limited-memory (L-BFGS) approximation of the Lagrangian's.
+// on any other problem with a gradient, the cost under the bounds. Problems give no Hessian: IPOPT
+// either takes Newton steps on the Lagrangian's Hessian formed from differences of its gradient
+// (difference_hessian.hpp), a few evaluations per iteration on a problem that lists the
+// Hessian's sparsity (columba/hessian_structure.hpp), or runs its limited-memory (L-BFGS)
+// approximation, one evaluation per iteration but an iteration count that grows with the
+// problem's size and conditioning. hessian_approximation = auto takes the differences where the
+// problem lists a structure.
 //
 // The start is the previous stage's best, put in the problem's canonical form (uav_path sorts its
 // waypoints, so the order constraints hold) and clamped into the bounds. Bounds are never
@@ -21,25 +26,36 @@
 // else -> failure; the best point found is kept either way. Invalid options and IPOPT's
 // internal errors are errors naming the solver.
 //
-// Options keep IPOPT's names and defaults: tol, max_iter, hessian_approximation,
+// Options keep IPOPT's names and defaults: tol, the acceptable_* stop (acceptable_tol,
+// acceptable_iter, acceptable_obj_change_tol: on a problem whose active rows are degenerate, a
+// path that hugs the terrain at many check points, the barrier's last steps may crawl for
+// hundreds of iterations at the optimum's cost, and an objective that stopped changing ends
+// them), max_iter, hessian_approximation,
 // limited_memory_max_history, mu_strategy, mu_init, linear_solver (the Debian build has MUMPS),
 // print_level (0: IPOPT prints nothing; anything else goes to standard output, IPOPT's console),
 // and constraint_margin as the NLopt refiners name it.
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "columba/options.hpp"
 #include "columba/solver.hpp"
+#include "difference_hessian.hpp"
 
 namespace columba::ipopt {
 
 enum class MuStrategy { monotone, adaptive };
+enum class HessianChoice { automatic, differences, limited_memory };
 
 struct Settings {
   double tol = 1e-8;
+  double acceptable_tol = 1e-6;
+  std::int64_t acceptable_iter = 15;
+  double acceptable_obj_change_tol = 1e20;
   std::int64_t max_iter = 3000;
+  HessianChoice hessian = HessianChoice::automatic;
   std::int64_t limited_memory_max_history = 6;
   MuStrategy mu_strategy = MuStrategy::monotone;
   double mu_init = 0.1;
@@ -60,6 +76,8 @@ class IpoptSolver final : public Solver {
 
  private:
   bool use_constraints(const Problem& problem) const;
+  // The difference Hessian the settings and the problem call for, or null for L-BFGS.
+  std::unique_ptr<DifferenceHessian> difference_hessian(const Problem& problem) const;
 
   Settings settings_;
 };

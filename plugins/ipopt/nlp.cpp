@@ -16,14 +16,16 @@ constexpr double kNoBound = 1e19;
 }  // namespace
 
 ProblemNlp::ProblemNlp(const Problem& problem, Context& context, bool constrained, double margin,
-                       Vector start)
+                       Vector start, std::unique_ptr<DifferenceHessian> hessian)
     : problem_(problem),
       context_(context),
       constrained_(constrained),
       margin_(margin),
-      start_(std::move(start)) {
+      start_(std::move(start)),
+      hessian_(std::move(hessian)) {
   const auto n = problem.dimension();
-  gradient_.resize(n);
+  at_x_.gradient.resize(n);
+  perturbed_.gradient.resize(n);
   if (!constrained_) return;
   const std::vector<JacobianEntry> structure = problem.constraint_jacobian_structure();
   check_jacobian_structure(problem, structure);
@@ -36,8 +38,10 @@ ProblemNlp::ProblemNlp(const Problem& problem, Context& context, bool constraine
     rows_.push_back(static_cast<Ipopt::Index>(entry.row));
     columns_.push_back(static_cast<Ipopt::Index>(entry.column));
   }
-  g_.resize(problem.constraint_count());
-  values_.resize(static_cast<Eigen::Index>(structure.size()));
+  for (Evaluation* e : {&at_x_, &perturbed_}) {
+    e->g.resize(problem.constraint_count());
+    e->values.resize(static_cast<Eigen::Index>(structure.size()));
+  }
 }
 
 bool ProblemNlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
@@ -45,7 +49,7 @@ bool ProblemNlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nn
   n = static_cast<Ipopt::Index>(problem_.dimension());
   m = constrained_ ? static_cast<Ipopt::Index>(problem_.constraint_count()) : 0;
   nnz_jac_g = static_cast<Ipopt::Index>(rows_.size());
-  nnz_h_lag = 0;  // no Hessian: the solver runs IPOPT's limited-memory quasi-Newton
+  nnz_h_lag = hessian_ ? static_cast<Ipopt::Index>(hessian_->entries().size()) : 0;
   index_style = C_STYLE;
   return true;
 }
@@ -78,6 +82,13 @@ bool ProblemNlp::evaluate_at(Ipopt::Index n, const Ipopt::Number* x, bool new_x)
   // new_x is IPOPT's hint; the comparison also serves a point IPOPT calls new but has seen.
   if (cached_ && (!new_x || point == x_)) return true;
   cached_ = false;
+  if (!evaluate_into(point, at_x_)) return false;
+  x_ = point;
+  cached_ = true;
+  return true;
+}
+
+bool ProblemNlp::evaluate_into(ConstVectorRef point, Evaluation& into) {
   if (interrupted_) return false;
   Evaluator& evaluator = context_.evaluator();
   if (evaluator.exhausted()) {
@@ -85,31 +96,37 @@ bool ProblemNlp::evaluate_at(Ipopt::Index n, const Ipopt::Number* x, bool new_x)
     return false;
   }
   try {
-    f_ = constrained_
-             ? evaluator.evaluate_constrained_with_sparse_jacobian(point, g_, gradient_, values_)
-                   .objective
-             : evaluator.evaluate_with_gradient(point, gradient_);
+    into.f = constrained_ ? evaluator
+                                .evaluate_constrained_with_sparse_jacobian(
+                                    point, into.g, into.gradient, into.values)
+                                .objective
+                          : evaluator.evaluate_with_gradient(point, into.gradient);
   } catch (...) {
     error_ = std::current_exception();
     interrupted_ = true;
     return false;
   }
-  x_ = point;
-  cached_ = true;
   return true;
+}
+
+void ProblemNlp::lagrangian_gradient(const Evaluation& at, double sigma,
+                                     const Ipopt::Number* lambda, Vector& out) const {
+  out = sigma * at.gradient;
+  for (std::size_t k = 0; k < rows_.size(); ++k)
+    out[columns_[k]] += lambda[rows_[k]] * at.values[static_cast<Eigen::Index>(k)];
 }
 
 bool ProblemNlp::eval_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x,
                         Ipopt::Number& obj_value) {
   if (!evaluate_at(n, x, new_x)) return false;
-  obj_value = f_;
+  obj_value = at_x_.f;
   return true;
 }
 
 bool ProblemNlp::eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x,
                              Ipopt::Number* grad_f) {
   if (!evaluate_at(n, x, new_x)) return false;
-  std::copy_n(gradient_.data(), n, grad_f);
+  std::copy_n(at_x_.gradient.data(), n, grad_f);
   return true;
 }
 
@@ -117,7 +134,7 @@ bool ProblemNlp::eval_g(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipop
                         Ipopt::Number* g) {
   if (m == 0) return true;
   if (!evaluate_at(n, x, new_x)) return false;
-  std::copy_n(g_.data(), m, g);
+  std::copy_n(at_x_.g.data(), m, g);
   return true;
 }
 
@@ -131,8 +148,32 @@ bool ProblemNlp::eval_jac_g(Ipopt::Index n, const Ipopt::Number* x, bool new_x, 
   }
   if (nele_jac == 0) return true;
   if (!evaluate_at(n, x, new_x)) return false;
-  std::copy_n(values_.data(), nele_jac, values);
+  std::copy_n(at_x_.values.data(), nele_jac, values);
   return true;
+}
+
+bool ProblemNlp::eval_h(Ipopt::Index n, const Ipopt::Number* x, bool new_x,
+                        Ipopt::Number obj_factor, Ipopt::Index, const Ipopt::Number* lambda, bool,
+                        Ipopt::Index nele_hess, Ipopt::Index* iRow, Ipopt::Index* jCol,
+                        Ipopt::Number* values) {
+  if (!hessian_) return false;
+  if (values == nullptr) {
+    for (Ipopt::Index k = 0; k < nele_hess; ++k) {
+      const JacobianEntry& e = hessian_->entries()[static_cast<std::size_t>(k)];
+      iRow[k] = static_cast<Ipopt::Index>(e.row);
+      jCol[k] = static_cast<Ipopt::Index>(e.column);
+    }
+    return true;
+  }
+  if (!evaluate_at(n, x, new_x)) return false;
+  Vector base;
+  lagrangian_gradient(at_x_, obj_factor, lambda, base);
+  const auto gradient = [&](const Vector& point, Vector& out) {
+    if (!evaluate_into(point, perturbed_)) return false;
+    lagrangian_gradient(perturbed_, obj_factor, lambda, out);
+    return true;
+  };
+  return hessian_->evaluate(x_, base, problem_.bounds(), gradient, values);
 }
 
 // The answer is the evaluator's best point (Context::finish), which is IPOPT's final point

@@ -7,6 +7,11 @@
 // (Problem::constraint_jacobian_structure(), dense by default). Without one: the cost and its
 // gradient under the bounds alone (m = 0).
 //
+// With a DifferenceHessian (the problem's Hessian structure, or dense), IPOPT gets the Hessian of
+// its Lagrangian σ·f + Σ λ_i·(g_i + margin) from differences of ∇f + Jᵀλ; without one it runs
+// its limited-memory quasi-Newton approximation. The difference points are evaluations like any
+// other: counted, budgeted, and kept when one is the best feasible point.
+//
 // One evaluation per point: the first call at a new x evaluates f, g, ∇f and the Jacobian's
 // values together and the other callbacks at that x are served from the cache. IPOPT asks for the
 // derivatives at nearly every point it evaluates (its line search accepts the first trial step
@@ -19,10 +24,12 @@
 
 #include <coin/IpTNLP.hpp>
 #include <exception>
+#include <memory>
 #include <vector>
 
 #include "columba/context.hpp"
 #include "columba/problem.hpp"
+#include "difference_hessian.hpp"
 
 namespace columba::ipopt {
 
@@ -30,8 +37,9 @@ class ProblemNlp final : public Ipopt::TNLP {
  public:
   // constrained: the constrained form; otherwise the cost with its gradient. margin tightens
   // every g_i to g_i + margin <= 0. start is the point IPOPT starts from (inside the bounds).
+  // hessian: null for IPOPT's limited-memory approximation.
   ProblemNlp(const Problem& problem, Context& context, bool constrained, double margin,
-             Vector start);
+             Vector start, std::unique_ptr<DifferenceHessian> hessian);
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
                     Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override;
@@ -49,6 +57,9 @@ class ProblemNlp final : public Ipopt::TNLP {
   bool eval_jac_g(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Index m,
                   Ipopt::Index nele_jac, Ipopt::Index* iRow, Ipopt::Index* jCol,
                   Ipopt::Number* values) override;
+  bool eval_h(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Number obj_factor,
+              Ipopt::Index m, const Ipopt::Number* lambda, bool new_lambda, Ipopt::Index nele_hess,
+              Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) override;
   void finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number* x,
                          const Ipopt::Number* z_L, const Ipopt::Number* z_U, Ipopt::Index m,
                          const Ipopt::Number* g, const Ipopt::Number* lambda,
@@ -68,9 +79,20 @@ class ProblemNlp final : public Ipopt::TNLP {
   }
 
  private:
+  // f, g, ∇f and the Jacobian's values at one point.
+  struct Evaluation {
+    Vector g, gradient, values;
+    double f = 0.0;
+  };
+
   // Evaluates at x unless the cache holds it; false when the budget refused the evaluation or
   // it failed (the adapter then stops IPOPT).
   bool evaluate_at(Ipopt::Index n, const Ipopt::Number* x, bool new_x);
+  // One evaluation into `into`, with evaluate_at()'s refusals.
+  bool evaluate_into(ConstVectorRef point, Evaluation& into);
+  // σ·∇f + Jᵀλ of an evaluation.
+  void lagrangian_gradient(const Evaluation& at, double sigma, const Ipopt::Number* lambda,
+                           Vector& out) const;
 
   const Problem& problem_;
   Context& context_;
@@ -78,12 +100,13 @@ class ProblemNlp final : public Ipopt::TNLP {
   double margin_;
   Vector start_;
   std::vector<Ipopt::Index> rows_, columns_;  // the Jacobian's structure, as IPOPT reads it
+  std::unique_ptr<DifferenceHessian> hessian_;
   std::exception_ptr error_;
   bool interrupted_ = false;
 
   bool cached_ = false;
-  Vector x_, g_, gradient_, values_;
-  double f_ = 0.0;
+  Vector x_;
+  Evaluation at_x_, perturbed_;
 };
 
 }  // namespace columba::ipopt

@@ -191,6 +191,19 @@ std::vector<JacobianEntry> jacobian_structure(const Model& m, bool order) {
   return structure;
 }
 
+std::vector<JacobianEntry> lagrangian_hessian_structure(const Model& m) {
+  // Every term of f and every row of g involves one segment, so waypoints i and i' interact
+  // when |i − i'| <= 1, in all three coordinates: 3×3 blocks on three block diagonals.
+  const int w = m.waypoints;
+  std::vector<JacobianEntry> structure;
+  for (int c = 0; c < 3; ++c)
+    for (int i = 0; i < w; ++i)
+      for (int c2 = 0; c2 <= c; ++c2)
+        for (int i2 = std::max(0, i - 1); i2 <= std::min(w - 1, i + 1); ++i2)
+          if (c2 < c || i2 <= i) structure.push_back({c * w + i, c2 * w + i2});
+  return structure;
+}
+
 ConstrainedValue evaluate_constrained_sparse(const Model& m, const double* decision, bool order,
                                              double* g, double* objective_gradient,
                                              double* values) {

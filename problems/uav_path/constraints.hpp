@@ -45,6 +45,11 @@ ConstrainedValue evaluate_constrained(const Model& model, const double* decision
 // The band's entries, sorted by row then column (columba::JacobianEntry's contract).
 std::vector<JacobianEntry> jacobian_structure(const Model& model, bool order_rows);
 
+// The lower triangle of the Lagrangian's Hessian (columba/hessian_structure.hpp), sorted by row
+// then column: waypoints that share a segment, all three coordinates. Exact, like the band, on
+// vectors sorted along the track.
+std::vector<JacobianEntry> lagrangian_hessian_structure(const Model& model);
+
 // Writes g and ∇f as evaluate_constrained does, and the Jacobian's values at the entries of
 // jacobian_structure() (at sorted_along_track(decision); see above) into values.
 ConstrainedValue evaluate_constrained_sparse(const Model& model, const double* decision,

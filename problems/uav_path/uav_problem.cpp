@@ -91,6 +91,11 @@ std::vector<JacobianEntry> UavPathProblem::constraint_jacobian_structure() const
   return jacobian_structure(model_, order_constraints_);
 }
 
+std::vector<JacobianEntry> UavPathProblem::lagrangian_hessian_structure() const {
+  if (!order_constraints_) return {};
+  return uav::lagrangian_hessian_structure(model_);
+}
+
 ConstrainedValue UavPathProblem::evaluate_constrained_with_sparse_jacobian(
     ConstVectorRef x, VectorRef g, VectorRef objective_gradient, VectorRef values) const {
   if (!order_constraints_)

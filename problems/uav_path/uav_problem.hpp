@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "columba/hessian_structure.hpp"
 #include "columba/options.hpp"
 #include "columba/problem.hpp"
 #include "model.hpp"
@@ -15,7 +16,7 @@
 
 namespace columba::uav {
 
-class UavPathProblem final : public Problem {
+class UavPathProblem final : public Problem, public HessianStructure {
  public:
   // map (a bundled map), scenario (a file; overrides map), waypoints (overrides the scenario's W).
   static OptionSet options();
@@ -55,6 +56,8 @@ class UavPathProblem final : public Problem {
                                                              VectorRef constraints,
                                                              VectorRef objective_gradient,
                                                              VectorRef values) const override;
+  // With the band, the Hessian's: waypoints that share a segment (constraints.hpp).
+  std::vector<JacobianEntry> lagrangian_hessian_structure() const override;
   // The waypoints sorted along the track: the same path, and the order rows hold.
   Vector canonical_point(ConstVectorRef x) const override;
 

@@ -1,11 +1,14 @@
 // The constrained form's sparse Jacobian: a valid structure (sorted, no duplicates, in range)
 // that covers every nonzero of the dense Jacobian, banded (at most six entries a row), and values
 // equal to the dense entries bit for bit at sorted points; at a point out of order, the values
-// at its sorted form; without the order rows, the dense defaults.
+// at its sorted form; without the order rows, the dense defaults. The Lagrangian's Hessian
+// structure covers every second derivative of f and of every row, found by differences of the
+// exact first derivatives.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "constraints.hpp"
@@ -75,6 +78,39 @@ TEST_P(SparseJacobianOnMap, ValuesAreTheDenseEntriesAndTheStructureCoversEveryNo
       ASSERT_EQ(values[static_cast<Eigen::Index>(k)],
                 dense.jacobian(structure[k].row, structure[k].column))
           << "entry " << k << " (" << structure[k].row << ", " << structure[k].column << ")";
+  }
+}
+
+TEST_P(SparseJacobianOnMap, HessianStructureCoversEverySecondDerivative) {
+  const UavPathProblem problem(with_waypoints(GetParam(), 7));
+  const std::vector<JacobianEntry> lower = problem.lagrangian_hessian_structure();
+  EXPECT_NO_THROW(check_hessian_structure(problem, lower));
+  const Eigen::Index n = problem.dimension();
+  Eigen::MatrixXi listed = Eigen::MatrixXi::Zero(n, n);
+  for (const JacobianEntry& e : lower) listed(e.row, e.column) = listed(e.column, e.row) = 1;
+  EXPECT_EQ(listed.sum(), 2 * static_cast<int>(lower.size()) - n) << "the diagonal is listed";
+  std::mt19937_64 engine(27);
+  for (int trial = 0; trial < 4; ++trial) {
+    const Vector x =
+        sorted_along_track(problem.model(), test::random_point(problem.model(), engine));
+    for (Eigen::Index j = 0; j < n; ++j) {
+      // Column j of ∇²f and of every ∇²g_i, by central differences of the exact derivatives.
+      const double h = 1e-5 * std::max(1.0, std::abs(x[j]));
+      Vector high = x, low = x;
+      high[j] += h;
+      low[j] -= h;
+      const Dense a = dense_at(problem, high), b = dense_at(problem, low);
+      const Vector f_column = (a.gradient - b.gradient) / (2 * h);
+      const RowMajor g_column = (a.jacobian - b.jacobian) / (2 * h);
+      for (Eigen::Index i = 0; i < n; ++i) {
+        if (listed(i, j) == 1) continue;
+        const double scale = 1e-4 * (1 + a.gradient.cwiseAbs().maxCoeff());
+        EXPECT_LE(std::abs(f_column[i]), scale) << "∂²f/∂x" << i << "∂x" << j << " unlisted";
+        EXPECT_LE(g_column.col(i).cwiseAbs().maxCoeff(),
+                  1e-4 * (1 + a.jacobian.cwiseAbs().maxCoeff()))
+            << "∂²g/∂x" << i << "∂x" << j << " unlisted";
+      }
+    }
   }
 }
 
