@@ -4,6 +4,7 @@
 
 #include <coin/IpIpoptApplication.hpp>
 #include <limits>
+#include <mutex>
 #include <sstream>
 
 #include "columba/error.hpp"
@@ -118,6 +119,15 @@ StopReason stop_reason(Ipopt::ApplicationReturnStatus status, const ProblemNlp& 
   return nlp.interrupted() ? StopReason::observer : StopReason::failure;
 }
 
+// Debian's IPOPT 3.11 factorises with the sequential MUMPS, whose stand-in for MPI keeps global
+// state: two solves at once in one process (a campaign's parallel runs) corrupt each other's
+// memory. IPOPT 3.14 locks MUMPS itself; here every solve takes this lock, so parallel runs
+// queue for the refiner and give the bits they give alone.
+std::mutex& mumps_lock() {
+  static std::mutex lock;
+  return lock;
+}
+
 }  // namespace
 
 OptionSet IpoptSolver::options() {
@@ -228,6 +238,7 @@ Result IpoptSolver::solve(const Problem& problem, const std::vector<Vector>& sta
                                                 : Vector(start.front()));
   limit_blas_threads();
   std::unique_ptr<DifferenceHessian> hessian = difference_hessian(problem);
+  const std::lock_guard<std::mutex> one_solve_at_a_time(mumps_lock());
   const Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication();
   configure(*app, settings_, hessian != nullptr, context);
   // An empty stream, not Initialize()'s default: that reads ./ipopt.opt, which would let a file

@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "columba/error.hpp"
@@ -92,6 +93,23 @@ TEST(IpoptPlugin, TheSameStartGivesTheSameBits) {
   EXPECT_EQ(first.best_cost, again.best_cost);
   EXPECT_EQ(first.evaluations, again.evaluations);
   EXPECT_EQ(first.iterations, again.iterations);
+}
+
+TEST(IpoptPlugin, SolvesInParallelThreadsGiveTheBitsOfEachAlone) {
+  // MUMPS keeps global state: without the plugin's lock two solves at once corrupt the heap.
+  const auto problem = bundled_registry().make_problem("uav_path", {{"waypoints", 40}});
+  const Vector start = problem->canonical_point(
+      0.5 * (problem->bounds().lower + problem->bounds().upper));
+  const Result alone = refine("ipopt", {{"max_iter", 40}}, *problem, start);
+  std::vector<Result> results(4);
+  std::vector<std::thread> threads;
+  for (Result& result : results)
+    threads.emplace_back([&] { result = refine("ipopt", {{"max_iter", 40}}, *problem, start); });
+  for (std::thread& thread : threads) thread.join();
+  for (const Result& result : results) {
+    EXPECT_EQ(result.best_x, alone.best_x);
+    EXPECT_EQ(result.evaluations, alone.evaluations);
+  }
 }
 
 TEST(IpoptPlugin, NeedsAStartAndDerivatives) {
