@@ -14,6 +14,7 @@
 #include "columba/campaign/provenance.hpp"
 #include "columba/campaign/results.hpp"
 #include "columba/campaign/spec.hpp"
+#include "columba/campaign/statistics.hpp"
 #include "columba/campaign/table.hpp"
 #include "columba/error.hpp"
 #include "commands.hpp"
@@ -129,6 +130,47 @@ std::string markdown_table(const CampaignTable& table, const std::string& proble
   return text.str();
 }
 
+// Where a pipeline's time goes: per pipeline of `problem` with more than one stage, each stage's
+// solver and its median seconds over the runs (a stage a budget never reached counts no run).
+// Empty when no pipeline there has stages to tell apart.
+std::string stage_time_table(const std::vector<nlohmann::json>& records,
+                             const std::string& problem) {
+  std::vector<std::string> pipelines;
+  std::map<std::string, std::vector<std::pair<std::string, std::vector<double>>>> stages;
+  for (const auto& record : records) {
+    if (record.value("problem_label", "") != problem || !record.contains("stages")) continue;
+    const std::string pipeline = record.value("pipeline_label", "");
+    if (!stages.contains(pipeline)) pipelines.push_back(pipeline);
+    auto& columns = stages[pipeline];
+    const nlohmann::json& list = record["stages"];
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      if (columns.size() <= i) columns.push_back({list[i].value("solver", ""), {}});
+      columns[i].second.push_back(list[i].value("seconds", 0.0));
+    }
+  }
+  std::size_t widest = 0;
+  for (const auto& [pipeline, columns] : stages) widest = std::max(widest, columns.size());
+  if (widest < 2) return "";
+  std::ostringstream text;
+  text << "\nTime per stage (median seconds over the runs):\n\n| pipeline |";
+  for (std::size_t i = 0; i < widest; ++i) text << " stage " << i + 1 << " |";
+  text << "\n|---|";
+  for (std::size_t i = 0; i < widest; ++i) text << "---|";
+  text << '\n';
+  for (const auto& pipeline : pipelines) {
+    text << "| " << pipeline << " |";
+    const auto& columns = stages[pipeline];
+    for (std::size_t i = 0; i < widest; ++i) {
+      if (i < columns.size())
+        text << ' ' << columns[i].first << ' '
+             << campaign::format_number(campaign::summarise(columns[i].second).median, 3) << " s";
+      text << " |";
+    }
+    text << '\n';
+  }
+  return text.str();
+}
+
 // Draws every problem's figures into `folder` as PNG, leaving out the scripts, data and SVG
 // (`columba plot` keeps them); the figure names per problem label.
 std::map<std::string, std::vector<std::string>> draw_figures(
@@ -170,7 +212,8 @@ std::string page_text(const ReportArguments& args, const Campaign& campaign,
           "called significant below "
        << campaign::format_number(campaign::kSignificanceLevel, 3) << ".\n";
   for (const auto& problem : table.problems) {
-    page << "\n## " << problem << "\n\n" << markdown_table(table, problem);
+    page << "\n## " << problem << "\n\n"
+         << markdown_table(table, problem) << stage_time_table(records, problem);
     if (const auto it = figures.find(problem); it != figures.end())
       page << '\n' << figure_links(it->second, args.figure_folder(campaign), args.out);
   }

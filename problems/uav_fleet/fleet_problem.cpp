@@ -155,20 +155,6 @@ std::vector<Vector> imported_waypoints(const nlohmann::json& points, int w,
   return waypoints;
 }
 
-// How far (km) an imported waypoint's along-track u may fall behind the one before it and still
-// be taken for a tie: a millimetre, far beyond the rounding of a mission's round trip.
-constexpr double kTieTolerance = 1e-6;
-
-// The waypoints are given in the order they are flown (a report's, a mission's), but u comes
-// back from their x and y with rounding: waypoints that tie in u (a swarm's point on the bound
-// u = L) could then be re-sorted (§2.2's stable sort) into another path. A u within
-// kTieTolerance behind the one before it is set equal to it, so the sort keeps the given order.
-void keep_visiting_order(Vector& block, int w) {
-  for (int i = 1; i < w; ++i)
-    if (block[i] < block[i - 1] && block[i] >= block[i - 1] - kTieTolerance)
-      block[i] = block[i - 1];
-}
-
 }  // namespace
 
 Vector FleetProblem::import_point(const nlohmann::json& description) const {
@@ -194,7 +180,7 @@ Vector FleetProblem::import_point(const nlohmann::json& description) const {
     const uav::Model& model = model_->vehicles[k];
     Vector path = uav::UavPathForm(model).waypoints_to_decision(imported_waypoints(
         v.value("waypoints", nlohmann::json()), model.waypoints, key + ".waypoints"));
-    keep_visiting_order(path, model.waypoints);
+    uav::keep_visiting_order(path, model.waypoints);
     const int offset = model_->offsets[k];
     x.segment(offset, path.size()) = path;
     x[offset + model_->speed_index(static_cast<int>(k))] = v["speed"].get<double>();

@@ -114,4 +114,11 @@ double UavPathForm::segment_cost(ConstVectorRef a, ConstVectorRef b) const {
          m.c_altitude * (a[2] + b[2]) / 2 + penalty;
 }
 
+void keep_visiting_order(VectorRef decision, int waypoints) {
+  constexpr double kTieTolerance = 1e-6;  // km
+  for (int i = 1; i < waypoints; ++i)
+    if (decision[i] < decision[i - 1] && decision[i] >= decision[i - 1] - kTieTolerance)
+      decision[i] = decision[i - 1];
+}
+
 }  // namespace columba::uav

@@ -34,4 +34,11 @@ class UavPathForm final : public PathForm {
   Bounds workspace_;
 };
 
+// Imported waypoints come in the order they are flown (a report's, a mission's), but their u
+// comes back from x and y with rounding: waypoints that tie in u (a swarm's point on the bound
+// u = L) could then be re-sorted (docs/spec.md §2.2's stable sort) into another path. A u within
+// a millimetre behind the one before it, far beyond a mission's rounding, is set equal to it, so
+// the sort keeps the given order. decision: the vector's first `waypoints` entries are the u.
+void keep_visiting_order(VectorRef decision, int waypoints);
+
 }  // namespace columba::uav

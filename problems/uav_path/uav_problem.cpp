@@ -147,6 +147,7 @@ Vector UavPathProblem::import_point(const nlohmann::json& description) const {
       throw refuse("point " + std::to_string(i + 1) + " is not finite");
     }
   }
+  keep_visiting_order(x, w);
   return x;
 }
 

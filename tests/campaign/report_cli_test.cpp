@@ -101,5 +101,30 @@ TEST(ReportCli, ResultsOfAnotherCampaignAreRefused) {
   EXPECT_FALSE(fs::exists(dir / "p.md"));
 }
 
+TEST(ReportCli, PipelinesOfSeveralStagesGetTheTimeOfEachStage) {
+  TempDir dir("report_stages");
+  write_file(dir / "two.json", R"({"name": "two", "description": "Two stages.", "runs": 3,
+    "seed": 5, "problems": [{"label": "sphere3", "problem": "sphere", "options": {"dim": 3}}],
+    "pipelines": [{"label": "PSO+PSO", "solver": "pso -> pso",
+                   "options": [{"population": 10, "iterations": 10}, {"population": 5}]},
+                  {"label": "PSO", "solver": "pso", "options": {"population": 10, "iterations": 10}}]})");
+  const auto bench = run_command(cli() + " bench " + (dir / "two.json").string() +
+                                 " --threads 1 --out " + (dir / "results").string());
+  ASSERT_EQ(bench.exit_code, 0) << bench.err;
+  const auto made =
+      report(dir / "results" / "results.jsonl", dir / "two.json", dir / "two.md", "--no-figures");
+  ASSERT_EQ(made.exit_code, 0) << made.err;
+  const std::string page = read_file(dir / "two.md");
+  EXPECT_THAT(page, HasSubstr("Time per stage (median seconds over the runs):\n\n"
+                              "| pipeline | stage 1 | stage 2 |\n|---|---|---|\n"
+                              "| PSO+PSO | pso "));
+  EXPECT_THAT(page, HasSubstr(" s | pso "));
+  EXPECT_THAT(page, HasSubstr("\n| PSO | pso "));
+  // A page of one-stage pipelines has no such table (the smoke campaign's).
+  const auto smoke = report(smoke_results(), kSmoke, dir / "smoke.md", "--no-figures");
+  ASSERT_EQ(smoke.exit_code, 0) << smoke.err;
+  EXPECT_THAT(read_file(dir / "smoke.md"), ::testing::Not(HasSubstr("Time per stage")));
+}
+
 }  // namespace
 }  // namespace columba::test

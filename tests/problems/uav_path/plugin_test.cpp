@@ -80,6 +80,25 @@ TEST(Plugin, ImportsWorldWaypoints) {
   EXPECT_THROW(problem->import_point({{"points", r["waypoints"]}}), Error);
 }
 
+TEST(Plugin, ImportKeepsTheOrderOfWaypointsThatTieOnTheTrack) {
+  // Three waypoints on the bound u = L (a swarm's clamped point), flown in the given order: a
+  // rounding that puts one a hair behind the one before must not re-sort them into another path.
+  const auto problem = bundled_registry().make_problem("uav_path", {{"waypoints", 4}});
+  const double length = problem->bounds().upper[0];
+  const Vector x =
+      (Vector(12) << 40, length, length, length, 5, -20, 20, -10, 4, 6, 5, 7).finished();
+  const nlohmann::json report = problem->report(x);
+  nlohmann::json waypoints = report["waypoints"];
+  // Move the third waypoint 0.1 mm back along the track, as a mission file's rounding may.
+  const double ex = report["goal"][0].get<double>() - report["start"][0].get<double>();
+  const double ey = report["goal"][1].get<double>() - report["start"][1].get<double>();
+  const double norm = std::hypot(ex, ey);
+  waypoints[2][0] = waypoints[2][0].get<double>() - 1e-7 * ex / norm;
+  waypoints[2][1] = waypoints[2][1].get<double>() - 1e-7 * ey / norm;
+  const Vector back = problem->import_point({{"waypoints", waypoints}});
+  EXPECT_NEAR(problem->evaluate(back), problem->evaluate(x), 1e-6 * problem->evaluate(x));
+}
+
 TEST(Plugin, ReportsTheWorldTheFiguresDraw) {
   const auto problem = bundled_registry().make_problem("uav_path", {{"map", "map2"}});
   const Vector x = test::straight_line(test::bundled_model("map2"), 2);
