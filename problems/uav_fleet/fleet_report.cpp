@@ -63,6 +63,7 @@ nlohmann::json fleet_report(const FleetForm& form, ConstVectorRef x) {
       {"cost", form.cost(x)},
       {"path_length", path_length},
       {"arrival_spread", last - first},
+      {"separation", m.separation},
       {"separation_violation", pairs.separation_violation},
       {"arrival_violation", pairs.arrival_violation},
       {"feasible", feasible && pairs.separation_violation == 0 && pairs.arrival_violation == 0},

@@ -7,6 +7,7 @@
 //   path_length       Σ of the vehicles' path lengths (km)
 //   min_separation    min over the sampled common times of every pair of the 3-D distance (km);
 //                     null with fewer than two vehicles in the air
+//   separation        the scenario's d (km), the least distance min_separation must keep
 //   arrival_spread    max − min of the arrival times (s)
 //   separation_violation, arrival_violation   Σ max(0, row) over the pairs' rows of each kind
 //   feasible          every vehicle feasible and both violations 0

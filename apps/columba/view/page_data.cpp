@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <map>
 
 #include "columba/campaign/table.hpp"
@@ -19,6 +20,9 @@ using Json = nlohmann::json;
 
 // A convergence curve of thousands of iterations is drawn with at most this many points.
 constexpr std::size_t kCurvePoints = 400;
+
+// The report key of a fleet's vehicles (docs/plugins.md, "Several paths").
+constexpr const char* kVehicles = "vehicles";
 
 Json short_number(double value) {
   if (!std::isfinite(value)) return nullptr;
@@ -79,21 +83,78 @@ Json curve_json(const ConvergenceCurve& curve) {
   return out;
 }
 
-Json run_json(const Json& record, std::size_t pipeline) {
-  const auto& cost = record["best_cost"];
-  const auto& report = record["report"];
+// The vertices of a path report (a run's, or one vehicle's of a fleet).
+Json path_json(const Json& report, const std::string& problem) {
   Json path = Json::array();
-  if (reports_path(record))
-    for (const auto& v : path_from_report(report, record.value("problem", std::string())))
-      path.push_back(short_numbers({v[0].get<double>(), v[1].get<double>(), v[2].get<double>()}));
-  const bool has_feasible =
-      report.is_object() && report.contains("feasible") && report["feasible"].is_boolean();
+  for (const auto& v : path_from_report(report, problem))
+    path.push_back(short_numbers({v[0].get<double>(), v[1].get<double>(), v[2].get<double>()}));
+  return path;
+}
+
+// object[key] when it is a number (shortened) or a boolean, else null.
+Json scalar_or_null(const Json& object, const char* key) {
+  if (!object.is_object() || !object.contains(key)) return nullptr;
+  const Json& value = object[key];
+  if (value.is_number()) return short_number(value.get<double>());
+  return value.is_boolean() ? value : Json(nullptr);
+}
+
+double cost_of(const Json& record) {
+  const auto& cost = record["best_cost"];
+  return cost.is_number() ? cost.get<double>() : std::numeric_limits<double>::infinity();
+}
+
+Json run_json(const Json& record, std::size_t pipeline) {
+  const auto& report = record["report"];
   return {{"pipeline", pipeline},
           {"run", record.value("run", std::int64_t{0})},
-          {"cost", cost.is_number() ? short_number(cost.get<double>()) : Json(nullptr)},
-          {"feasible", has_feasible ? report["feasible"] : Json(nullptr)},
+          {"cost", short_number(cost_of(record))},
+          {"feasible", scalar_or_null(report, "feasible")},
           {"seconds", short_number(record.value("seconds", 0.0))},
-          {"path", std::move(path)}};
+          {"path", reports_path(record)
+                       ? path_json(report, record.value("problem", std::string()))
+                       : Json::array()}};
+}
+
+bool reports_fleet(const Json& record) {
+  const auto& report = record["report"];
+  return report.is_object() && report.contains(kVehicles) && report[kVehicles].is_array();
+}
+
+Json vehicle_json(const Json& vehicle, std::size_t k, const std::string& problem) {
+  const bool named = vehicle.is_object() && vehicle.contains("name") && vehicle["name"].is_string();
+  return {{"name", named ? vehicle["name"].get<std::string>() : "vehicle " + std::to_string(k)},
+          {"colour", pipeline_colour(k)},
+          {"speed", scalar_or_null(vehicle, "speed")},
+          {"arrival_time", scalar_or_null(vehicle, "arrival_time")},
+          {"feasible", scalar_or_null(vehicle, "feasible")},
+          {"path", path_json(vehicle, problem)}};
+}
+
+// The fleet of the problem's least-cost run among those that report vehicles (the first of
+// equals); null when none does. "run" indexes the problem's runs, in file order as add_runs
+// lists them.
+Json fleet_json(const std::vector<Json>& records, const std::string& label) {
+  const Json* best = nullptr;
+  std::size_t best_index = 0, index = 0;
+  for (const auto& record : records) {
+    if (record["problem_label"] != label) continue;
+    if (reports_fleet(record) && (!best || cost_of(record) < cost_of(*best))) {
+      best = &record;
+      best_index = index;
+    }
+    ++index;
+  }
+  if (!best) return nullptr;
+  const Json& report = (*best)["report"];
+  const std::string problem = best->value("problem", std::string());
+  Json vehicles = Json::array();
+  for (std::size_t k = 0; k < report[kVehicles].size(); ++k)
+    vehicles.push_back(vehicle_json(report[kVehicles][k], k, problem));
+  return {{"run", best_index},
+          {"separation", scalar_or_null(report, "separation")},
+          {"min_separation", scalar_or_null(report, "min_separation")},
+          {"vehicles", std::move(vehicles)}};
 }
 
 Json optional_number(const std::optional<double>& value) {
@@ -161,7 +222,8 @@ Json view_page_data(const std::vector<Json>& records, const std::string& title) 
                     {"best_known_cost", best_known_cost(records, problem_plots.label)},
                     {"world", world_json(problem_plots.world)},
                     {"curves", Json::array()},
-                    {"table", table_json(table, problem_plots.label, plots.pipelines)}};
+                    {"table", table_json(table, problem_plots.label, plots.pipelines)},
+                    {"fleet", fleet_json(records, problem_plots.label)}};
     for (const auto& curve : problem_plots.curves) problem["curves"].push_back(curve_json(curve));
     add_runs(problem_plots, records, plots.pipelines, problem);
     data["problems"].push_back(std::move(problem));

@@ -1,18 +1,24 @@
-// The 3-D scene of one problem: the terrain surface, the threat cylinders, start and goal, and
-// the paths, under orbit / pan / zoom controls. Coordinates are the problem's own (km, z up); the
-// vertical exaggeration scales the whole world along z, so the paths stay on their terrain.
+// The 3-D scene of one problem: the terrain surface, the threat cylinders, start and goal, the
+// paths and a fleet's vehicles with a marker each at the current time, under orbit / pan / zoom
+// controls. Coordinates are the problem's own (km, z up); the vertical exaggeration multiplies
+// every z, and the shapes are rebuilt for it (shapes.js).
+//
+// Every solid is drawn with one unlit material over baked light (two instances of one shader
+// program: the opaque solids and the translucent threats), so the first frame compiles one
+// program; every run's thin path, made on request, adds a second.
 
 import * as THREE from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
-import { Line2 } from "three/examples/jsm/lines/Line2.js";
-import { LineGeometry } from "three/examples/jsm/lines/LineGeometry.js";
-import { LineMaterial } from "three/examples/jsm/lines/LineMaterial.js";
+import { ShapeBuilder, linearColour } from "./shapes.js";
 import { terrainColour } from "./geometry.js";
+import { Flight } from "./fleet.js";
 
-const THREAT_COLOUR = 0xc00000;
+const THREAT_COLOUR = "#c00000";
 const PICK_RADIUS_PX = 9;
+// Sizes as shares of the scene's extent; at the 3-D view a share of 0.001 is about 0.6 px.
+const SIZE = { tube: 0.0028, waypoint: 0.0055, ring: 0.0012, end: 0.009, marker: 0.011 };
 
-// The box the scene covers: the terrain grid, the threats and every path.
+// The box the scene covers: the terrain grid, the threats, every path and every vehicle's.
 function extentOf(problem) {
   const box = { x0: Infinity, x1: -Infinity, y0: Infinity, y1: -Infinity, z0: 0, z1: 0 };
   const cover = (x, y, z, r = 0) => {
@@ -28,75 +34,12 @@ function extentOf(problem) {
     for (const row of z) for (const h of row) box.z1 = Math.max(box.z1, h);
   }
   for (const t of world.threats) cover(t.x, t.y, 0, t.radius);
-  for (const run of problem.runs) for (const v of run.path) cover(v[0], v[1], v[2]);
+  const paths = problem.runs.map((run) => run.path)
+    .concat(problem.fleet ? problem.fleet.vehicles.map((v) => v.path) : []);
+  for (const path of paths) for (const v of path) cover(v[0], v[1], v[2]);
   if (!Number.isFinite(box.x0)) Object.assign(box, { x0: -1, x1: 1, y0: -1, y1: 1, z1: 1 });
   box.size = Math.max(box.x1 - box.x0, box.y1 - box.y0, 1e-9);
   return box;
-}
-
-function terrainMesh(grid) {
-  const nx = grid.x.length, ny = grid.y.length;
-  let low = Infinity, high = -Infinity;
-  for (const row of grid.z) for (const h of row) { low = Math.min(low, h); high = Math.max(high, h); }
-  const positions = new Float32Array(nx * ny * 3);
-  const colours = new Float32Array(nx * ny * 3);
-  const colour = new THREE.Color();
-  for (let j = 0; j < ny; j++) {
-    for (let i = 0; i < nx; i++) {
-      const k = j * nx + i, h = grid.z[j][i];
-      positions.set([grid.x[i], grid.y[j], h], 3 * k);
-      const [r, g, b] = terrainColour(high > low ? (h - low) / (high - low) : 0.5);
-      colour.setRGB(r, g, b, THREE.SRGBColorSpace);
-      colours.set([colour.r, colour.g, colour.b], 3 * k);
-    }
-  }
-  const index = [];
-  for (let j = 0; j + 1 < ny; j++) {
-    for (let i = 0; i + 1 < nx; i++) {
-      const a = j * nx + i, b = a + 1, c = a + nx, d = c + 1;
-      index.push(a, b, d, a, d, c);
-    }
-  }
-  const geometry = new THREE.BufferGeometry();
-  geometry.setAttribute("position", new THREE.BufferAttribute(positions, 3));
-  geometry.setAttribute("color", new THREE.BufferAttribute(colours, 3));
-  geometry.setIndex(index);
-  geometry.computeVertexNormals();
-  const material = new THREE.MeshLambertMaterial({ vertexColors: true, side: THREE.DoubleSide });
-  return new THREE.Mesh(geometry, material);
-}
-
-// A translucent no-fly cylinder from the ground to `top`, with rings at both ends.
-function threatCylinder(threat, top) {
-  const group = new THREE.Group();
-  const geometry = new THREE.CylinderGeometry(threat.radius, threat.radius, top, 48, 1, false);
-  geometry.rotateX(Math.PI / 2);
-  geometry.translate(threat.x, threat.y, top / 2);
-  const material = new THREE.MeshLambertMaterial({
-    color: THREAT_COLOUR, transparent: true, opacity: 0.28, depthWrite: false,
-    side: THREE.DoubleSide,
-  });
-  group.add(new THREE.Mesh(geometry, material));
-  const ring = [];
-  for (let k = 0; k < 48; k++) {
-    const a = (2 * Math.PI * k) / 48;
-    ring.push(new THREE.Vector3(threat.x + threat.radius * Math.cos(a),
-                                threat.y + threat.radius * Math.sin(a), 0));
-  }
-  for (const z of [0, top]) {
-    const points = ring.map((p) => new THREE.Vector3(p.x, p.y, z));
-    const line = new THREE.LineLoop(new THREE.BufferGeometry().setFromPoints(points),
-                                    new THREE.LineBasicMaterial({ color: THREAT_COLOUR }));
-    group.add(line);
-  }
-  return group;
-}
-
-function pointCloud(vertices, colour, size) {
-  const geometry = new THREE.BufferGeometry().setFromPoints(
-    vertices.map((v) => new THREE.Vector3(v[0], v[1], v[2])));
-  const material = new THREE.PointsMaterial({ color: colour, size, sizeAttenuation: false });
-  return new THREE.Points(geometry, material);
 }
 
 export class PathScene {
@@ -107,84 +50,161 @@ export class PathScene {
     this.renderer.setClearColor(0xf4f6f8);
     container.appendChild(this.renderer.domElement);
     this.scene = new THREE.Scene();
-    this.scene.add(new THREE.AmbientLight(0xffffff, 1.4));
-    const sun = new THREE.DirectionalLight(0xffffff, 2.2);
-    sun.position.set(-1, -2, 3);
-    this.scene.add(sun);
     this.camera = new THREE.PerspectiveCamera(40, 1, 0.01, 1000);
     this.camera.up.set(0, 0, 1);
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
     this.controls.addEventListener("change", () => this.requestRender());
     this.world = new THREE.Group();
     this.scene.add(this.world);
-    this.layers = { terrain: null, threats: null, ends: null };
-    this.paths = [];  // {pipeline, kind: "best" | "run", object, points, info}
+    // Transparent both, so that they share a program (three.js compiles an opaque material's
+    // separately); the solids, written to the depth buffer, are drawn before the veils.
+    this.solid = new THREE.MeshBasicMaterial({ vertexColors: true, side: THREE.DoubleSide,
+                                               transparent: true });
+    this.veil = new THREE.MeshBasicMaterial({ vertexColors: true, side: THREE.DoubleSide,
+                                              transparent: true, opacity: 0.28, depthWrite: false });
+    this.runLine = new THREE.LineBasicMaterial({ vertexColors: true, transparent: true,
+                                                 opacity: 0.45 });
+    this.factor = 1;
+    this.time = 0;
+    this.visibility = { hiddenPipelines: new Set(), hiddenVehicles: new Set(), allRuns: false,
+                        terrain: true, threats: true };
     this.pending = false;
-    this.lineMaterials = [];
+    this.afterRender = [];
     new ResizeObserver(() => this.resize()).observe(container);
     this.resize();
   }
 
-  // Replaces the content by the problem's: its world and the best path of each pipeline (every
-  // run's path is made when first asked for: a campaign has hundreds).
+  // Replaces the content by the problem's: its world, the best path of each pipeline and a
+  // fleet's vehicles (every run's path is made when first asked for: a campaign has hundreds).
   show(problem, pipelines) {
-    this.world.clear();
-    this.paths = [];
-    this.lineMaterials = [];
     this.problem = problem;
     this.pipelines = pipelines;
-    this.runPathsMade = false;
     this.extent = extentOf(problem);
-    const { world } = problem;
-    this.layers.terrain = world.terrain ? terrainMesh(world.terrain) : null;
-    const top = 1.15 * Math.max(this.extent.z1, 1e-9);
-    this.layers.threats = new THREE.Group();
-    for (const threat of world.threats) this.layers.threats.add(threatCylinder(threat, top));
-    const ends = [world.start, world.goal].filter(Boolean);
-    this.layers.ends = ends.length ? pointCloud(ends, 0x000000, 12) : null;
-    for (const layer of Object.values(this.layers)) if (layer) this.world.add(layer);
-    for (const best of problem.best) this.addBestPath(problem.runs[best.index], pipelines);
-    this.threatCount = world.threats.length;
+    this.flights = problem.fleet
+      ? problem.fleet.vehicles.map((v) => new Flight(v.path, v.speed)) : [];
+    this.build();
     this.viewThreeD();
   }
 
-  addBestPath(run, pipelines) {
-    if (run.path.length < 2) return;
-    const colour = pipelines[run.pipeline].colour;
-    const geometry = new LineGeometry();
-    geometry.setPositions(run.path.flat());
-    const material = new LineMaterial({ color: colour, linewidth: 3, worldUnits: false });
-    material.resolution.set(this.width, this.height);
-    this.lineMaterials.push(material);
-    const line = new Line2(geometry, material);
-    line.computeLineDistances();
-    const group = new THREE.Group();
-    group.add(line, pointCloud(run.path, colour, 6));
-    this.world.add(group);
-    this.paths.push({ pipeline: run.pipeline, kind: "best", object: group, run });
+  display(v) {
+    return [v[0], v[1], v[2] * this.factor];
   }
 
-  addRunPath(run, pipelines) {
-    if (run.path.length < 2) return;
-    const colour = pipelines[run.pipeline].colour;
-    const points = run.path.map((v) => new THREE.Vector3(v[0], v[1], v[2]));
-    const line = new THREE.Line(new THREE.BufferGeometry().setFromPoints(points),
-                                new THREE.LineBasicMaterial({ color: colour, transparent: true,
-                                                              opacity: 0.45 }));
-    this.world.add(line);
-    this.paths.push({ pipeline: run.pipeline, kind: "run", object: line, run });
-  }
-
-  // Which paths show: those of the pipelines not hidden, every run's only with allRuns.
-  setVisibility({ hiddenPipelines, allRuns, terrain, threats }) {
-    if (allRuns && !this.runPathsMade) {
-      for (const run of this.problem.runs) this.addRunPath(run, this.pipelines);
-      this.runPathsMade = true;
+  // The objects of the current problem at the current exaggeration.
+  build() {
+    this.world.traverse((object) => object.geometry && object.geometry.dispose());
+    this.world.clear();
+    this.paths = [];     // {pipeline, kind: "best" | "run", object, run}
+    this.vehicles = [];  // {index, object, marker, flight, vehicle}
+    const size = this.extent.size, world = this.problem.world;
+    this.layers = { terrain: null, threats: new THREE.Group() };
+    if (world.terrain) this.layers.terrain = this.add(this.terrain(world.terrain));
+    this.world.add(this.layers.threats);
+    const veils = new ShapeBuilder(), rings = new ShapeBuilder();
+    const red = linearColour(THREAT_COLOUR), top = 1.15 * Math.max(this.extent.z1, 1e-9) * this.factor;
+    for (const t of world.threats) {
+      veils.cylinder(t.x, t.y, t.radius, 0, top, red);
+      for (const z of [0, top]) rings.ring(t.x, t.y, t.radius, z, SIZE.ring * size, red);
     }
+    this.add(veils, this.veil, this.layers.threats).renderOrder = 1;
+    this.add(rings, this.solid, this.layers.threats);
+    const ends = new ShapeBuilder(), black = linearColour("#000000");
+    for (const end of [world.start, world.goal].filter(Boolean))
+      ends.box(this.display(end), SIZE.end * size, black);
+    this.add(ends);
+    for (const best of this.problem.best) this.addBestPath(this.problem.runs[best.index]);
+    if (this.runPathsMade) this.addRunPaths();
+    this.problem.fleet?.vehicles.forEach((vehicle, index) => this.addVehicle(vehicle, index));
+    this.apply();
+    this.setTime(this.time);
+  }
+
+  terrain(grid) {
+    let low = Infinity, high = -Infinity;
+    for (const row of grid.z) for (const h of row) { low = Math.min(low, h); high = Math.max(high, h); }
+    const colour = new THREE.Color();
+    const shapes = new ShapeBuilder();
+    shapes.terrain(grid, this.factor, (h) => {
+      const [r, g, b] = terrainColour(high > low ? (h - low) / (high - low) : 0.5);
+      return colour.setRGB(r, g, b, THREE.SRGBColorSpace).clone();
+    });
+    return shapes;
+  }
+
+  // A mesh of the shapes in `material` (the solid one by default) under `parent`; null when
+  // there are no shapes.
+  add(shapes, material = this.solid, parent = this.world) {
+    const geometry = shapes.geometry();
+    const mesh = geometry ? new THREE.Mesh(geometry, material) : new THREE.Group();
+    parent.add(mesh);
+    return mesh;
+  }
+
+  polyline(path, colour) {
+    const shapes = new ShapeBuilder(), size = this.extent.size;
+    shapes.polyline(path.map((v) => this.display(v)), SIZE.tube * size, SIZE.waypoint * size,
+                    linearColour(colour));
+    return shapes;
+  }
+
+  addBestPath(run) {
+    if (run.path.length < 2) return;
+    const object = this.add(this.polyline(run.path, this.pipelines[run.pipeline].colour));
+    this.paths.push({ pipeline: run.pipeline, kind: "best", object, run });
+  }
+
+  // Every run's path, thin and translucent: one line object per pipeline.
+  addRunPaths() {
+    const byPipeline = new Map();
+    for (const run of this.problem.runs) {
+      if (run.path.length < 2) continue;
+      if (!byPipeline.has(run.pipeline)) byPipeline.set(run.pipeline, []);
+      byPipeline.get(run.pipeline).push(run);
+    }
+    for (const [pipeline, runs] of byPipeline) {
+      const positions = [], colours = [];
+      const colour = linearColour(this.pipelines[pipeline].colour);
+      for (const run of runs)
+        for (let k = 0; k + 1 < run.path.length; k++) {
+          positions.push(...this.display(run.path[k]), ...this.display(run.path[k + 1]));
+          colours.push(colour.r, colour.g, colour.b, colour.r, colour.g, colour.b);
+        }
+      const geometry = new THREE.BufferGeometry();
+      geometry.setAttribute("position", new THREE.Float32BufferAttribute(positions, 3));
+      geometry.setAttribute("color", new THREE.Float32BufferAttribute(colours, 3));
+      const object = new THREE.LineSegments(geometry, this.runLine);
+      this.world.add(object);
+      for (const run of runs) this.paths.push({ pipeline, kind: "run", object, run });
+    }
+    this.runPathsMade = true;
+  }
+
+  // A vehicle's path in its colour and its marker, a larger ball that setTime moves.
+  addVehicle(vehicle, index) {
+    const object = new THREE.Group();
+    this.world.add(object);
+    if (vehicle.path.length >= 2) this.add(this.polyline(vehicle.path, vehicle.colour), this.solid, object);
+    const ball = new ShapeBuilder();
+    ball.ball([0, 0, 0], SIZE.marker * this.extent.size, linearColour(vehicle.colour));
+    const marker = this.add(ball, this.solid, object);
+    this.vehicles.push({ index, object, marker, flight: this.flights[index], vehicle });
+  }
+
+  // Which objects show: the paths of the pipelines and the vehicles not hidden, every run's
+  // path only with allRuns, the terrain and the threats as asked.
+  setVisibility(visibility) {
+    Object.assign(this.visibility, visibility);
+    if (this.visibility.allRuns && !this.runPathsMade) this.addRunPaths();
+    this.apply();
+  }
+
+  apply() {
+    const { hiddenPipelines, hiddenVehicles, allRuns, terrain, threats } = this.visibility;
     for (const p of this.paths)
       p.object.visible = !hiddenPipelines.has(p.pipeline) && (p.kind === "best" || allRuns);
+    for (const v of this.vehicles) v.object.visible = !hiddenVehicles.has(v.index);
     if (this.layers.terrain) this.layers.terrain.visible = terrain;
-    if (this.layers.threats) this.layers.threats.visible = threats;
+    this.layers.threats.visible = threats;
     this.requestRender();
   }
 
@@ -192,15 +212,31 @@ export class PathScene {
     return this.paths.filter((p) => p.object.visible).length;
   }
 
-  setExaggeration(factor) {
-    this.world.scale.z = factor;
+  visibleVehicleCount() {
+    return this.vehicles.filter((v) => v.object.visible).length;
+  }
+
+  // Moves every vehicle's marker to where it is at time t (s).
+  setTime(t) {
+    this.time = t;
+    for (const v of this.vehicles) v.marker.position.fromArray(this.display(v.flight.positionAt(t)));
     this.requestRender();
+  }
+
+  // The markers' positions as drawn, in the problem's coordinates (z without the exaggeration).
+  markerPositions() {
+    return this.vehicles.map(({ marker: { position: p } }) => [p.x, p.y, p.z / this.factor]);
+  }
+
+  setExaggeration(factor) {
+    this.factor = factor;
+    this.build();
   }
 
   // The camera placements: an oblique 3-D view, straight down, and from the south.
   place(offset, lookAtHeight) {
-    const e = this.extent, f = this.world.scale.z;
-    const target = new THREE.Vector3((e.x0 + e.x1) / 2, (e.y0 + e.y1) / 2, lookAtHeight * f);
+    const e = this.extent;
+    const target = new THREE.Vector3((e.x0 + e.x1) / 2, (e.y0 + e.y1) / 2, lookAtHeight * this.factor);
     this.camera.near = e.size / 1000;
     this.camera.far = e.size * 20;
     this.camera.updateProjectionMatrix();
@@ -221,7 +257,6 @@ export class PathScene {
     this.renderer.setSize(this.width, this.height, false);
     this.camera.aspect = this.width / this.height;
     this.camera.updateProjectionMatrix();
-    for (const m of this.lineMaterials) m.resolution.set(this.width, this.height);
     this.requestRender();
   }
 
@@ -231,25 +266,35 @@ export class PathScene {
     requestAnimationFrame(() => { this.pending = false; this.render(); });
   }
 
-  render() {
-    this.renderer.render(this.scene, this.camera);
+  // Calls `callback` once, right after the next frame is drawn.
+  onceRendered(callback) {
+    this.afterRender.push(callback);
+    this.requestRender();
   }
 
-  // The waypoint of a visible path nearest to the canvas point (x, y) in pixels, within a few
-  // pixels: {run, index, best}; null when none is that close.
+  render() {
+    this.renderer.render(this.scene, this.camera);
+    const callbacks = this.afterRender;
+    this.afterRender = [];
+    for (const callback of callbacks) callback();
+  }
+
+  // The waypoint of a visible path or vehicle nearest to the canvas point (x, y) in pixels,
+  // within a few pixels: {run, index, best} or {vehicle, flight, index}; null when none is that
+  // close.
   pick(x, y) {
-    this.world.updateMatrixWorld();
     const p = new THREE.Vector3();
     let nearest = null, distance = PICK_RADIUS_PX;
-    for (const path of this.paths) {
-      if (!path.object.visible) continue;
-      path.run.path.forEach((v, index) => {
-        p.set(v[0], v[1], v[2]).applyMatrix4(this.world.matrixWorld).project(this.camera);
-        if (p.z > 1) return;  // behind the camera
-        const d = Math.hypot((p.x + 1) / 2 * this.width - x, (1 - p.y) / 2 * this.height - y);
-        if (d < distance) { distance = d; nearest = { run: path.run, index, best: path.kind === "best" }; }
-      });
-    }
+    const consider = (path, hit) => path.forEach((v, index) => {
+      p.fromArray(this.display(v)).project(this.camera);
+      if (p.z > 1) return;  // behind the camera
+      const d = Math.hypot((p.x + 1) / 2 * this.width - x, (1 - p.y) / 2 * this.height - y);
+      if (d < distance) { distance = d; nearest = { ...hit, index }; }
+    });
+    for (const path of this.paths)
+      if (path.object.visible) consider(path.run.path, { run: path.run, best: path.kind === "best" });
+    for (const v of this.vehicles)
+      if (v.object.visible) consider(v.vehicle.path, { vehicle: v.vehicle, flight: v.flight });
     return nearest;
   }
 

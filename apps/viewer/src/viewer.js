@@ -1,16 +1,22 @@
 // The page of `columba view`: reads the data the command inlined (the <script
-// type="application/json" id="columba-data"> element), and shows per problem the 3-D scene, the
-// convergence chart and the table. Every name from the data reaches the page as text
-// (textContent), never as markup.
+// type="application/json" id="columba-data"> element), and shows per problem the 3-D scene (with
+// a fleet's time slider), the convergence chart and the table. Every name from the data reaches
+// the page as text (textContent), never as markup. The chart and the table are drawn after the
+// scene's first frame, which is what the page is waited for.
 //
-// Testing hooks, on <body>: data-ready="true" once the scene is drawn, with data-paths and
-// data-threats the numbers of paths and threats drawn, data-ready-ms the time from navigation;
-// data-fps and data-frames after an automated orbit. The
-// address's fragment sets the start state: #problem=N, #all-runs, #view=top|side, #orbit=SECONDS.
+// Testing hooks, on <body>: data-ready="true" once the scene's first frame is drawn, with
+// data-paths, data-vehicles and data-threats the numbers of paths, vehicles and threats drawn,
+// data-ready-ms the time from navigation; for a fleet data-time (s), data-markers (JSON: each
+// vehicle's marker [x, y, z] at that time, as drawn) and data-min-separation (the least distance
+// between two vehicles in the air then, or "null"); data-fps and data-frames after an automated
+// orbit. The address's fragment sets the start state: #problem=N, #all-runs, #view=top|side,
+// #time=SECONDS, #orbit=SECONDS.
 
 import { PathScene } from "./scene.js";
 import { ConvergenceChart } from "./chart.js";
 import { SortableTable } from "./table.js";
+import { Timeline } from "./timeline.js";
+import { minimumSeparation } from "./fleet.js";
 import { climbAt, formatNumber, terrainHeight, turnAt } from "./geometry.js";
 
 const data = JSON.parse(document.getElementById("columba-data").textContent);
@@ -20,6 +26,7 @@ const $ = (id) => document.getElementById(id);
 const state = {
   problem: Math.min(Number(options.get("problem") || 0), data.problems.length - 1),
   hiddenPipelines: new Set(),
+  hiddenVehicles: new Set(),
   allRuns: options.has("all-runs"),
   terrain: true,
   threats: true,
@@ -28,7 +35,9 @@ const state = {
 const scene = new PathScene($("scene"));
 const chart = new ConvergenceChart($("chart"));
 const table = new SortableTable($("table"));
+const timeline = new Timeline({ panel: $("timeline"), slider: $("time"), play: $("play") }, showTime);
 const colours = data.pipelines.map((p) => p.colour);
+let panelsDrawn = false;  // the chart and the table, after the first frame
 
 function currentProblem() {
   return data.problems[state.problem];
@@ -59,6 +68,15 @@ function buildLegend(problem) {
     legend.appendChild(legendEntry(text, pipeline.colour, !state.hiddenPipelines.has(run.pipeline),
                                    (on) => togglePipeline(run.pipeline, on)));
   }
+  problem.fleet?.vehicles.forEach((vehicle, k) => {
+    const text = `${vehicle.name} (${formatNumber(vehicle.speed, 3)} km/s, lands at ` +
+                 `${formatNumber(vehicle.arrival_time, 4)} s${vehicle.feasible === false ? ", infeasible" : ""})`;
+    legend.appendChild(legendEntry(text, vehicle.colour, !state.hiddenVehicles.has(k), (on) => {
+      if (on) state.hiddenVehicles.delete(k);
+      else state.hiddenVehicles.add(k);
+      refresh();
+    }));
+  });
   if (problem.world.terrain)
     legend.appendChild(legendEntry("terrain", "#9dbf6f", state.terrain, (on) => {
       state.terrain = on;
@@ -79,9 +97,39 @@ function togglePipeline(pipeline, on) {
 function refresh() {
   const problem = currentProblem();
   scene.setVisibility(state);
-  chart.show(problem.curves, colours, state.hiddenPipelines);
+  if (panelsDrawn) chart.show(problem.curves, colours, state.hiddenPipelines);
   document.body.dataset.paths = String(scene.visiblePathCount());
+  document.body.dataset.vehicles = String(scene.visibleVehicleCount());
   document.body.dataset.threats = String(problem.world.threats.length);
+}
+
+function drawPanels() {
+  const problem = currentProblem();
+  table.show(problem.table.map((row) => ({ ...row, label: data.pipelines[row.pipeline].label,
+                                            colour: data.pipelines[row.pipeline].colour })));
+  chart.show(problem.curves, colours, state.hiddenPipelines);
+}
+
+// Moves the fleet to time t: the markers, the readout and the hook.
+function showTime(t) {
+  const fleet = currentProblem().fleet;
+  if (!fleet) {
+    for (const key of ["time", "markers", "minSeparation"]) delete document.body.dataset[key];
+    return;
+  }
+  scene.setTime(t);
+  const least = minimumSeparation(scene.flights, t);
+  const required = fleet.separation === null ? "" : ` (to keep: ${formatNumber(fleet.separation, 4)} km)`;
+  $("time-value").textContent = `t = ${formatNumber(t, 4)} s`;
+  const separation = $("separation");
+  separation.textContent = least === null
+    ? "fewer than two vehicles in the air"
+    : `least separation now ${formatNumber(least, 4)} km${required}`;
+  separation.classList.toggle("violated", least !== null && fleet.separation !== null &&
+                                          least < fleet.separation);
+  document.body.dataset.time = String(t);
+  document.body.dataset.markers = JSON.stringify(scene.markerPositions());
+  document.body.dataset.minSeparation = String(least);
 }
 
 function showProblem(index) {
@@ -89,25 +137,31 @@ function showProblem(index) {
   const problem = currentProblem();
   $("subtitle").textContent = [problem.label, problem.name, problem.description]
     .filter((s, k) => s && (k === 0 || s !== problem.label)).join(" — ");
+  state.hiddenVehicles.clear();
   scene.show(problem, data.pipelines);
   buildLegend(problem);
-  table.show(problem.table.map((row) => ({ ...row, label: data.pipelines[row.pipeline].label,
-                                            colour: data.pipelines[row.pipeline].colour })));
+  const end = Math.max(0, ...scene.flights.map((f) => (Number.isFinite(f.arrival) ? f.arrival : 0)));
+  timeline.reset(problem.fleet ? end : 0, Number(options.get("time") || 0));
+  if (panelsDrawn) drawPanels();
   refresh();
 }
 
+// The tooltip of a waypoint of a run's path ({run, best, index}) or of a vehicle's ({vehicle,
+// flight, index}).
 function tooltipText(problem, hit) {
-  const { run, index } = hit;
-  const v = run.path[index];
+  const { index } = hit;
+  const path = hit.run ? hit.run.path : hit.vehicle.path;
+  const v = path[index];
   const lines = [
-    `${data.pipelines[run.pipeline].label}, run ${run.run}${hit.best ? " (best)" : ""}`,
-    `vertex ${index} of ${run.path.length - 1}` +
-      (index === 0 ? " (start)" : index === run.path.length - 1 ? " (goal)" : ""),
+    hit.run ? `${data.pipelines[hit.run.pipeline].label}, run ${hit.run.run}${hit.best ? " (best)" : ""}`
+            : `${hit.vehicle.name}, at t = ${formatNumber(hit.flight.timeAt(index), 4)} s`,
+    `vertex ${index} of ${path.length - 1}` +
+      (index === 0 ? " (start)" : index === path.length - 1 ? " (goal)" : ""),
     `x ${formatNumber(v[0], 5)}, y ${formatNumber(v[1], 5)}, z ${formatNumber(v[2], 5)}`,
   ];
   if (problem.world.terrain)
     lines.push(`above terrain ${formatNumber(v[2] - terrainHeight(problem.world.terrain, v[0], v[1]), 4)}`);
-  const turn = turnAt(run.path, index), climb = climbAt(run.path, index);
+  const turn = turnAt(path, index), climb = climbAt(path, index);
   if (turn !== null) lines.push(`turn ${formatNumber(turn, 3)}°`);
   if (climb !== null) lines.push(`climb ${formatNumber(climb, 3)}°`);
   return lines.join("\n");
@@ -152,11 +206,12 @@ function start() {
   showProblem(state.problem);
   if (options.get("view") === "top") scene.viewTop();
   if (options.get("view") === "side") scene.viewSide();
-  // Ready once the first frame with the scene has been drawn.
-  requestAnimationFrame(() => {
-    scene.render();
+  // Ready once the first frame with the scene has been drawn; then the chart and the table.
+  scene.onceRendered(() => {
     document.body.dataset.readyMs = performance.now().toFixed(0);
     document.body.dataset.ready = "true";
+    panelsDrawn = true;
+    drawPanels();
     if (options.has("orbit"))
       scene.measureOrbit(Number(options.get("orbit")) || 3).then(({ frames, fps }) => {
         document.body.dataset.frames = String(frames);
