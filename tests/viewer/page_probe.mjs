@@ -2,10 +2,14 @@
 // waits for its testing hook and prints what it found as one JSON object:
 //
 //   node --experimental-websocket page_probe.mjs FILE.html [--fragment F] [--screenshot OUT.png]
-//        [--orbit SECONDS] [--timeout MS]
+//        [--orbit SECONDS] [--times T1,T2,...] [--timeout MS]
 //
 //   {"dataset": {...<body>'s data attributes}, "subtitle": "...", "title": "...", "table_rows": N,
-//    "load_ms": wall time from navigation to the hook, "pixels": {...} with --screenshot}
+//    "load_ms": wall time from navigation to the hook, "pixels": {...} with --screenshot,
+//    "times": [{"time", "markers", "min_separation"}, ...] with --times}
+//
+// --times moves a fleet's time slider as a person would (sets its value, fires "input") to each
+// time in turn and reads back the hook: the markers' positions as drawn and the separation.
 //
 // pixels: of the 3-D scene's canvas only (the legend's swatches are outside it): its size, the
 // share of background pixels, the number of distinct colours and, per pipeline colour, how many
@@ -27,6 +31,7 @@ const page = resolve(args[0]);
 const fragment = option("--fragment", "");
 const screenshot = option("--screenshot", "");
 const orbit = option("--orbit", "");
+const times = option("--times", "");
 const timeout = Number(option("--timeout", "60000"));
 const BACKGROUND = [0xf4, 0xf6, 0xf8];
 
@@ -153,6 +158,19 @@ async function probe(send, session) {
       .pipelines.map((p) => p.colour); } catch (e) { return []; } })(),
     scene: (() => { const r = document.querySelector('#scene canvas')?.getBoundingClientRect();
       return r ? {x: r.x, y: r.y, width: r.width, height: r.height} : null; })() })`)));
+  if (ready && times) {
+    out.times = [];
+    for (const t of times.split(",").map(Number)) {
+      out.times.push(JSON.parse(await evaluate(send, session, `(() => {
+        const slider = document.getElementById('time');
+        slider.value = String(${t});
+        slider.dispatchEvent(new Event('input'));
+        const d = document.body.dataset;
+        return JSON.stringify({ time: Number(d.time), markers: JSON.parse(d.markers),
+                                min_separation: JSON.parse(d.minSeparation) });
+      })()`)));
+    }
+  }
   if (screenshot && out.scene) {
     const { data } = await send("Page.captureScreenshot",
       { format: "png", clip: { ...out.scene, scale: 1 } }, session);
@@ -163,23 +181,34 @@ async function probe(send, session) {
   return out;
 }
 
+// Ends Chromium and waits for it: asked to close, killed if it has not within a few seconds (its
+// profile folder can be removed only once every process of it is gone).
+async function stop(chromium, send) {
+  const exited = new Promise((ok) => chromium.once("exit", ok));
+  if (chromium.exitCode !== null || chromium.signalCode !== null) return;
+  send("Browser.close").catch(() => {});
+  const timer = setTimeout(() => chromium.kill("SIGKILL"), 5000);
+  await exited;
+  clearTimeout(timer);
+}
+
 async function main() {
   const profile = mkdtempSync(join(tmpdir(), "columba-probe-"));
   const { chromium, url } = await launch(profile);
+  let send = () => Promise.reject(new Error("not connected"));
   try {
-    const { send, close } = await connect(url);
+    const connection = await connect(url);
+    send = connection.send;
     const { targetId } = await send("Target.createTarget", { url: "about:blank" });
     const { sessionId } = await send("Target.attachToTarget", { targetId, flatten: true });
     await send("Page.enable", {}, sessionId);
     const out = await probe(send, sessionId);
     console.log(JSON.stringify(out));
-    close();
   } finally {
-    const exited = new Promise((ok) => chromium.once("exit", ok));
-    chromium.kill("SIGKILL");
-    await exited;
-    rmSync(profile, { recursive: true, force: true });
+    await stop(chromium, send);
+    rmSync(profile, { recursive: true, force: true, maxRetries: 10, retryDelay: 100 });
   }
+  process.exit(0);
 }
 
 main().catch((error) => { console.error(`page_probe: ${error.message}`); process.exit(1); });

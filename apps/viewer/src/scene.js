@@ -64,6 +64,9 @@ export class PathScene {
                                               transparent: true, opacity: 0.28, depthWrite: false });
     this.runLine = new THREE.LineBasicMaterial({ vertexColors: true, transparent: true,
                                                  opacity: 0.45 });
+    // Compiles the solids' program now, on the GPU's thread, while the page builds the scene.
+    const warm = new THREE.Scene().add(new THREE.Mesh(new THREE.BufferGeometry(), this.solid));
+    this.renderer.compileAsync(warm, this.camera);
     this.factor = 1;
     this.time = 0;
     this.visibility = { hiddenPipelines: new Set(), hiddenVehicles: new Set(), allRuns: false,

@@ -6,10 +6,11 @@
 //
 // Testing hooks, on <body>: data-ready="true" once the scene's first frame is drawn, with
 // data-paths, data-vehicles and data-threats the numbers of paths, vehicles and threats drawn,
-// data-ready-ms the time from navigation; for a fleet data-time (s), data-markers (JSON: each
-// vehicle's marker [x, y, z] at that time, as drawn) and data-min-separation (the least distance
-// between two vehicles in the air then, or "null"); data-fps and data-frames after an automated
-// orbit. The address's fragment sets the start state: #problem=N, #all-runs, #view=top|side,
+// data-ready-ms the time from navigation and data-timing the times of the steps before it
+// ("script" starts, "data" parsed, WebGL "context" made, "scene" built, first "frame" drawn);
+// for a fleet data-time (s), data-markers (JSON: each vehicle's marker [x, y, z] at that time,
+// as drawn) and data-min-separation (the least distance between two vehicles in the air then,
+// or "null"); data-fps and data-frames after an automated orbit. The address's fragment sets the start state: #problem=N, #all-runs, #view=top|side,
 // #time=SECONDS, #orbit=SECONDS.
 
 import { PathScene } from "./scene.js";
@@ -19,6 +20,8 @@ import { Timeline } from "./timeline.js";
 import { minimumSeparation } from "./fleet.js";
 import { climbAt, formatNumber, terrainHeight, turnAt } from "./geometry.js";
 
+// Milliseconds from navigation to each step before the first frame (the hook's data-timing).
+const timing = { script: performance.now() };
 const data = JSON.parse(document.getElementById("columba-data").textContent);
 const options = new URLSearchParams(location.hash.slice(1));
 const $ = (id) => document.getElementById(id);
@@ -32,7 +35,9 @@ const state = {
   threats: true,
 };
 
+timing.data = performance.now();
 const scene = new PathScene($("scene"));
+timing.context = performance.now();
 const chart = new ConvergenceChart($("chart"));
 const table = new SortableTable($("table"));
 const timeline = new Timeline({ panel: $("timeline"), slider: $("time"), play: $("play") }, showTime);
@@ -206,9 +211,12 @@ function start() {
   showProblem(state.problem);
   if (options.get("view") === "top") scene.viewTop();
   if (options.get("view") === "side") scene.viewSide();
+  timing.scene = performance.now();
   // Ready once the first frame with the scene has been drawn; then the chart and the table.
   scene.onceRendered(() => {
-    document.body.dataset.readyMs = performance.now().toFixed(0);
+    timing.frame = performance.now();
+    document.body.dataset.timing = Object.entries(timing).map(([k, ms]) => `${k} ${ms.toFixed(0)}`).join(", ");
+    document.body.dataset.readyMs = timing.frame.toFixed(0);
     document.body.dataset.ready = "true";
     panelsDrawn = true;
     drawPanels();
