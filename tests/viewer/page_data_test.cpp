@@ -3,11 +3,11 @@
 // path (start, waypoints, goal, or "path"), speed, arrival time and colour, and the report's
 // required and least separation; null for a problem whose runs report no fleet.
 
+#include "view/page_data.hpp"
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
-
-#include "view/page_data.hpp"
 
 namespace columba::test {
 namespace {
@@ -44,7 +44,7 @@ Json fleet_record(const std::string& problem, const std::string& pipeline, int r
 
 Json two_vehicles() { return Json::array({vehicle("alpha", 0.05, 1), vehicle("bravo", 0.04, 3)}); }
 
-TEST(ViewPageData, FleetIsTheLeastCostRunsVehicles) {
+TEST(ViewerPageData, FleetIsTheLeastCostRunsVehicles) {
   const std::vector<Json> records = {fleet_record("cross", "A", 0, 9, two_vehicles()),
                                      fleet_record("cross", "B", 0, 4, two_vehicles()),
                                      fleet_record("cross", "A", 1, 7, two_vehicles())};
@@ -69,7 +69,7 @@ TEST(ViewPageData, FleetIsTheLeastCostRunsVehicles) {
 }
 
 // A fleet has no path at the top level of its report: no pipeline path is drawn for it.
-TEST(ViewPageData, FleetRunsHaveNoPipelinePath) {
+TEST(ViewerPageData, FleetRunsHaveNoPipelinePath) {
   const Json data =
       cli::view_page_data({fleet_record("cross", "A", 0, 3, two_vehicles())}, "fleet");
   const Json& problem = data["problems"][0];
@@ -77,7 +77,7 @@ TEST(ViewPageData, FleetRunsHaveNoPipelinePath) {
   EXPECT_TRUE(problem["runs"][0]["path"].empty());
 }
 
-TEST(ViewPageData, EachProblemHasItsOwnFleetOrNone) {
+TEST(ViewerPageData, EachProblemHasItsOwnFleetOrNone) {
   Json three = two_vehicles();
   three.push_back(vehicle("charlie", 0.06, 2));
   Json lone_path = fleet_record("lone", "A", 0, 1, Json::array());
@@ -96,9 +96,9 @@ TEST(ViewPageData, EachProblemHasItsOwnFleetOrNone) {
 
 // The keys the page needs beyond a path are optional: a vehicle without a name is numbered, a
 // report without "separation" gives null, and a vehicle's own "path" is taken as it is.
-TEST(ViewPageData, MissingFleetKeysAreNullOrNumbered) {
-  Json vehicles = Json::array(
-      {{{"path", {{0, 0, 1}, {3, 4, 1}}}, {"speed", 0.1}}, vehicle("bravo", 0.04, 3)});
+TEST(ViewerPageData, MissingFleetKeysAreNullOrNumbered) {
+  Json vehicles =
+      Json::array({{{"path", {{0, 0, 1}, {3, 4, 1}}}, {"speed", 0.1}}, vehicle("bravo", 0.04, 3)});
   Json record = fleet_record("cross", "A", 0, 5, vehicles);
   record["report"].erase("separation");
   record["report"]["min_separation"] = nullptr;
@@ -111,7 +111,7 @@ TEST(ViewPageData, MissingFleetKeysAreNullOrNumbered) {
 }
 
 // Numbers are kept to six significant digits, as every number of the page.
-TEST(ViewPageData, FleetNumbersAreShortened) {
+TEST(ViewerPageData, FleetNumbersAreShortened) {
   Json vehicles = Json::array({vehicle("alpha", 0.0123456789, 1)});
   vehicles[0]["goal"] = {20.123456789, 1, 1};
   const Json fleet = cli::view_page_data({fleet_record("cross", "A", 0, 5, vehicles)},

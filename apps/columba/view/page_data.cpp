@@ -111,9 +111,8 @@ Json run_json(const Json& record, std::size_t pipeline) {
           {"cost", short_number(cost_of(record))},
           {"feasible", scalar_or_null(report, "feasible")},
           {"seconds", short_number(record.value("seconds", 0.0))},
-          {"path", reports_path(record)
-                       ? path_json(report, record.value("problem", std::string()))
-                       : Json::array()}};
+          {"path", reports_path(record) ? path_json(report, record.value("problem", std::string()))
+                                        : Json::array()}};
 }
 
 bool reports_fleet(const Json& record) {
