@@ -2,22 +2,25 @@
 // waits for its testing hook and prints what it found as one JSON object:
 //
 //   node --experimental-websocket page_probe.mjs FILE.html [--fragment F] [--screenshot OUT.png]
-//        [--orbit SECONDS] [--times T1,T2,...] [--timeout MS]
+//        [--orbit SECONDS] [--times T1,T2,...] [--whole-page] [--timeout MS]
 //
 //   {"dataset": {...<body>'s data attributes}, "subtitle": "...", "title": "...", "table_rows": N,
-//    "load_ms": wall time from navigation to the hook, "pixels": {...} with --screenshot,
+//    "load_ms": wall time from navigation to the hook, "cpu_ms": the processor time Chromium's
+//    processes spent meanwhile (user + system, every process of it; on a loaded machine the
+//    steadier measure of the page's work), "pixels": {...} with --screenshot,
 //    "times": [{"time", "markers", "min_separation"}, ...] with --times}
 //
 // --times moves a fleet's time slider as a person would (sets its value, fires "input") to each
 // time in turn and reads back the hook: the markers' positions as drawn and the separation.
 //
-// pixels: of the 3-D scene's canvas only (the legend's swatches are outside it): its size, the
+// pixels: of the 3-D scene's canvas only (the legend's swatches are outside it; --whole-page
+// takes the window, for a picture of the page): its size, the
 // share of background pixels, the number of distinct colours and, per pipeline colour, how many
 // pixels lie within a small distance of it. Real time throughout: no virtual time budget, so the
 // frame rate of --orbit is the machine's.
 
 import { spawn } from "node:child_process";
-import { mkdtempSync, rmSync, writeFileSync } from "node:fs";
+import { mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join, resolve } from "node:path";
 import { inflateSync } from "node:zlib";
@@ -32,6 +35,7 @@ const fragment = option("--fragment", "");
 const screenshot = option("--screenshot", "");
 const orbit = option("--orbit", "");
 const times = option("--times", "");
+const wholePage = args.includes("--whole-page");
 const timeout = Number(option("--timeout", "60000"));
 const BACKGROUND = [0xf4, 0xf6, 0xf8];
 
@@ -74,6 +78,29 @@ function connect(url) {
     socket.onopen = () => ok({ send, close: () => socket.close() });
     socket.onerror = () => fail(new Error(`cannot connect to ${url}`));
   });
+}
+
+// The processor time (ms) of the process `root` and all its descendants, from /proc (Linux; 0
+// elsewhere).
+function cpuMs(root) {
+  const parent = new Map(), ticks = new Map();
+  let entries = [];
+  try { entries = readdirSync("/proc").filter((name) => /^\d+$/.test(name)); } catch { return 0; }
+  for (const pid of entries) {
+    try {
+      const stat = readFileSync(`/proc/${pid}/stat`, "latin1");
+      const fields = stat.slice(stat.lastIndexOf(")") + 2).split(" ");
+      parent.set(Number(pid), Number(fields[1]));
+      ticks.set(Number(pid), Number(fields[11]) + Number(fields[12]));
+    } catch { /* the process has ended */ }
+  }
+  const inTree = (pid) => {
+    for (let p = pid; p > 1; p = parent.get(p) ?? 0) if (p === root) return true;
+    return false;
+  };
+  let total = 0;
+  for (const [pid, t] of ticks) if (inTree(pid)) total += t;
+  return (total * 1000) / 100;  // USER_HZ is 100 on Linux
 }
 
 const sleep = (ms) => new Promise((ok) => setTimeout(ok, ms));
@@ -144,11 +171,11 @@ function pixelStatistics(png, colours) {
            distinct_colours: distinct.size, near };
 }
 
-async function probe(send, session) {
-  const started = Date.now();
+async function probe(send, session, browser) {
+  const started = Date.now(), cpuAtStart = cpuMs(browser);
   await send("Page.navigate", { url: `file://${page}${fragment ? "#" + fragment : ""}` }, session);
   const ready = await waitFor(send, session, "document.body && document.body.dataset.ready === 'true'", timeout);
-  const out = { load_ms: Date.now() - started, ready };
+  const out = { load_ms: Date.now() - started, cpu_ms: cpuMs(browser) - cpuAtStart, ready };
   if (ready && orbit) await waitFor(send, session, "'fps' in document.body.dataset", timeout + 1000 * Number(orbit));
   Object.assign(out, JSON.parse(await evaluate(send, session, `JSON.stringify({
     dataset: {...document.body.dataset}, title: document.title,
@@ -173,7 +200,7 @@ async function probe(send, session) {
   }
   if (screenshot && out.scene) {
     const { data } = await send("Page.captureScreenshot",
-      { format: "png", clip: { ...out.scene, scale: 1 } }, session);
+      wholePage ? { format: "png" } : { format: "png", clip: { ...out.scene, scale: 1 } }, session);
     const png = Buffer.from(data, "base64");
     writeFileSync(screenshot, png);
     out.pixels = pixelStatistics(decodePng(png), out.colours);
@@ -202,7 +229,7 @@ async function main() {
     const { targetId } = await send("Target.createTarget", { url: "about:blank" });
     const { sessionId } = await send("Target.attachToTarget", { targetId, flatten: true });
     await send("Page.enable", {}, sessionId);
-    const out = await probe(send, sessionId);
+    const out = await probe(send, sessionId, chromium.pid);
     console.log(JSON.stringify(out));
   } finally {
     await stop(chromium, send);

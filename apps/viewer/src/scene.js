@@ -15,8 +15,9 @@ import { Flight } from "./fleet.js";
 
 const THREAT_COLOUR = "#c00000";
 const PICK_RADIUS_PX = 9;
-// Sizes as shares of the scene's extent; at the 3-D view a share of 0.001 is about 0.6 px.
-const SIZE = { tube: 0.0028, waypoint: 0.0055, ring: 0.0012, end: 0.009, marker: 0.011 };
+// Sizes as shares of the scene's extent (radii, and the ends' half-side); in the 3-D view of a
+// 960 × 640 window a share of 0.001 is about 0.4 px: paths about 3 px wide.
+const SIZE = { tube: 0.0038, waypoint: 0.0065, ring: 0.0015, end: 0.012, marker: 0.02 };
 
 // The box the scene covers: the terrain grid, the threats, every path and every vehicle's.
 function extentOf(problem) {
@@ -182,13 +183,13 @@ export class PathScene {
     this.runPathsMade = true;
   }
 
-  // A vehicle's path in its colour and its marker, a larger ball that setTime moves.
+  // A vehicle's path in its colour and its marker, a larger and darker ball that setTime moves.
   addVehicle(vehicle, index) {
     const object = new THREE.Group();
     this.world.add(object);
     if (vehicle.path.length >= 2) this.add(this.polyline(vehicle.path, vehicle.colour), this.solid, object);
     const ball = new ShapeBuilder();
-    ball.ball([0, 0, 0], SIZE.marker * this.extent.size, linearColour(vehicle.colour));
+    ball.ball([0, 0, 0], SIZE.marker * this.extent.size, linearColour(vehicle.colour).multiplyScalar(0.35));
     const marker = this.add(ball, this.solid, object);
     this.vehicles.push({ index, object, marker, flight: this.flights[index], vehicle });
   }
