@@ -46,8 +46,13 @@ function extentOf(problem) {
 export class PathScene {
   constructor(container) {
     this.container = container;
-    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
-    this.renderer.setPixelRatio(window.devicePixelRatio || 1);
+    // The canvas at its final size before the context is made: resizing a multisampled drawing
+    // buffer afterwards costs as much again under software GL.
+    const canvas = document.createElement("canvas"), ratio = window.devicePixelRatio || 1;
+    canvas.width = Math.floor(Math.max(1, container.clientWidth) * ratio);
+    canvas.height = Math.floor(Math.max(1, container.clientHeight) * ratio);
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+    this.renderer.setPixelRatio(ratio);
     this.renderer.setClearColor(0xf4f6f8);
     container.appendChild(this.renderer.domElement);
     this.scene = new THREE.Scene();
