@@ -71,17 +71,17 @@ export class ShapeBuilder {
   // The terrain grid as a surface, z scaled by `factor`, coloured per vertex by colourAt(height).
   terrain(grid, factor, colourAt) {
     const nx = grid.x.length, ny = grid.y.length, first = this.vertexCount;
-    const z = (i, j) => factor * grid.z[Math.min(ny - 1, Math.max(0, j))][Math.min(nx - 1, Math.max(0, i))];
-    const x = (i) => grid.x[Math.min(nx - 1, Math.max(0, i))];
-    const y = (j) => grid.y[Math.min(ny - 1, Math.max(0, j))];
+    const { x, y, z } = grid;
     for (let j = 0; j < ny; j++) {
+      const j0 = Math.max(0, j - 1), j1 = Math.min(ny - 1, j + 1);
       for (let i = 0; i < nx; i++) {
         // The normal from central differences (one-sided at the edges).
-        const dzdx = (z(i + 1, j) - z(i - 1, j)) / ((x(i + 1) - x(i - 1)) || 1);
-        const dzdy = (z(i, j + 1) - z(i, j - 1)) / ((y(j + 1) - y(j - 1)) || 1);
+        const i0 = Math.max(0, i - 1), i1 = Math.min(nx - 1, i + 1);
+        const dzdx = (factor * (z[j][i1] - z[j][i0])) / ((x[i1] - x[i0]) || 1);
+        const dzdy = (factor * (z[j1][i] - z[j0][i])) / ((y[j1] - y[j0]) || 1);
         const length = Math.hypot(dzdx, dzdy, 1);
-        this.vertex([grid.x[i], grid.y[j], z(i, j)], [-dzdx / length, -dzdy / length, 1 / length],
-                    colourAt(grid.z[j][i]));
+        this.vertex([x[i], y[j], factor * z[j][i]], [-dzdx / length, -dzdy / length, 1 / length],
+                    colourAt(z[j][i]));
       }
     }
     for (let j = 0; j + 1 < ny; j++)
@@ -105,8 +105,9 @@ export class ShapeBuilder {
     }
   }
 
-  // A straight tube of radius r from a to b (display coordinates); nothing when they coincide.
-  tube(a, b, r, colour) {
+  // A straight tube of radius r from a to b (display coordinates), `sides` faces around;
+  // nothing when they coincide.
+  tube(a, b, r, colour, sides = SIDES) {
     const axis = new THREE.Vector3(b[0] - a[0], b[1] - a[1], b[2] - a[2]);
     if (axis.lengthSq() === 0) return;
     axis.normalize();
@@ -114,14 +115,14 @@ export class ShapeBuilder {
     const u = new THREE.Vector3().crossVectors(axis, helper).normalize();
     const v = new THREE.Vector3().crossVectors(axis, u);
     const first = this.vertexCount;
-    for (let k = 0; k < SIDES; k++) {
-      const angle = (2 * Math.PI * k) / SIDES, c = Math.cos(angle), s = Math.sin(angle);
+    for (let k = 0; k < sides; k++) {
+      const angle = (2 * Math.PI * k) / sides, c = Math.cos(angle), s = Math.sin(angle);
       const n = [c * u.x + s * v.x, c * u.y + s * v.y, c * u.z + s * v.z];
       this.vertex([a[0] + r * n[0], a[1] + r * n[1], a[2] + r * n[2]], n, colour);
       this.vertex([b[0] + r * n[0], b[1] + r * n[1], b[2] + r * n[2]], n, colour);
     }
-    for (let k = 0; k < SIDES; k++) {
-      const p = first + 2 * k, q = first + 2 * ((k + 1) % SIDES);
+    for (let k = 0; k < sides; k++) {
+      const p = first + 2 * k, q = first + 2 * ((k + 1) % sides);
       this.quad(p, q, q + 1, p + 1);
     }
   }
@@ -133,13 +134,13 @@ export class ShapeBuilder {
     for (const p of points) this.ball(p, ball, colour);
   }
 
-  // A horizontal ring of tube radius r around (x, y) at height z.
-  ring(x, y, radius, z, r, colour, sides = 48) {
+  // A horizontal ring of tube radius r around (x, y) at height z (a thin tube: four faces).
+  ring(x, y, radius, z, r, colour, steps = 48) {
     let previous = [x + radius, y, z];
-    for (let k = 1; k <= sides; k++) {
-      const a = (2 * Math.PI * k) / sides;
+    for (let k = 1; k <= steps; k++) {
+      const a = (2 * Math.PI * k) / steps;
       const next = [x + radius * Math.cos(a), y + radius * Math.sin(a), z];
-      this.tube(previous, next, r, colour);
+      this.tube(previous, next, r, colour, 4);
       previous = next;
     }
   }
