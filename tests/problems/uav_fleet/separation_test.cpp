@@ -72,6 +72,7 @@ TEST(FleetSeparation, MinimumAndSpreadAreTheBruteForceOnes) {
       }
     }
     EXPECT_NEAR(report["min_separation"].get<double>(), closest, 1e-9);
+    EXPECT_EQ(report["separation"].get<double>(), 2.0);  // the scenario's d
     EXPECT_NEAR(report["separation_violation"].get<double>(), violation, 1e-8);
     EXPECT_NEAR(report["arrival_spread"].get<double>(), last - first, 1e-9);
     EXPECT_NEAR(report["arrival_violation"].get<double>(), late, 1e-8);
