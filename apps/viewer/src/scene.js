@@ -63,11 +63,17 @@ export class PathScene {
     this.world = new THREE.Group();
     this.scene.add(this.world);
     // Transparent both, so that they share a program (three.js compiles an opaque material's
-    // separately); the solids, written to the depth buffer, are drawn before the veils.
+    // separately); the solids, written to the depth buffer, are drawn before the veils, in one
+    // pass and without blending, as an opaque material is (three.js draws a transparent
+    // double-sided one twice, back faces first).
     this.solid = new THREE.MeshBasicMaterial({ vertexColors: true, side: THREE.DoubleSide,
-                                               transparent: true });
+                                               transparent: true, blending: THREE.NoBlending,
+                                               forceSinglePass: true });
+    // One pass for the veils too: their layers, of one colour and opacity, blend alike in any
+    // order.
     this.veil = new THREE.MeshBasicMaterial({ vertexColors: true, side: THREE.DoubleSide,
-                                              transparent: true, opacity: 0.28, depthWrite: false });
+                                              transparent: true, opacity: 0.28, depthWrite: false,
+                                              forceSinglePass: true });
     this.runLine = new THREE.LineBasicMaterial({ vertexColors: true, transparent: true,
                                                  opacity: 0.45 });
     // Compiles the solids' program now, on the GPU's thread, while the page builds the scene.
@@ -112,7 +118,7 @@ export class PathScene {
     const veils = new ShapeBuilder(), rings = new ShapeBuilder();
     const red = linearColour(THREAT_COLOUR), top = 1.15 * Math.max(this.extent.z1, 1e-9) * this.factor;
     for (const t of world.threats) {
-      veils.cylinder(t.x, t.y, t.radius, 0, top, red);
+      veils.cylinder(t.x, t.y, t.radius, 0, top, red, 40);
       for (const z of [0, top]) rings.ring(t.x, t.y, t.radius, z, SIZE.ring * size, red);
     }
     this.add(veils, this.veil, this.layers.threats).renderOrder = 1;

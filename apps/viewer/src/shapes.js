@@ -11,11 +11,17 @@ import * as THREE from "three";
 
 const AMBIENT = 1.4, SUN = 2.2;  // light intensities, as three.js lights
 const TO_SUN = new THREE.Vector3(-1, -2, 3).normalize();
-const SIDES = 6;  // of a tube's cross-section
+// Faces around a path's tube: a path is a few pixels wide, and software GL pays per triangle.
+const SIDES = 4;
 
-// The unit ball as an octahedron whose faces are each cut into four: 18 directions, 32 faces
-// (both sides are drawn, so the faces' winding does not matter).
-const UNIT_BALL = (() => {
+// The unit ball as an octahedron (6 directions, 8 faces) and as one whose faces are each cut
+// into four (18 directions, 32 faces); both sides are drawn, so the faces' winding does not
+// matter.
+const OCTAHEDRON = {
+  directions: [[1, 0, 0], [0, 1, 0], [-1, 0, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]],
+  faces: [[0, 1, 4], [1, 2, 4], [2, 3, 4], [3, 0, 4], [0, 1, 5], [1, 2, 5], [2, 3, 5], [3, 0, 5]],
+};
+const ROUND_BALL = (() => {
   const directions = [], faces = [], known = new Map();
   const at = (d) => {
     const n = d.map((c) => c / Math.hypot(...d));
@@ -127,30 +133,30 @@ export class ShapeBuilder {
     }
   }
 
-  // A polyline as tubes, with a ball of radius `ball` at every vertex (which marks the waypoints
-  // and closes the joints); points in display coordinates.
+  // A polyline as tubes, with an octahedron of radius `ball` at every vertex (which marks the
+  // waypoints and closes the joints); points in display coordinates.
   polyline(points, r, ball, colour) {
     for (let k = 0; k + 1 < points.length; k++) this.tube(points[k], points[k + 1], r, colour);
-    for (const p of points) this.ball(p, ball, colour);
+    for (const p of points) this.ball(p, ball, colour, OCTAHEDRON);
   }
 
-  // A horizontal ring of tube radius r around (x, y) at height z (a thin tube: four faces).
-  ring(x, y, radius, z, r, colour, steps = 48) {
+  // A horizontal ring of tube radius r around (x, y) at height z (a thin tube of three faces).
+  ring(x, y, radius, z, r, colour, steps = 40) {
     let previous = [x + radius, y, z];
     for (let k = 1; k <= steps; k++) {
       const a = (2 * Math.PI * k) / steps;
       const next = [x + radius * Math.cos(a), y + radius * Math.sin(a), z];
-      this.tube(previous, next, r, colour, 4);
+      this.tube(previous, next, r, colour, 3);
       previous = next;
     }
   }
 
-  // A ball of radius r at p (a subdivided octahedron).
-  ball(p, r, colour) {
+  // A ball of radius r at p, of the given unit ball's faces.
+  ball(p, r, colour, unit = ROUND_BALL) {
     const first = this.vertexCount;
-    for (const n of UNIT_BALL.directions)
+    for (const n of unit.directions)
       this.vertex([p[0] + r * n[0], p[1] + r * n[1], p[2] + r * n[2]], n, colour);
-    for (const [a, b, c] of UNIT_BALL.faces) this.triangle(first + a, first + b, first + c);
+    for (const [a, b, c] of unit.faces) this.triangle(first + a, first + b, first + c);
   }
 
   // A cube of half-size h at p, its faces lit as a box's.
