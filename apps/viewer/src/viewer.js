@@ -147,6 +147,11 @@ function showProblem(index) {
   buildLegend(problem);
   const end = Math.max(0, ...scene.flights.map((f) => (Number.isFinite(f.arrival) ? f.arrival : 0)));
   timeline.reset(problem.fleet ? end : 0, Number(options.get("time") || 0));
+  if (problem.fleet) {
+    const run = problem.runs[problem.fleet.run];
+    $("fleet-run").textContent = `Fleet of ${data.pipelines[run.pipeline].label}, run ${run.run} ` +
+                                 `(J = ${formatNumber(run.cost, 6)}):`;
+  }
   if (panelsDrawn) drawPanels();
   refresh();
 }
