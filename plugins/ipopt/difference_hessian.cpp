@@ -1,5 +1,6 @@
 #include "difference_hessian.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
