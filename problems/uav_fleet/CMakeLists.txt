@@ -8,6 +8,7 @@ add_library(columba_uav_fleet_core STATIC
   fleet_form.cpp
   fleet_report.cpp
   fleet_problem.cpp
+  pair_screen.cpp
   priority_planner.cpp)
 target_include_directories(columba_uav_fleet_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(columba_uav_fleet_core PUBLIC columba_uav_path_core)

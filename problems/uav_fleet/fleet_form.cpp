@@ -1,6 +1,7 @@
 #include "fleet_form.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "constraints.hpp"
 #include "cost.hpp"
@@ -32,13 +33,17 @@ const uav::Model& vehicle(const FleetModel& m, int k) {
 
 Selection Selection::all(int vehicles) {
   return {std::vector<bool>(static_cast<std::size_t>(vehicles), true),
-          std::vector<bool>(static_cast<std::size_t>(vehicles), true)};
+          std::vector<bool>(static_cast<std::size_t>(vehicles), true),
+          {}};
 }
 
 FleetForm::FleetForm(std::shared_ptr<const FleetModel> model, Selection selection, Vector fixed)
     : model_(std::move(model)), selection_(std::move(selection)), fixed_(std::move(fixed)) {
   const FleetModel& m = *model_;
   const int vehicles = m.vehicle_count();
+  if (!selection_.sampled.empty() &&
+      selection_.sampled.size() != static_cast<std::size_t>(vehicles) * vehicles)
+    throw std::logic_error("FleetForm: Selection::sampled must hold K·K flags");
   columns_.assign(static_cast<std::size_t>(vehicles), -1);
   for (int k = 0; k < vehicles; ++k) {
     if (!selection_.free[static_cast<std::size_t>(k)]) continue;
@@ -55,11 +60,17 @@ FleetForm::FleetForm(std::shared_ptr<const FleetModel> model, Selection selectio
   for (int i = 0; i < vehicles; ++i)
     for (int j = i + 1; j < vehicles; ++j) {
       const auto a = static_cast<std::size_t>(i), b = static_cast<std::size_t>(j);
-      if (selection_.active[a] && selection_.active[b] &&
-          (selection_.free[a] || selection_.free[b])) {
-        pairs_.push_back({i, j});
-        constraint_count_ += m.pair_rows();
-      }
+      if (!selection_.active[a] || !selection_.active[b] ||
+          !(selection_.free[a] || selection_.free[b]))
+        continue;
+      const bool sampled =
+          selection_.sampled.empty() ||
+          selection_.sampled[static_cast<std::size_t>(i) * static_cast<std::size_t>(vehicles) + b];
+      const VehiclePair pair{i, j, sampled};
+      const int rows = m.pair_rows() - first_row(m, pair);
+      if (rows == 0) continue;
+      pairs_.push_back(pair);
+      constraint_count_ += rows;
     }
 }
 
@@ -97,7 +108,7 @@ double interaction_penalty(const FleetForm& form, FleetScratch& s, double* gradi
   const FleetModel& m = form.model();
   double violation = 0;
   for (const VehiclePair& pair : form.pairs())
-    for (int r = 0; r < m.pair_rows(); ++r) {
+    for (int r = first_row(m, pair); r < m.pair_rows(); ++r) {
       const double row = pair_row(m, s.trajectories, pair, r, 0.0, nullptr, nullptr, s.pair);
       if (!(row > 0)) continue;
       violation += row;
@@ -184,7 +195,7 @@ ConstrainedValue FleetForm::constrained(ConstVectorRef x, VectorRef g, double* o
   double violation = 0;
   int row = interaction_row_;
   for (const VehiclePair& pair : pairs_)
-    for (int r = 0; r < m.pair_rows(); ++r, ++row) {
+    for (int r = first_row(m, pair); r < m.pair_rows(); ++r, ++row) {
       double* jac_row =
           jacobian == nullptr ? nullptr : jacobian + static_cast<std::ptrdiff_t>(row) * dimension_;
       g[row] = pair_row(m, s.trajectories, pair, r, jac_row == nullptr ? 0.0 : 1.0,
@@ -204,7 +215,7 @@ std::vector<JacobianEntry> FleetForm::jacobian_structure() const {
   }
   Eigen::Index row = interaction_row_;
   for (const VehiclePair& pair : pairs_)
-    for (int r = 0; r < model_->pair_rows(); ++r, ++row)
+    for (int r = first_row(*model_, pair); r < model_->pair_rows(); ++r, ++row)
       for (const int k : {pair.i, pair.j})
         if (column_of(k) >= 0)
           for (int c = 0; c < model_->block_size(k); ++c)
@@ -239,7 +250,7 @@ ConstrainedValue FleetForm::constrained_sparse(ConstVectorRef x, VectorRef g,
     const auto size_i = static_cast<std::size_t>(m.block_size(pair.i));
     const auto size_j = static_cast<std::size_t>(m.block_size(pair.j));
     const bool free_i = column_of(pair.i) >= 0, free_j = column_of(pair.j) >= 0;
-    for (int r = 0; r < m.pair_rows(); ++r, ++row) {
+    for (int r = first_row(m, pair); r < m.pair_rows(); ++r, ++row) {
       s.row_i.assign(size_i, 0.0);
       s.row_j.assign(size_j, 0.0);
       g[row] = pair_row(m, s.trajectories, pair, r, 1.0, free_i ? s.row_i.data() : nullptr,

@@ -10,6 +10,8 @@
 // (uav_path's cost, to the bit) + μ·Σ max(0, row) over the rows of every pair of active vehicles
 // with at least one free. Constrained form: f = Σ_free f_k (uav_path's objective); g = each free
 // vehicle's uav_path rows (order rows included), then every such pair's rows (interactions.hpp).
+// A screened selection (Selection::sampled) drops the separation rows of the pairs it names,
+// from the cost and the rows alike.
 
 #include <memory>
 #include <vector>
@@ -22,6 +24,10 @@ namespace columba::fleet {
 
 struct Selection {
   std::vector<bool> active, free;
+  // Pair screening, for a planner: K·K flags, [i·K + j] (i < j) true when the pair carries its
+  // separation rows; a pair without them keeps only its arrival rows (none with free arrival).
+  // Empty: every pair carries them, as the problem itself does (docs/spec.md §5.5).
+  std::vector<bool> sampled;
   static Selection all(int vehicles);
 };
 

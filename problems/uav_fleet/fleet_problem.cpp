@@ -136,11 +136,18 @@ std::optional<double> FleetProblem::best_known_cost() const {
 std::unique_ptr<FleetProblem> FleetProblem::part(int k, ConstVectorRef full,
                                                  const std::vector<int>& others) const {
   Selection selection{std::vector<bool>(model_->vehicles.size(), false),
-                      std::vector<bool>(model_->vehicles.size(), false)};
+                      std::vector<bool>(model_->vehicles.size(), false),
+                      {}};
   selection.active[static_cast<std::size_t>(k)] = selection.free[static_cast<std::size_t>(k)] =
       true;
   for (const int other : others) selection.active[static_cast<std::size_t>(other)] = true;
   return std::make_unique<FleetProblem>(model_, std::move(selection), Vector(full), world_, geo_);
+}
+
+std::unique_ptr<FleetProblem> FleetProblem::screened(std::vector<bool> sampled) const {
+  Selection selection = form_.selection();
+  selection.sampled = std::move(sampled);
+  return std::make_unique<FleetProblem>(model_, std::move(selection), form_.fixed(), world_, geo_);
 }
 
 }  // namespace columba::fleet

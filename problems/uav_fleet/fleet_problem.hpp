@@ -105,6 +105,9 @@ class FleetProblem final : public Problem {
   // vehicles in `others` fly too, fixed, and tie k through their pairs' rows.
   std::unique_ptr<FleetProblem> part(int k, ConstVectorRef full,
                                      const std::vector<int>& others) const;
+  // This problem with only the separation rows of the pairs flagged in `sampled` (K·K flags,
+  // Selection::sampled), for a planner that screens out the pairs far apart.
+  std::unique_ptr<FleetProblem> screened(std::vector<bool> sampled) const;
 
  private:
   std::shared_ptr<const FleetModel> model_;

@@ -20,7 +20,7 @@ PairMetrics pair_metrics(const FleetForm& form, const std::vector<Trajectory>& t
   PairMetrics metrics;
   PairScratch scratch;
   for (const VehiclePair& pair : form.pairs())
-    for (int r = 0; r < m.pair_rows(); ++r) {
+    for (int r = first_row(m, pair); r < m.pair_rows(); ++r) {
       const double row = pair_row(m, trajectories, pair, r, 0.0, nullptr, nullptr, scratch);
       if (r < m.time_samples) {
         metrics.min_separation = std::min(metrics.min_separation, m.separation - row);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace columba::fleet {
 
@@ -92,6 +93,15 @@ double pair_row(const FleetModel& m, const std::vector<Trajectory>& trajectories
     return separation_row(m, trajectories, pair, r, weight, grad_i, grad_j, scratch);
   const double sign = r == m.time_samples ? 1.0 : -1.0;
   return arrival_row(m, trajectories, pair, sign, weight, grad_i, grad_j, scratch);
+}
+
+double closest_approach(const FleetModel& m, const std::vector<Trajectory>& trajectories,
+                        VehiclePair pair) {
+  PairScratch unused;
+  double row = -std::numeric_limits<double>::infinity();
+  for (int r = 0; r < m.time_samples; ++r)
+    row = std::max(row, separation_row(m, trajectories, pair, r, 0.0, nullptr, nullptr, unused));
+  return m.separation - row;
 }
 
 }  // namespace columba::fleet

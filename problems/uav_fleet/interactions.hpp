@@ -24,7 +24,15 @@ namespace columba::fleet {
 
 struct VehiclePair {
   int i = 0, j = 1;
+  // The pair carries its M separation rows; false: a planner screened them out (the pair keeps
+  // its arrival rows only), because the two never come near each other (fleet_form.hpp).
+  bool sampled = true;
 };
+
+// The pair's first row: 0, or M when its separation rows are screened out.
+inline int first_row(const FleetModel& model, VehiclePair pair) {
+  return pair.sampled ? 0 : model.time_samples;
+}
 
 // Scratch for the derivatives of one row.
 struct PairScratch {
@@ -36,5 +44,9 @@ struct PairScratch {
 double pair_row(const FleetModel& model, const std::vector<Trajectory>& trajectories,
                 VehiclePair pair, int r, double weight, double* grad_i, double* grad_j,
                 PairScratch& scratch);
+
+// The least distance of the pair over its M sampled common times (the rows' own distances).
+double closest_approach(const FleetModel& model, const std::vector<Trajectory>& trajectories,
+                        VehiclePair pair);
 
 }  // namespace columba::fleet

@@ -2,14 +2,16 @@
 
 #include <algorithm>
 #include <numeric>
+#include <optional>
 #include <sstream>
 
 #include "columba/error.hpp"
 #include "columba/json_text.hpp"
-#include "columba/pipeline_spec.hpp"
+#include "columba/pipeline.hpp"
 #include "columba/registry.hpp"
 #include "columba/run.hpp"
 #include "fleet_problem.hpp"
+#include "pair_screen.hpp"
 #include "trajectory.hpp"
 
 namespace columba::fleet {
@@ -29,6 +31,10 @@ PipelineSpec pipeline_of(const std::string& option, const std::string& text) {
   return pipeline_from_json(parse_json(text, where), where);
 }
 
+// The rounds of a screened step (pair_screen.hpp): the first, and the repairs when its answer
+// brings pairs it did not see closer than d.
+constexpr int kScreenRounds = 3;
+
 // Runs the steps' pipelines on sub-problems, each with an equal share of what the run has left.
 class Steps {
  public:
@@ -38,18 +44,29 @@ class Steps {
   // when no stage improved on it.
   Vector run(const std::string& option, const std::string& pipeline, const Problem& problem,
              Vector start);
+  // The same from `start` on the fleet problem `problem` screened to the pairs within d + reach
+  // of each other (reach unset: unscreened), with up to kScreenRounds − 1 repairs; the answer
+  // is kept when it costs no more than start on the whole `problem`.
+  Vector run_screened(const std::string& option, const std::string& pipeline,
+                      const FleetProblem& problem, Vector start, std::optional<double> reach);
 
  private:
   Budget share();
+  // run() within `budget` (seconds counted from the step's share()); adds the evaluations
+  // spent to `used`.
+  Vector run_within(const Budget& budget, const PipelineSpec& spec, const Problem& problem,
+                    Vector start, std::int64_t& used);
 
   Registry registry_;
   Context& context_;
   int steps_left_;
+  double started_ = 0;  // the evaluator's elapsed seconds at the last share()
 };
 
 Budget Steps::share() {
   const Evaluator& e = context_.evaluator();
   const int steps = std::max(steps_left_--, 1);
+  started_ = e.elapsed_seconds();
   Budget b;
   if (context_.budget().evaluations)
     b.evaluations = std::max<std::int64_t>((e.remaining() - kTraceEvaluations) / steps, 0);
@@ -62,33 +79,54 @@ Vector Steps::run(const std::string& option, const std::string& pipeline, const 
                   Vector start) {
   const Budget budget = share();
   if (pipeline.empty()) return start;
-  const PipelineSpec spec = pipeline_of(option, pipeline);
-  double best_cost = std::numeric_limits<double>::infinity();
   std::int64_t used = 0;
+  return run_within(budget, pipeline_of(option, pipeline), problem, std::move(start), used);
+}
+
+Vector Steps::run_screened(const std::string& option, const std::string& pipeline,
+                           const FleetProblem& problem, Vector start, std::optional<double> reach) {
+  if (!reach) return run(option, pipeline, problem, std::move(start));
+  const Budget budget = share();
+  if (pipeline.empty()) return start;
+  const PipelineSpec spec = pipeline_of(option, pipeline);
+  const double start_cost = problem.evaluate(start);
+  std::int64_t used = context_.evaluator().charge(1) ? 1 : 0;
+  std::vector<bool> kept = pairs_within(problem, start, *reach, {});
+  Vector x = start;
+  for (int round = 0; round < kScreenRounds; ++round) {
+    x = run_within(budget, spec, *problem.screened(kept), x, used);
+    const std::vector<bool> violated = pairs_within(problem, x, 0.0, kept);
+    if (flagged(violated) == flagged(kept)) break;
+    kept = pairs_within(problem, x, *reach, violated);
+  }
+  used += context_.evaluator().charge(1) ? 1 : 0;
+  return problem.evaluate(x) <= start_cost ? x : start;
+}
+
+Vector Steps::run_within(const Budget& budget, const PipelineSpec& spec, const Problem& problem,
+                         Vector start, std::int64_t& used) {
+  double best_cost = std::numeric_limits<double>::infinity();
   if (start.size() > 0) {
     best_cost = problem.evaluate(start);
     used += context_.evaluator().charge(1) ? 1 : 0;
   }
-  for (const StageSpec& stage : spec.stages) {
-    Budget left = budget;
-    if (left.evaluations) left.evaluations = *left.evaluations - used;
-    if ((left.evaluations && *left.evaluations <= 0) || context_.evaluator().exhausted()) break;
-    const std::shared_ptr<Solver> solver = registry_.make_solver(stage.solver, stage.options);
-    RunSettings settings;
-    settings.seed = context_.random().bits();
-    settings.pool = context_.evaluator().pool();
-    settings.budget = stage.budget.tightened_by(left);
-    std::vector<Vector> from;
-    if (start.size() > 0) from.push_back(start);
-    const Result r = run_solver(problem, *solver, from, settings);
-    context_.evaluator().charge(r.evaluations);
-    used += r.evaluations;
-    if (r.best_x.size() > 0 && r.best_cost <= best_cost) {
-      start = r.best_x;
-      best_cost = r.best_cost;
-    }
-  }
-  return start;
+  Budget left = budget;
+  if (left.evaluations) left.evaluations = *left.evaluations - used;
+  if (left.seconds)
+    left.seconds =
+        std::max(*left.seconds - (context_.evaluator().elapsed_seconds() - started_), 0.0);
+  if ((left.evaluations && *left.evaluations <= 0) || context_.evaluator().exhausted())
+    return start;
+  RunSettings settings;
+  settings.seed = context_.random().bits();
+  settings.pool = context_.evaluator().pool();
+  settings.budget = spec.budget.tightened_by(left);
+  std::vector<Vector> from;
+  if (start.size() > 0) from.push_back(start);
+  const Result r = run_pipeline(registry_, problem, spec, settings, from).result;
+  context_.evaluator().charge(r.evaluations);
+  used += r.evaluations;
+  return r.best_x.size() > 0 && r.best_cost <= best_cost ? r.best_x : start;
 }
 
 const FleetProblem& fleet_of(const Problem& problem) {
@@ -150,15 +188,28 @@ void record(Context& context, const Vector& x, const char* phase) {
 
 }  // namespace
 
+// The defaults: alone, uav_path's recommended pipeline (campaigns/pipelines/uav.json), so that a
+// vehicle's first path is the best path it has alone; against and polish, its refiner, whose
+// screen hands SLSQP only the rows near binding (a fleet's rows grow like K²·M).
+constexpr const char* kAlone =
+    R"([{"solver": "lattice"}, {"solver": "nlopt:LD_SLSQP", "starts": 4,)"
+    R"( "options": {"constraints": "explicit", "screen": 2}}])";
+constexpr const char* kRefiner =
+    R"([{"solver": "nlopt:LD_SLSQP", "options": {"constraints": "explicit", "screen": 2}}])";
+
 OptionSet PriorityPlanner::options() {
   return OptionSet()
-      .text("alone", "lattice -> nlopt:LD_SLSQP",
+      .text("alone", kAlone,
             "pipeline planning each vehicle by itself (text, or JSON with stage options)")
-      .text("against", "nlopt:LD_SLSQP",
+      .text("against", kRefiner,
             "pipeline replanning a vehicle against the vehicles before it; empty: none")
-      .text("polish", "nlopt:LD_SLSQP", "pipeline polishing every vehicle together; empty: none")
+      .text("polish", kRefiner, "pipeline polishing every vehicle together; empty: none")
       .choice("order", "index", {"index", "longest_first"},
-              "priority order: the scenario's, or the longest path alone first");
+              "priority order: the scenario's, or the longest path alone first")
+      .optional_real("pair_screen", Range::at_least(0.0),
+                     "km: the steps against others and the polish see the separation rows of "
+                     "the pairs within d + pair_screen of each other only, and repair the pairs "
+                     "their answer violates (unset: every pair)");
 }
 
 PriorityPlanner::PriorityPlanner(const Options& o)
@@ -166,6 +217,7 @@ PriorityPlanner::PriorityPlanner(const Options& o)
       against_(o.text("against")),
       polish_(o.text("polish")),
       longest_first_(o.text("order") == "longest_first") {
+  if (o.has("pair_screen")) pair_screen_ = o.real("pair_screen");
   if (alone_.empty())
     throw usage_error("solver 'fleet:priority': option 'alone' must name a pipeline");
   pipeline_of("alone", alone_);
@@ -177,7 +229,8 @@ std::string PriorityPlanner::extra_info() const {
   std::ostringstream out;
   out << "alone: " << alone_ << "; against: " << (against_.empty() ? "-" : against_)
       << "; polish: " << (polish_.empty() ? "-" : polish_)
-      << "; order: " << (longest_first_ ? "longest_first" : "index");
+      << "; order: " << (longest_first_ ? "longest_first" : "index")
+      << "; pair_screen: " << (pair_screen_ ? std::to_string(*pair_screen_) : std::string("-"));
   return out.str();
 }
 
@@ -199,10 +252,12 @@ Result PriorityPlanner::solve(const Problem& problem, const std::vector<Vector>&
   for (int r = 1; r < vehicles; ++r) {
     const int k = order[static_cast<std::size_t>(r)];
     const auto against = fleet.part(k, x, std::vector<int>(order.begin(), order.begin() + r));
-    set_block(m, k, steps.run("against", against_, *against, block_of(m, k, x)), x);
+    set_block(m, k,
+              steps.run_screened("against", against_, *against, block_of(m, k, x), pair_screen_),
+              x);
   }
   record(context, x, "priority");
-  x = steps.run("polish", polish_, fleet, x);
+  x = steps.run_screened("polish", polish_, fleet, x, pair_screen_);
   record(context, x, "polish");
   return context.finish(StopReason::finished);
 }

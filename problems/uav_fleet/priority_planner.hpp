@@ -1,25 +1,34 @@
 #pragma once
 // fleet:priority: priority planning of a uav_fleet (docs/spec.md §5.6).
 //
-//   1. alone     each vehicle planned by itself (option `alone`, default `lattice ->
-//                nlopt:LD_SLSQP`): the sub-problem is uav_path's for that vehicle, path form
-//                included, so the planners of a single path run on it unchanged;
+//   1. alone     each vehicle planned by itself (option `alone`, default uav_path's recommended
+//                pipeline, campaigns/pipelines/uav.json): the sub-problem is uav_path's for that
+//                vehicle, path form included, so the planners of a single path run on it
+//                unchanged;
 //   2. timing    simultaneous arrival: one arrival time T* for all, the middle of the times every
 //                vehicle can reach at its speeds, [max_k S_k/v_max,k, min_k S_k/v_min,k] (the
 //                middle of the two ends when that is empty), and each speed S_k/T* within its
 //                range;
 //   3. priority  in priority order (option `order`), each vehicle after the first replanned
-//                (option `against`, default `nlopt:LD_SLSQP`) from its own path against the
+//                (option `against`, default `nlopt:LD_SLSQP` with explicit constraints screened
+//                at 2, as uav.json's refiner) from its own path against the
 //                space-time paths of the vehicles before it, fixed: separation and arrival rows
 //                to them only;
-//   4. polish    every vehicle together (option `polish`, default `nlopt:LD_SLSQP`; empty: none).
+//   4. polish    every vehicle together (option `polish`, default as `against`; empty: none).
+//
+// Pair screening (option `pair_screen` = r km; unset: off): steps 3 and 4 see the separation rows
+// of only the pairs within d + r of each other at their start, and repair the pairs their answer
+// brings below d in up to two more rounds (pair_screen.hpp), so that their cost grows with the
+// pairs that meet rather than with K².
 //
 // Each step keeps its input when its result is not better on its own sub-problem. Budget: what
-// is left is shared equally among the steps still to run (2K in all), each sub-run's
-// evaluations charged to the run's evaluator; three evaluations of the fleet (after steps 1–2,
+// is left is shared equally among the steps still to run (2K in all), each step's pipeline run
+// by run_pipeline (stage budgets and starts as in any pipeline) and its evaluations charged to
+// the run's evaluator; three evaluations of the fleet (after steps 1–2,
 // 3 and 4) are kept for the trace. Deterministic: each step's seed is drawn from the run's
 // engine in a fixed order, and the planners under it do not depend on the thread count.
 
+#include <optional>
 #include <string>
 
 #include "columba/options.hpp"
@@ -39,6 +48,7 @@ class PriorityPlanner final : public Solver {
  private:
   std::string alone_, against_, polish_;
   bool longest_first_;
+  std::optional<double> pair_screen_;
 };
 
 }  // namespace columba::fleet

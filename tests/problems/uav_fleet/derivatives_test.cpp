@@ -1,7 +1,7 @@
 // The fleet's derivatives against central differences (columba/finite_difference.hpp): the
 // penalised cost's gradient, with separation and arrival rows violated; the constrained form's
 // ∇f and Jacobian; the sparse Jacobian's structure and its values, the dense entries bit for bit.
-// Also on a sub-problem that holds one vehicle fixed.
+// Also on a sub-problem that holds one vehicle fixed, and on problems screened to some pairs.
 
 #include <gtest/gtest.h>
 
@@ -95,6 +95,22 @@ TEST(FleetDerivatives, FreeArrivalAndASubProblemAgainstAFixedVehicle) {
   // The part's cost is vehicle c's and its pair with a; b does not fly.
   const nlohmann::json report = part->report(block);
   EXPECT_EQ(report["vehicles"].size(), 2u);
+}
+
+TEST(FleetDerivatives, AProblemScreenedToSomePairs) {
+  nlohmann::json s = test::crossing_fleet();
+  s["vehicles"].push_back(
+      {{"name", "c"}, {"start", {0, 20, 2}}, {"goal", {40, 22, 2}}, {"waypoints", 3}});
+  const auto fleet = test::fleet_of(s);
+  std::mt19937_64 engine(13);
+  const Vector x =
+      fleet->canonical_point(test::near_straight_lines(*fleet->model(), 1.5, 0.8, engine));
+  std::vector<bool> sampled(9, true);
+  sampled[3 * 1 + 2] = false;
+  expect_derivatives(*fleet->screened(sampled), x);
+  s["arrival"] = {{"mode", "free"}};
+  const auto free = test::fleet_of(s);
+  expect_derivatives(*free->screened(sampled), x);
 }
 
 }  // namespace

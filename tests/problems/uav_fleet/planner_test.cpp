@@ -58,6 +58,26 @@ TEST(PriorityPlanner, SeparatesCrossingVehiclesArrivingTogether) {
   EXPECT_EQ(parallel.best_cost, one.best_cost);
 }
 
+// Screening at reach 0 hands the later steps only the pairs already closer than d at their start:
+// every other pair is seen only when an answer violates it. The fleet is still separated, and the
+// same on 1 and 2 threads.
+TEST(PriorityPlanner, ScreenedPairsStillSeparateTheFleet) {
+  const auto problem = crossing_problem("columba_fleet_planner_screened.json");
+  const auto solver = columba::test::bundled_registry().make_solver(
+      "fleet:priority", {{"alone", kAlone}, {"pair_screen", 0.0}});
+  RunSettings settings;
+  settings.seed = 11;
+  settings.budget.evaluations = 200000;
+  const Result one = run_solver(*problem, *solver, {}, settings);
+  const nlohmann::json report = problem->report(one.best_x);
+  EXPECT_TRUE(report["feasible"].get<bool>()) << report.dump();
+  EXPECT_GE(report["min_separation"].get<double>(), 2);
+  ThreadPool two(2);
+  settings.pool = &two;
+  const Result parallel = run_solver(*problem, *solver, {}, settings);
+  EXPECT_EQ(parallel.best_x, one.best_x);
+}
+
 TEST(PriorityPlanner, RefusesAnotherProblem) {
   const auto problem = columba::test::bundled_registry().make_problem("uav_path");
   const auto solver = columba::test::bundled_registry().make_solver("fleet:priority");
