@@ -31,6 +31,12 @@ PipelineSpec pipeline_of(const std::string& option, const std::string& text) {
   return pipeline_from_json(parse_json(text, where), where);
 }
 
+// polish_scope = auto polishes the fleet jointly up to this many decision variables, and each
+// vehicle against the others beyond: SLSQP's step solves a dense least-squares problem in all
+// D variables (O(D³) per iteration, D = Σ_k (3W_k + 1)), so a joint polish of 16 vehicles of
+// W = 20 costs about 64 times one of 4 per iteration, while K polishes of one vehicle grow with K.
+constexpr int kJointPolishLimit = 500;
+
 // The rounds of a screened step (pair_screen.hpp): the first, and the repairs when its answer
 // brings pairs it did not see closer than d.
 constexpr int kScreenRounds = 3;
@@ -206,6 +212,9 @@ OptionSet PriorityPlanner::options() {
       .text("polish", kRefiner, "pipeline polishing every vehicle together; empty: none")
       .choice("order", "index", {"index", "longest_first"},
               "priority order: the scenario's, or the longest path alone first")
+      .choice("polish_scope", "auto", {"auto", "fleet", "vehicle"},
+              "the polish: every vehicle together (fleet), each vehicle in priority order "
+              "against all the others (vehicle), or fleet up to 500 decision variables (auto)")
       .optional_real("pair_screen", Range::at_least(0.0),
                      "km: the steps against others and the polish see the separation rows of "
                      "the pairs within d + pair_screen of each other only, and repair the pairs "
@@ -218,6 +227,7 @@ PriorityPlanner::PriorityPlanner(const Options& o)
       polish_(o.text("polish")),
       longest_first_(o.text("order") == "longest_first") {
   if (o.has("pair_screen")) pair_screen_ = o.real("pair_screen");
+  polish_scope_ = o.text("polish_scope");
   if (alone_.empty())
     throw usage_error("solver 'fleet:priority': option 'alone' must name a pipeline");
   pipeline_of("alone", alone_);
@@ -230,6 +240,7 @@ std::string PriorityPlanner::extra_info() const {
   out << "alone: " << alone_ << "; against: " << (against_.empty() ? "-" : against_)
       << "; polish: " << (polish_.empty() ? "-" : polish_)
       << "; order: " << (longest_first_ ? "longest_first" : "index")
+      << "; polish_scope: " << polish_scope_
       << "; pair_screen: " << (pair_screen_ ? std::to_string(*pair_screen_) : std::string("-"));
   return out.str();
 }
@@ -240,7 +251,9 @@ Result PriorityPlanner::solve(const Problem& problem, const std::vector<Vector>&
   const FleetModel& m = *fleet.model();
   const int vehicles = m.vehicle_count();
   Vector x = start.empty() ? fleet.form().fixed() : problem.bounds().clamp(start.front());
-  Steps steps(context, 2 * vehicles);
+  const bool joint = polish_scope_ == "fleet" ||
+                     (polish_scope_ == "auto" && problem.dimension() <= kJointPolishLimit);
+  Steps steps(context, 2 * vehicles - 1 + (joint ? 1 : vehicles));
   for (int k = 0; k < vehicles; ++k) {
     const auto alone = fleet.part(k, x, {});
     const Vector planned = steps.run("alone", alone_, *alone, Vector());
@@ -257,7 +270,18 @@ Result PriorityPlanner::solve(const Problem& problem, const std::vector<Vector>&
               x);
   }
   record(context, x, "priority");
-  x = steps.run_screened("polish", polish_, fleet, x, pair_screen_);
+  if (joint) {
+    x = steps.run_screened("polish", polish_, fleet, x, pair_screen_);
+  } else {
+    for (const int k : order) {
+      std::vector<int> others;
+      for (const int other : order)
+        if (other != k) others.push_back(other);
+      const auto part = fleet.part(k, x, others);
+      set_block(m, k, steps.run_screened("polish", polish_, *part, block_of(m, k, x), pair_screen_),
+                x);
+    }
+  }
   record(context, x, "polish");
   return context.finish(StopReason::finished);
 }

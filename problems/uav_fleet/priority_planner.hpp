@@ -14,7 +14,9 @@
 //                at 2, as uav.json's refiner) from its own path against the
 //                space-time paths of the vehicles before it, fixed: separation and arrival rows
 //                to them only;
-//   4. polish    every vehicle together (option `polish`, default as `against`; empty: none).
+//   4. polish    every vehicle together (option `polish`, default as `against`; empty: none),
+//                or (option `polish_scope`) each vehicle in priority order against all the
+//                others, fixed: by default jointly up to 500 decision variables.
 //
 // Pair screening (option `pair_screen` = r km; unset: off): steps 3 and 4 see the separation rows
 // of only the pairs within d + r of each other at their start, and repair the pairs their answer
@@ -22,7 +24,8 @@
 // pairs that meet rather than with K².
 //
 // Each step keeps its input when its result is not better on its own sub-problem. Budget: what
-// is left is shared equally among the steps still to run (2K in all), each step's pipeline run
+// is left is shared equally among the steps still to run (2K in all, 3K − 1 with a polish per
+// vehicle), each step's pipeline run
 // by run_pipeline (stage budgets and starts as in any pipeline) and its evaluations charged to
 // the run's evaluator; three evaluations of the fleet (after steps 1–2,
 // 3 and 4) are kept for the trace. Deterministic: each step's seed is drawn from the run's
@@ -49,6 +52,7 @@ class PriorityPlanner final : public Solver {
   std::string alone_, against_, polish_;
   bool longest_first_;
   std::optional<double> pair_screen_;
+  std::string polish_scope_;
 };
 
 }  // namespace columba::fleet

@@ -78,6 +78,24 @@ TEST(PriorityPlanner, ScreenedPairsStillSeparateTheFleet) {
   EXPECT_EQ(parallel.best_x, one.best_x);
 }
 
+// The polish of each vehicle against all the others (the scope beyond 500 variables) separates
+// the fleet too, and costs no more than the fleet before it (the priority steps alone).
+TEST(PriorityPlanner, APolishPerVehicleSeparatesTheFleet) {
+  const auto problem = crossing_problem("columba_fleet_planner_per_vehicle.json");
+  RunSettings settings;
+  settings.seed = 11;
+  settings.budget.evaluations = 200000;
+  const auto unpolished = columba::test::bundled_registry().make_solver(
+      "fleet:priority", {{"alone", kAlone}, {"polish", ""}});
+  const auto per_vehicle = columba::test::bundled_registry().make_solver(
+      "fleet:priority", {{"alone", kAlone}, {"polish_scope", "vehicle"}});
+  const Result before = run_solver(*problem, *unpolished, {}, settings);
+  const Result after = run_solver(*problem, *per_vehicle, {}, settings);
+  const nlohmann::json report = problem->report(after.best_x);
+  EXPECT_TRUE(report["feasible"].get<bool>()) << report.dump();
+  EXPECT_LE(after.best_cost, before.best_cost);
+}
+
 TEST(PriorityPlanner, RefusesAnotherProblem) {
   const auto problem = columba::test::bundled_registry().make_problem("uav_path");
   const auto solver = columba::test::bundled_registry().make_solver("fleet:priority");
