@@ -1,32 +1,32 @@
 #!/usr/bin/python3
-"""The fleet goals of docs/results/fleet.md, measured: runs campaigns/fleet-goals.json (the
-recommended fleet pipeline on crossing fleets of 4 and 16 vehicles, W = 20) and, for every vehicle
-of those fleets, the recommended uav_path pipeline (campaigns/pipelines/uav.json) on the uav_path
-scenario of the same world with that vehicle's start, goal and W alone; then prints the goals
-table from the two results files.
+"""The fleet goals of docs/results/fleet.md, measured. For every problem of
+campaigns/fleet-goals.json (crossing fleets of 4 and 16 vehicles, W = 20), one scenario after the
+other: each vehicle alone, planned by the recommended uav_path pipeline
+(campaigns/pipelines/uav.json) on the uav_path scenario of the same world with that vehicle's
+start, goal and W; then the fleet, planned by the campaign's pipeline (the recommended
+campaigns/pipelines/fleet.json). Every run is `columba run --threads 1 --json`, one at a time,
+timed by its own record (wall clock) and by the CPU time of its process, so that a loaded machine
+inflates the two sides of a ratio alike; the goals table is printed in Markdown.
 
-  lower bound  Σ_k min over runs of vehicle k's cost alone: no fleet can fly a vehicle cheaper
-               than its best path without the others (up to the planner's own optimality gap)
-  (a) feasible the share of the fleet runs that are feasible
-  (b) cost     mean fleet cost / lower bound, at K = 4
-  (c) time     mean fleet time / Σ_k mean time of vehicle k alone, at K = 4
-  (d) growth   mean fleet time at K = 16 / at K = 4, for the same world and layout
-
-Both campaigns run one run at a time on one thread (--jobs 1 --threads 1), so the times compare
-like with like; they are wall-clock times of a shared machine, stated with its load.
+  lower bound  Σ_k vehicle k's cost alone: no fleet flies a vehicle cheaper than its best path
+               without the others (up to the planner's own optimality gap)
+  (a) feasible the fleet's report says feasible (terrain, threats, separation, arrival)
+  (b) cost     fleet cost / lower bound
+  (c) time     fleet time / Σ_k time of vehicle k alone
+  (d) growth   fleet time at K = 16 / at K = 4, for the same world and layout
 
   /usr/bin/python3 problems/uav_fleet/goals.py [--columba build/bin/columba]
       [--campaign campaigns/fleet-goals.json] [--out results/fleet-goals] [--table-only]
 
---table-only reads the results already in --out and runs nothing.
+The records go to --out (alone/*.json, fleet/*.json); --table-only prints the table from them.
 """
 
 import argparse
 import json
-import math
 import os
 import subprocess
 import sys
+import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 CAMPAIGN = os.path.join(ROOT, "campaigns/fleet-goals.json")
@@ -38,15 +38,6 @@ WORLD_KEYS = ("terrain", "threats", "weights", "bounds", "clearance", "penalty",
 def load(path):
     with open(path) as f:
         return json.load(f)
-
-
-def fleet_scenarios(campaign):
-    """label -> (scenario file, scenario) of every problem of the goals campaign."""
-    out = {}
-    for p in campaign["problems"]:
-        path = os.path.join(ROOT, p["options"]["scenario"])
-        out[p["label"]] = (path, load(path))
-    return out
 
 
 def alone_scenario(path, fleet, vehicle):
@@ -61,77 +52,77 @@ def alone_scenario(path, fleet, vehicle):
     return s
 
 
-def alone_campaign(campaign, scenarios, out):
-    """Writes the per-vehicle uav_path scenarios and their campaign into `out`; returns its path."""
-    folder = os.path.join(out, "alone-scenarios")
-    os.makedirs(folder, exist_ok=True)
-    problems = []
-    for label, (path, fleet) in scenarios.items():
+def run(columba, arguments, record):
+    """One `columba run` writing `record`; returns its CPU seconds (user + system)."""
+    started = os.times()
+    subprocess.run([columba, "run", "--threads", "1", "--json", record] + arguments, check=True,
+                   stdout=subprocess.DEVNULL)
+    ended = os.times()
+    return (ended.children_user - started.children_user
+            + ended.children_system - started.children_system)
+
+
+def measure(columba, campaign, out):
+    pipeline = os.path.join(out, "fleet-pipeline.json")
+    with open(pipeline, "w") as f:
+        json.dump({"stages": campaign["pipelines"][0]["stages"]}, f)
+    for folder in ("alone", "fleet"):
+        os.makedirs(os.path.join(out, folder), exist_ok=True)
+    for p in campaign["problems"]:
+        path = os.path.join(ROOT, p["options"]["scenario"])
+        fleet = load(path)
         for v in fleet["vehicles"]:
-            name = f"{label}/{v['name']}"
-            file = os.path.join(folder, f"{label}-{v['name']}.json")
-            with open(file, "w") as f:
+            stem = os.path.join(out, "alone", f"{p['label']}-{v['name']}")
+            with open(stem + ".scenario.json", "w") as f:
                 json.dump(alone_scenario(path, fleet, v), f, indent=1)
-            problems.append({"label": name, "problem": "uav_path", "options": {"scenario": file}})
-    pipeline = load(UAV_PIPELINE)
-    alone = {"name": "fleet-goals-alone",
-             "description": "Every vehicle of campaigns/fleet-goals.json alone, planned by the "
-                            "recommended uav_path pipeline (campaigns/pipelines/uav.json).",
-             "runs": campaign["runs"], "seed": campaign["seed"], "problems": problems,
-             "pipelines": [{"label": "uav.json", "stages": pipeline["stages"]}]}
-    file = os.path.join(out, "alone-campaign.json")
-    with open(file, "w") as f:
-        json.dump(alone, f, indent=1)
-    return file
+            cpu = run(columba, ["--problem", "uav_path", "--problem-opt",
+                                f"scenario={stem}.scenario.json", "--pipeline", UAV_PIPELINE,
+                                "--seed", str(campaign["seed"])], stem + ".json")
+            with open(stem + ".cpu", "w") as f:
+                f.write(f"{cpu}\n")
+        stem = os.path.join(out, "fleet", p["label"])
+        cpu = run(columba, ["--problem", "uav_fleet", "--problem-opt", f"scenario={path}",
+                            "--pipeline", pipeline, "--seed", str(campaign["seed"])],
+                  stem + ".json")
+        with open(stem + ".cpu", "w") as f:
+            f.write(f"{cpu}\n")
+        print(f"{time.strftime('%H:%M:%S')} {p['label']} done", file=sys.stderr)
 
 
-def bench(columba, campaign_file, out):
-    subprocess.run([columba, "bench", campaign_file, "--out", out, "--jobs", "1", "--threads", "1"],
-                   check=True)
+def result(stem):
+    r = load(stem + ".json")
+    with open(stem + ".cpu") as f:
+        return r, float(f.read())
 
 
-def records(folder):
-    with open(os.path.join(folder, "results.jsonl")) as f:
-        return [json.loads(line) for line in f if line.strip()]
-
-
-def mean(values):
-    return sum(values) / len(values)
-
-
-def by_label(rows):
-    out = {}
-    for r in rows:
-        out.setdefault(r["problem_label"], []).append(r)
-    return out
-
-
-def table(scenarios, fleet_rows, alone_rows):
-    fleet = by_label(fleet_rows)
-    alone = by_label(alone_rows)
-    lines = ["| scenario | K | runs | feasible | fleet cost | lower bound | cost ratio (b) | "
-             "fleet time (s) | K alone (s) | time ratio (c) | time / K=4 time (d) |",
-             "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
-    times = {}
-    for label, (_, s) in scenarios.items():
-        runs = fleet.get(label, [])
-        if not runs:
-            continue
-        k_count = len(s["vehicles"])
-        each = [alone[f"{label}/{v['name']}"] for v in s["vehicles"]]
-        bound = sum(min(r["best_cost"] for r in rs) for rs in each)
-        alone_time = sum(mean([r["seconds"] for r in rs]) for rs in each)
-        cost = mean([r["best_cost"] for r in runs])
-        seconds = mean([r["seconds"] for r in runs])
-        feasible = sum(1 for r in runs if r["report"]["feasible"])
-        family = label.rsplit(str(k_count), 1)[0]
-        times[(family, k_count)] = seconds
-        growth = "-"
-        if k_count != 4 and (family, 4) in times:
-            growth = f"{seconds / times[(family, 4)]:.2f}"
-        lines.append(f"| {label} | {k_count} | {len(runs)} | {feasible}/{len(runs)} | "
-                     f"{cost:.4f} | {bound:.4f} | {cost / bound:.4f} | {seconds:.2f} | "
-                     f"{alone_time:.2f} | {seconds / alone_time:.2f} | {growth} |")
+def table(campaign, out):
+    lines = ["| scenario | K | feasible (a) | fleet cost | lower bound | cost ratio (b) | "
+             "fleet time (s) | K alone (s) | time ratio (c) | CPU ratio (c) | "
+             "time / K=4 (d) | CPU / K=4 (d) |",
+             "| --- | ---: | :---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
+    at_four = {}
+    for p in campaign["problems"]:
+        label = p["label"]
+        fleet = load(os.path.join(ROOT, p["options"]["scenario"]))
+        k_count = len(fleet["vehicles"])
+        r, cpu = result(os.path.join(out, "fleet", label))
+        alone = [result(os.path.join(out, "alone", f"{label}-{v['name']}"))
+                 for v in fleet["vehicles"]]
+        bound = sum(a["best_cost"] for a, _ in alone)
+        alone_seconds = sum(a["seconds"] for a, _ in alone)
+        alone_cpu = sum(c for _, c in alone)
+        family = label[: -len(str(k_count))]
+        if k_count == 4:
+            at_four[family] = (r["seconds"], cpu)
+        growth = ("-", "-")
+        if k_count != 4 and family in at_four:
+            growth = (f"{r['seconds'] / at_four[family][0]:.2f}",
+                      f"{cpu / at_four[family][1]:.2f}")
+        lines.append(
+            f"| {label} | {k_count} | {'yes' if r['report']['feasible'] else 'no'} | "
+            f"{r['best_cost']:.4f} | {bound:.4f} | {r['best_cost'] / bound:.4f} | "
+            f"{r['seconds']:.2f} | {alone_seconds:.2f} | {r['seconds'] / alone_seconds:.2f} | "
+            f"{cpu / alone_cpu:.2f} | {growth[0]} | {growth[1]} |")
     return "\n".join(lines)
 
 
@@ -143,14 +134,9 @@ def main():
     parser.add_argument("--table-only", action="store_true")
     args = parser.parse_args()
     campaign = load(args.campaign)
-    scenarios = fleet_scenarios(campaign)
-    os.makedirs(args.out, exist_ok=True)
-    alone_file = alone_campaign(campaign, scenarios, args.out)
     if not args.table_only:
-        bench(args.columba, alone_file, os.path.join(args.out, "alone"))
-        bench(args.columba, args.campaign, os.path.join(args.out, "fleet"))
-    print(table(scenarios, records(os.path.join(args.out, "fleet")),
-                records(os.path.join(args.out, "alone"))))
+        measure(args.columba, campaign, args.out)
+    print(table(campaign, args.out))
     return 0
 
 

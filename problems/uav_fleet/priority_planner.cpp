@@ -31,11 +31,12 @@ PipelineSpec pipeline_of(const std::string& option, const std::string& text) {
   return pipeline_from_json(parse_json(text, where), where);
 }
 
-// polish_scope = auto polishes the fleet jointly up to this many decision variables, and each
-// vehicle against the others beyond: SLSQP's step solves a dense least-squares problem in all
-// D variables (O(D³) per iteration, D = Σ_k (3W_k + 1)), so a joint polish of 16 vehicles of
-// W = 20 costs about 64 times one of 4 per iteration, while K polishes of one vehicle grow with K.
-constexpr int kJointPolishLimit = 500;
+// polish_scope = auto polishes the fleet jointly up to this many decision variables (4 vehicles
+// of W = 20), and each vehicle against the others beyond: SLSQP's step solves a dense
+// least-squares problem in all D = Σ_k (3W_k + 1) variables, O(D³) per iteration, and on 8
+// crossing vehicles of W = 20 a joint polish took minutes where one per vehicle took seconds
+// (docs/results/fleet.md), while K polishes of one vehicle grow with K.
+constexpr int kJointPolishLimit = 250;
 
 // The rounds of a screened step (pair_screen.hpp): the first, and the repairs when its answer
 // brings pairs it did not see closer than d.
@@ -214,7 +215,7 @@ OptionSet PriorityPlanner::options() {
               "priority order: the scenario's, or the longest path alone first")
       .choice("polish_scope", "auto", {"auto", "fleet", "vehicle"},
               "the polish: every vehicle together (fleet), each vehicle in priority order "
-              "against all the others (vehicle), or fleet up to 500 decision variables (auto)")
+              "against all the others (vehicle), or fleet up to 250 decision variables (auto)")
       .optional_real("pair_screen", Range::at_least(0.0),
                      "km: the steps against others and the polish see the separation rows of "
                      "the pairs within d + pair_screen of each other only, and repair the pairs "

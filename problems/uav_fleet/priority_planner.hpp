@@ -16,7 +16,7 @@
 //                to them only;
 //   4. polish    every vehicle together (option `polish`, default as `against`; empty: none),
 //                or (option `polish_scope`) each vehicle in priority order against all the
-//                others, fixed: by default jointly up to 500 decision variables.
+//                others, fixed: by default jointly up to 250 decision variables.
 //
 // Pair screening (option `pair_screen` = r km; unset: off): steps 3 and 4 see the separation rows
 // of only the pairs within d + r of each other at their start, and repair the pairs their answer
