@@ -63,6 +63,7 @@ def run(columba, arguments, record):
 
 
 def measure(columba, campaign, out):
+    os.makedirs(out, exist_ok=True)
     pipeline = os.path.join(out, "fleet-pipeline.json")
     with open(pipeline, "w") as f:
         json.dump({"stages": campaign["pipelines"][0]["stages"]}, f)
