@@ -98,8 +98,8 @@ TEST(IpoptPlugin, TheSameStartGivesTheSameBits) {
 TEST(IpoptPlugin, SolvesInParallelThreadsGiveTheBitsOfEachAlone) {
   // MUMPS keeps global state: without the plugin's lock two solves at once corrupt the heap.
   const auto problem = bundled_registry().make_problem("uav_path", {{"waypoints", 40}});
-  const Vector start = problem->canonical_point(
-      0.5 * (problem->bounds().lower + problem->bounds().upper));
+  const Vector start =
+      problem->canonical_point(0.5 * (problem->bounds().lower + problem->bounds().upper));
   const Result alone = refine("ipopt", {{"max_iter", 40}}, *problem, start);
   std::vector<Result> results(4);
   std::vector<std::thread> threads;
