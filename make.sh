@@ -115,7 +115,7 @@ run_main_job() {
 readonly RESULTS_DOCS=docs/results
 # Pages written without figures: the scenario suite's 32 scenarios would bring some 20 MB of
 # figures a page into the tree; `columba plot` or `columba view` draws them from the results.
-readonly RESULTS_WITHOUT_FIGURES=(suite suite-battery)
+readonly RESULTS_WITHOUT_FIGURES=(suite suite-battery scaling)
 
 campaign_names() {
   local file

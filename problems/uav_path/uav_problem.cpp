@@ -151,7 +151,10 @@ Vector UavPathProblem::import_point(const nlohmann::json& description) const {
   return x;
 }
 
+// A scenario's best known cost is that of its own W: the cost of a path changes with the number
+// of its waypoints (J_l = Σ l_i² falls as segments shorten), so another W has none known.
 std::optional<double> UavPathProblem::best_known_cost() const {
+  if (model_.waypoints != model_.scenario.waypoints) return std::nullopt;
   return model_.scenario.best_known_cost;
 }
 

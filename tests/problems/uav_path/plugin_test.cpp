@@ -36,7 +36,10 @@ TEST(Plugin, BoundsFollowTheScenario) {
   const Vector upper = (Vector(6) << track, track, 40, 40, 12, 12).finished();
   EXPECT_TRUE(b.lower.isApprox(lower));
   EXPECT_TRUE(b.upper.isApprox(upper));
-  EXPECT_EQ(problem->best_known_cost(), 132.34562871);
+  EXPECT_EQ(problem->best_known_cost(), std::nullopt) << "map3's best known cost is at W = 30";
+  const auto own =
+      bundled_registry().make_problem("uav_path", {{"map", "map3"}, {"waypoints", 30}});
+  EXPECT_EQ(own->best_known_cost(), 132.34562871);
 }
 
 TEST(Plugin, ScenarioFileOverridesTheMap) {
