@@ -128,10 +128,11 @@ FleetScenario parse_fleet_scenario(std::string_view text, const std::string& sou
                                    const std::filesystem::path& base_dir) {
   const JsonReader reader("scenario", source);
   const json root = reader.parse(text);
-  reader.expect_object(root, "",
-                       {"name", "terrain", "threats", "weights", "bounds", "clearance", "vehicles",
-                        "separation", "arrival"},
-                       {"description", "penalty", "best_known_cost", "geo", "speed"});
+  reader.expect_object(
+      root, "",
+      {"name", "terrain", "threats", "weights", "bounds", "clearance", "vehicles", "separation",
+       "arrival"},
+      {"description", "penalty", "best_known_cost", "geo", "speed", "whole_segments"});
   FleetScenario s;
   s.world.source = source;
   uav::read_world(reader, root, base_dir, s.world);

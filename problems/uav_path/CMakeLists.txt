@@ -23,6 +23,7 @@ add_library(columba_uav_path_core STATIC
   model.cpp
   workspace.cpp
   path.cpp
+  segment_peaks.cpp
   cost.cpp
   gradient.cpp
   least_squares.cpp

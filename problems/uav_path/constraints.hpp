@@ -7,15 +7,19 @@
 //   g, in this order, with n_c = 6W + 7 check points, P terrain pieces and K threats:
 //     p·n_c + j              piece_p(x_j, y_j) + clearance − z_j     terrain, P·n_c rows
 //     P·n_c + k·n_c + j      r_k − max(d_jk, 1e-6)                    threat k, K·n_c rows
-//     (P + K)·n_c + i        u_{i+1} − u_{i+2}, i = 0..W−2            waypoint order (optional)
+//     (P + K)·n_c + p        gap of peak p (segment_peaks.hpp)        whole-segment checks only,
+//                                                                     (1 + K)(W + 1) rows
+//     then i = 0..W−2        u_{i+1} − u_{i+2}                        waypoint order (optional)
 //
 // Why these forms. The analytic terrain is A·|S|; its crease at S = 0 is the valley floor where
 // the cheapest paths fly, and a kinked constraint stalls SLSQP there, so the terrain is posed as
 // its two smooth pieces A·S and −A·S (Terrain::pieces()). r − d is the violation's own hinge
 // argument, smooth away from the axis. The cost sorts waypoints by u, which is not smooth where
 // two swap; the order rows (linear) keep a local solve on one ordering, and canonical_point()
-// sorts a start so that they hold there. The rows at P_0 and P_{W+1} are constants (start and goal
-// are feasible by construction) and are kept so that the layout is the violation's.
+// sorts a start so that they hold there. A terrain peak's row is on the terrain itself, not its
+// pieces: its point is where the terrain, not a piece, rises highest above the segment. The rows at
+// P_0 and P_{W+1} are constants (start and goal are feasible by construction) and are kept so that
+// the layout is the violation's.
 //
 // The sparse Jacobian is banded: a terrain row depends on (u, v, h) and a threat row on (u, v) of
 // the one or two waypoints its check point blends (a vertex, or the two ends of a segment), an

@@ -6,6 +6,7 @@
 
 #include "columba/vector_math.hpp"
 #include "path.hpp"
+#include "segment_peaks.hpp"
 
 namespace columba::uav {
 
@@ -153,7 +154,8 @@ CostTerms sum_terms(const Model& m, const Workspace& ws) {
     t.altitude += (ws.z[i - 1] + ws.z[i]) / 2;
   }
   t.violation = violation_sum(m.check_count(), m.clearance, ws.z.data(), ws.ground.data(),
-                              ws.threat_hinge.data());
+                              ws.threat_hinge.data()) +
+                peak_violation(m, ws);
   t.total = m.c_length * t.length + m.c_threat * t.threat + m.c_altitude * t.altitude +
             m.penalty * t.violation;
   return t;
@@ -171,6 +173,7 @@ CostTerms forward(const Model& m, const double* decision, Workspace& ws, bool gr
                      ground_gradient ? ws.ground_dx.data() : nullptr,
                      ground_gradient ? ws.ground_dy.data() : nullptr);
   threat_sums(m, ws);
+  place_peaks(m, ws);
   return sum_terms(m, ws);
 }
 

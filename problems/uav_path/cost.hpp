@@ -6,7 +6,8 @@
 //   J_l = Σ_i l_i²                    (3-D segment lengths)
 //   J_t = Σ_i (l_i/5)·Σ_k t_k·Σ_s 1/d_{s,k}⁴   (s: the five samples of segment i; d floored at
 //   1e-6) J_a = Σ_i (z_{i−1} + z_i)/2 violation = Σ over the 6W + 7 check points of
-//               max(0, z_g + clearance − z) + Σ_k max(0, r_k − d_k)
+//               max(0, z_g + clearance − z) + Σ_k max(0, r_k − d_k), plus, with whole-segment
+//               checks, the same hinges at each segment's peaks (segment_peaks.hpp)
 
 #include "model.hpp"
 #include "workspace.hpp"
@@ -21,8 +22,8 @@ struct CostTerms {
   double total = 0;      // J
 };
 
-// Fills ws (vertices, segments, samples, ground heights, per-point threat sums) and returns the
-// terms. With ground_gradient, ws.ground_dx/dy hold ∇z_g at every check point as well.
+// Fills ws (vertices, segments, samples, ground heights, per-point threat sums, peaks) and returns
+// the terms. With ground_gradient, ws.ground_dx/dy hold ∇z_g at every check point as well.
 CostTerms forward(const Model& model, const double* decision, Workspace& ws, bool ground_gradient);
 
 // The terrain hinge at check point j: max(0, z_g + clearance − z).

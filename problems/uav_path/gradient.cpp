@@ -6,6 +6,7 @@
 #include "columba/vector_math.hpp"
 #include "cost.hpp"
 #include "path.hpp"
+#include "segment_peaks.hpp"
 #include "workspace.hpp"
 
 namespace columba::uav {
@@ -128,6 +129,7 @@ CostTerms terms_and_gradient(const Model& m, const double* decision, double mu, 
   sample_lengths(m, ws);
   threat_cost_adjoints(m, ws);
   segment_adjoints(m, ws);
+  if (mu != 0) add_peak_adjoints(m, mu, ws);
   std::fill_n(gradient, m.dimension(), 0.0);
   for (int j = 1; j <= m.waypoints; ++j) {
     add_vertex_adjoint(m, ws, j, ws.adj_x[j], ws.adj_y[j], ws.adj_z[j], gradient);

@@ -5,6 +5,7 @@
 
 #include "cost.hpp"
 #include "path.hpp"
+#include "segment_peaks.hpp"
 #include "workspace.hpp"
 
 namespace columba::uav {
@@ -36,6 +37,11 @@ class RowWriter {
     const double s = kSampleFractions[static_cast<std::size_t>(local % kSamplesPerSegment)];
     add_vertex_adjoint(m_, ws_, i - 1, (1 - s) * gx, (1 - s) * gy, (1 - s) * gz, row);
     add_vertex_adjoint(m_, ws_, i, s * gx, s * gy, s * gz, row);
+  }
+  // Adds the derivative with respect to the point at fraction t of segment i.
+  void add_on_segment(double* row, int i, double t, double gx, double gy, double gz) const {
+    add_vertex_adjoint(m_, ws_, i - 1, (1 - t) * gx, (1 - t) * gy, (1 - t) * gz, row);
+    add_vertex_adjoint(m_, ws_, i, t * gx, t * gy, t * gz, row);
   }
   // Adds g·(P_i − P_{i−1})/l_i, the derivative through segment i's length.
   void add_length(double* row, int i, double g) const {
@@ -122,11 +128,23 @@ void penalty_rows(const Model& m, const Workspace& ws, RowWriter& out) {
   }
 }
 
+// The whole-segment checks' hinges, one row per peak (segment_peaks.hpp).
+void peak_rows(const Model& m, const Workspace& ws, RowWriter& out) {
+  const double root_mu = std::sqrt(m.penalty);
+  for (int p = 0; p < m.peak_count(); ++p) {
+    const double hinge = std::max(ws.peak_gap[p], 0.0);
+    if (double* row = out.next(root_mu * hinge); row != nullptr && hinge > 0) {
+      out.add_on_segment(row, p / m.peaks_per_segment() + 1, ws.peak_t[p], root_mu * ws.peak_gx[p],
+                         root_mu * ws.peak_gy[p], root_mu * ws.peak_gz[p]);
+    }
+  }
+}
+
 }  // namespace
 
 Eigen::Index residual_count(const Model& m) {
   const Eigen::Index n = m.segment_count(), k = m.threat_count(), c = m.check_count();
-  return 4 * n + kSamplesPerSegment * n * k + c * (1 + k);
+  return 4 * n + kSamplesPerSegment * n * k + c * (1 + k) + m.peak_count();
 }
 
 void residuals(const Model& m, const double* decision, double* r, double* jacobian) {
@@ -137,6 +155,7 @@ void residuals(const Model& m, const double* decision, double* r, double* jacobi
   length_and_altitude_rows(m, ws, out);
   threat_cost_rows(m, ws, out);
   penalty_rows(m, ws, out);
+  peak_rows(m, ws, out);
 }
 
 }  // namespace columba::uav

@@ -8,6 +8,7 @@
 //   5nK    √(c2·(l_i/5)·t_k) / d², segment-major, then sample, then threat  Σ = c2·J_t
 //   C      √μ·max(0, z_g + clearance − z) per check point
 //   C·K    √μ·max(0, r_k − d), check-point-major, then threat
+//   n(1+K) √μ·max(0, gap) per peak, with whole-segment checks (segment_peaks.hpp; else none)
 //
 // The one difference from J: the penalties enter squared (μ·hinge² instead of μ·hinge), so the
 // sum of squares equals J only where the violation is 0. A mean altitude h̄ < 0 (possible only

@@ -71,6 +71,7 @@ Model build_model(Scenario scenario, std::optional<int> waypoints,
   m.c_altitude = s.weight_altitude;
   m.clearance = s.clearance;
   m.penalty = s.penalty;
+  m.whole_segments = s.whole_segments;
   m.terrain = make_terrain(s);
   check_endpoint(m, m.start, JsonReader::child(endpoint_parent, "start"));
   check_endpoint(m, m.goal, JsonReader::child(endpoint_parent, "goal"));

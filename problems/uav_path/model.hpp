@@ -7,6 +7,7 @@
 //   indices 0 .. W+1             the path vertices P_0 = start, P_1..P_W, P_{W+1} = goal;
 //   index W+2 + 5·(i−1) + k      the sample at fraction kSampleFractions[k] of segment i = 1..W+1
 // — 6W + 7 points. The violation sums over all of them; the threat cost over the samples only.
+// With whole-segment checks, each segment's peaks are checked too (segment_peaks.hpp).
 
 #include <array>
 #include <memory>
@@ -34,6 +35,7 @@ struct Model {
   double ex = 1, ey = 0, nx = 0, ny = 1, track_length = 1;
   std::vector<double> threat_x, threat_y, threat_radius, threat_level;
   double c_length = 0, c_threat = 0, c_altitude = 0, clearance = 0, penalty = 0;
+  bool whole_segments = false;  // the scenario's: check each segment at its peaks too
   std::shared_ptr<const Terrain> terrain;
 
   int dimension() const { return 3 * waypoints; }
@@ -42,6 +44,9 @@ struct Model {
   int sample_count() const { return kSamplesPerSegment * segment_count(); }
   int check_count() const { return vertex_count() + sample_count(); }
   int threat_count() const { return static_cast<int>(threat_x.size()); }
+  // Whole-segment checks: one peak for the terrain and one per threat, on every segment.
+  int peaks_per_segment() const { return 1 + threat_count(); }
+  int peak_count() const { return whole_segments ? peaks_per_segment() * segment_count() : 0; }
   // Index of the sample k of segment i (1-based segment, as in docs/spec.md).
   int sample_index(int segment, int k) const {
     return vertex_count() + kSamplesPerSegment * (segment - 1) + k;

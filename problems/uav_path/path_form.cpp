@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "path.hpp"
+#include "segment_peaks.hpp"
 #include "workspace.hpp"
 
 namespace columba::uav {
@@ -110,6 +111,7 @@ double UavPathForm::segment_cost(ConstVectorRef a, ConstVectorRef b) const {
     }
     penalty += point_penalty(m, x[k], y[k], z[k], ground[k]);
   }
+  penalty += m.penalty * segment_peak_violation(m, a.data(), b.data());
   return m.c_length * len * len + m.c_threat * len / kSamplesPerSegment * density +
          m.c_altitude * (a[2] + b[2]) / 2 + penalty;
 }

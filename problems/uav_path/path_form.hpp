@@ -6,7 +6,8 @@
 // threat, so a valid waypoint is one the decision vector can hold and the violation does not see.
 // The cost decomposes exactly (docs/spec.md §2.3): a vertex carries μ times its own violation; a
 // segment carries c1·l², its threat term, c3 times its mean altitude and μ times the violation at
-// its five samples. Summed over a path whose waypoints increase in u, that is J.
+// its five samples (and its peaks, with whole-segment checks). Summed over a path whose waypoints
+// increase in u, that is J.
 
 #include "columba/path.hpp"
 #include "model.hpp"

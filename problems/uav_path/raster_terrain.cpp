@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 #include "columba/error.hpp"
@@ -9,8 +10,37 @@
 
 namespace columba::uav {
 
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+}  // namespace
+
 RasterTerrain::RasterTerrain(raster::ElevationGrid grid, double wall)
-    : grid_(std::move(grid)), extent_(grid_.extent()), wall_(wall) {}
+    : grid_(std::move(grid)), extent_(grid_.extent()), wall_(wall) {
+  Level patches{grid_.rows() - 1, grid_.columns() - 1, {}};
+  patches.maxima.reserve(patches.rows * patches.columns);
+  for (std::size_t r = 0; r < patches.rows; ++r)
+    for (std::size_t c = 0; c < patches.columns; ++c) {
+      const double highest = std::max(
+          {grid_.cell(r, c), grid_.cell(r, c + 1), grid_.cell(r + 1, c), grid_.cell(r + 1, c + 1)});
+      const bool nodata = grid_.is_nodata(r, c) || grid_.is_nodata(r, c + 1) ||
+                          grid_.is_nodata(r + 1, c) || grid_.is_nodata(r + 1, c + 1);
+      patches.maxima.push_back(nodata ? kInfinity : highest);
+    }
+  pyramid_.push_back(std::move(patches));
+  while (pyramid_.back().rows > 1 || pyramid_.back().columns > 1) {
+    const Level& below = pyramid_.back();
+    Level up{(below.rows + 1) / 2, (below.columns + 1) / 2, {}};
+    up.maxima.assign(up.rows * up.columns, -kInfinity);
+    for (std::size_t r = 0; r < below.rows; ++r)
+      for (std::size_t c = 0; c < below.columns; ++c) {
+        double& block = up.maxima[(r / 2) * up.columns + c / 2];
+        block = std::max(block, below.maxima[r * below.columns + c]);
+      }
+    pyramid_.push_back(std::move(up));
+  }
+}
 
 bool RasterTerrain::defined_at(double x, double y) const { return grid_.height(x, y).has_value(); }
 
@@ -41,6 +71,158 @@ void RasterTerrain::heights(std::size_t n, const double* x, const double* y, dou
       dzdy[i] = slope_y;
     }
   }
+}
+
+double RasterTerrain::bound_over(double x0, double x1, double y0, double y1) const {
+  const raster::GeoTransform& g = grid_.transform();
+  const double ua = (x0 - g.origin_x) / g.cell_width - 0.5;
+  const double ub = (x1 - g.origin_x) / g.cell_width - 0.5;
+  const double va = (y0 - g.origin_y) / g.cell_height - 0.5;
+  const double vb = (y1 - g.origin_y) / g.cell_height - 0.5;
+  return bound_on_patches(std::min(ua, ub), std::max(ua, ub), std::min(va, vb), std::max(va, vb));
+}
+
+double RasterTerrain::bound_on_patches(double u_lo, double u_hi, double v_lo, double v_hi) const {
+  const Level& base = pyramid_.front();
+  if (u_lo < 0 || v_lo < 0 || u_hi > static_cast<double>(base.columns) ||
+      v_hi > static_cast<double>(base.rows))
+    return kInfinity;
+  // The patches the rectangle touches (patch c spans grid coordinates [c, c + 1]).
+  const auto patch = [](double w, std::size_t count) {
+    return std::min(static_cast<std::size_t>(w), count - 1);
+  };
+  std::size_t c0 = patch(u_lo, base.columns), c1 = patch(u_hi, base.columns);
+  std::size_t r0 = patch(v_lo, base.rows), r1 = patch(v_hi, base.rows);
+  std::size_t level = 0;
+  while (c1 - c0 > 1 || r1 - r0 > 1) c0 /= 2, c1 /= 2, r0 /= 2, r1 /= 2, ++level;
+  const Level& l = pyramid_[level];
+  return std::max({l.maxima[r0 * l.columns + c0], l.maxima[r0 * l.columns + c1],
+                   l.maxima[r1 * l.columns + c0], l.maxima[r1 * l.columns + c1]});
+}
+
+namespace {
+
+// A piece of the segment, [t0, t1], with what each end lies on: a line of constant x (a column
+// of cell centres), of constant y (a row), or neither (an end of the segment).
+enum class Line { none, column, row };
+struct Piece {
+  double t0, t1;
+  Line line0, line1;
+};
+
+// The integers strictly between lo and hi that lie in [0, last], as [first, final]. A piece's end
+// on a line comes back from its t with rounding: kOnLine keeps that line off the inside.
+constexpr double kOnLine = 1e-9;
+struct Lines {
+  double first, final;
+  double count() const { return final - first + 1; }
+};
+Lines lines_within(double lo, double hi, double last) {
+  return {std::max(std::floor(lo + kOnLine) + 1, 0.0), std::min(std::ceil(hi - kOnLine) - 1, last)};
+}
+
+}  // namespace
+
+Terrain::SegmentPeak RasterTerrain::highest_point(const double* a, const double* b,
+                                                  double floor) const {
+  const raster::GeoTransform& g = grid_.transform();
+  // Grid coordinates in which cell centres sit on the integers (as ElevationGrid's own).
+  const double u0 = (a[0] - g.origin_x) / g.cell_width - 0.5;
+  const double v0 = (a[1] - g.origin_y) / g.cell_height - 0.5;
+  const double du = (b[0] - g.origin_x) / g.cell_width - 0.5 - u0;
+  const double dv = (b[1] - g.origin_y) / g.cell_height - 0.5 - v0;
+  const double dz = b[2] - a[2];
+  const auto last_column = static_cast<double>(grid_.columns() - 1);
+  const auto last_row = static_cast<double>(grid_.rows() - 1);
+  const auto rise_at = [&](double t) {
+    return height(a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])) - (a[2] + t * dz);
+  };
+  // The rise at t on a line of centres (column or row `index`): linear between two cells there.
+  // With nodata anywhere, the point rule (which asks a whole patch) decides instead.
+  const auto on_line = [&](Line line, double index, double t) {
+    if (!grid_.complete()) return rise_at(t);
+    const double w = line == Line::column ? v0 + t * dv : u0 + t * du;
+    const double last = line == Line::column ? last_row : last_column;
+    if (!(w >= 0 && w <= last)) return rise_at(t);
+    const double k = std::min(std::floor(w), last - 1), f = w - k;
+    const auto i = static_cast<std::size_t>(index), j = static_cast<std::size_t>(k);
+    const double h0 = line == Line::column ? grid_.cell(j, i) : grid_.cell(i, j);
+    const double h1 = line == Line::column ? grid_.cell(j + 1, i) : grid_.cell(i, j + 1);
+    const double h = h0 + f * (h1 - h0);
+    return std::isnan(h) ? rise_at(t) : h - (a[2] + t * dz);
+  };
+  SegmentPeak peak;
+  double best = rise_at(0.0);
+  const auto consider = [&](double t, double rise, Line line) {
+    if (rise <= best) return;
+    best = rise;
+    peak = {t, line == Line::column ? 1.0 : 0.0, line == Line::row ? 1.0 : 0.0};
+  };
+  consider(1.0, rise_at(1.0), Line::none);
+  // Within one patch the height is bilinear, so the rise along the segment is a quadratic in t:
+  // highest at an end of the piece (considered when the piece was made) or at its vertex. Off
+  // the raster and over nodata (the wall) the piece's middle stands for it: the wall's edges are
+  // steps, on which the point rule may fall either side, and any point of the wall is far above
+  // every altitude a path has (raster_terrain.hpp).
+  const auto solve_patch = [&](const Piece& piece) {
+    const double tm = (piece.t0 + piece.t1) / 2, um = u0 + tm * du, vm = v0 + tm * dv;
+    if (!(um >= 0 && um <= last_column && vm >= 0 && vm <= last_row)) {
+      consider(tm, rise_at(tm), Line::none);
+      return;
+    }
+    const double c = std::min(std::floor(um), last_column - 1);
+    const double r = std::min(std::floor(vm), last_row - 1);
+    const auto ci = static_cast<std::size_t>(c), ri = static_cast<std::size_t>(r);
+    const double h00 = grid_.cell(ri, ci), h01 = grid_.cell(ri, ci + 1);
+    const double h10 = grid_.cell(ri + 1, ci), h11 = grid_.cell(ri + 1, ci + 1);
+    if (std::isnan(h00 + h01 + h10 + h11)) {
+      consider(tm, rise_at(tm), Line::none);
+      return;
+    }
+    // h = h00 + A·p + B·q + C·p·q with p = (u0 − c) + t·du, q = (v0 − r) + t·dv.
+    const double A = h01 - h00, B = h10 - h00, C = h11 - h10 - h01 + h00;
+    const double p = u0 - c, q = v0 - r;
+    const double k0 = h00 + A * p + B * q + C * p * q - a[2];
+    const double k1 = A * du + B * dv + C * (p * dv + q * du) - dz, k2 = C * du * dv;
+    if (!(k2 < 0)) return;
+    const double vertex = -k1 / (2 * k2);
+    if (vertex > piece.t0 && vertex < piece.t1)
+      consider(vertex, k0 + vertex * (k1 + vertex * k2), Line::none);
+  };
+  // Branch and bound over pieces of the segment split at lines of cell centres: a piece whose
+  // pyramid bound minus its lowest altitude cannot beat the best rise so far is dropped; a piece
+  // within one patch is solved exactly.
+  std::vector<Piece> pieces{{0.0, 1.0, Line::none, Line::none}};
+  while (!pieces.empty()) {
+    const Piece piece = pieces.back();
+    pieces.pop_back();
+    const double ua = u0 + piece.t0 * du, ub = u0 + piece.t1 * du;
+    const double va = v0 + piece.t0 * dv, vb = v0 + piece.t1 * dv;
+    const Lines across_u = lines_within(std::min(ua, ub), std::max(ua, ub), last_column);
+    const Lines across_v = lines_within(std::min(va, vb), std::max(va, vb), last_row);
+    if (across_u.count() <= 0 && across_v.count() <= 0) {
+      solve_patch(piece);
+      continue;
+    }
+    const double lowest = a[2] + std::min(piece.t0 * dz, piece.t1 * dz);
+    const double bound =
+        bound_on_patches(std::min(ua, ub), std::max(ua, ub), std::min(va, vb), std::max(va, vb));
+    if (bound - lowest <= std::max(best, floor)) continue;
+    // Split at the middle line of the axis with more of them.
+    const bool on_u = across_u.count() >= across_v.count();
+    const Lines& lines = on_u ? across_u : across_v;
+    const double middle = std::floor((lines.first + lines.final) / 2);
+    const double t = on_u ? (middle - u0) / du : (middle - v0) / dv;
+    const Line line = on_u ? Line::column : Line::row;
+    if (!(t > piece.t0 && t < piece.t1)) {  // a line at the very end of the piece
+      solve_patch(piece);
+      continue;
+    }
+    consider(t, on_line(line, middle, t), line);
+    pieces.push_back({piece.t0, t, piece.line0, line});
+    pieces.push_back({t, piece.t1, line, piece.line1});
+  }
+  return peak;
 }
 
 namespace {

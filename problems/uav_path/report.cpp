@@ -19,6 +19,9 @@ nlohmann::json vertex(const Workspace& ws, int j) { return {ws.x[j], ws.y[j], ws
 double min_clearance(const Model& m, const Workspace& ws) {
   double lowest = std::numeric_limits<double>::infinity();
   for (int j = 0; j < m.check_count(); ++j) lowest = std::min(lowest, ws.z[j] - ws.ground[j]);
+  // A terrain peak's gap is z_g + clearance − z (segment_peaks.hpp).
+  for (int p = 0; p < m.peak_count(); p += m.peaks_per_segment())
+    lowest = std::min(lowest, m.clearance - ws.peak_gap[p]);
   return lowest;
 }
 

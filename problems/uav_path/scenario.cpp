@@ -242,6 +242,12 @@ void read_optional(const JsonReader& reader, const json& root, Scenario& s) {
     reader.require_magnitude(*s.best_known_cost, "best_known_cost", kMaxCost);
   }
   if (root.contains("geo")) s.geo = read_geo(reader, root, s);
+  s.whole_segments = std::holds_alternative<RasterTerrainSpec>(s.terrain);
+  if (root.contains("whole_segments")) {
+    const json& value = root.at("whole_segments");
+    if (!value.is_boolean()) reader.fail("whole_segments", "must be true or false");
+    s.whole_segments = value.get<bool>();
+  }
 }
 
 }  // namespace
@@ -275,7 +281,7 @@ Scenario parse_scenario(std::string_view text, const std::string& source,
   reader.expect_object(root, "",
                        {"name", "start", "goal", "terrain", "threats", "weights", "waypoints",
                         "bounds", "clearance"},
-                       {"description", "penalty", "best_known_cost", "geo"});
+                       {"description", "penalty", "best_known_cost", "geo", "whole_segments"});
   Scenario s;
   s.source = source;
   s.start = read_point(reader, root, "", "start");

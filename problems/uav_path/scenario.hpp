@@ -69,6 +69,10 @@ struct Scenario {
   double half_width = 1, z_min = 0, z_max = 1;
   double clearance = 0;
   double penalty = 1e4;  // μ
+  // Also check each segment where it comes closest to the terrain and to each threat's axis, not
+  // only at its samples (docs/spec.md §2.3). Key whole_segments; by default on over a raster,
+  // whose ridges can be narrower than the samples' spacing, off over the paper's terrain.
+  bool whole_segments = false;
   std::optional<double> best_known_cost;
   std::optional<GeoSpec> geo;
 };

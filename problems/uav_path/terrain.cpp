@@ -1,5 +1,6 @@
 #include "terrain.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "columba/vector_math.hpp"
@@ -58,7 +59,40 @@ void signed_piece(AnalyticTerrainSpec s, double sign, std::size_t n, const doubl
   }
 }
 
+// The default whole-segment search: kSearchPoints even points find the best neighbourhood,
+// kGoldenSteps golden sections narrow it to (2/32)·0.618^24, about 2e-6 of the segment.
+constexpr int kSearchPoints = 33, kGoldenSteps = 24;
+
 }  // namespace
+
+Terrain::SegmentPeak Terrain::highest_point(const double* a, const double* b, double) const {
+  const auto rise = [&](double t) {
+    const double x = a[0] + t * (b[0] - a[0]), y = a[1] + t * (b[1] - a[1]);
+    return height(x, y) - (a[2] + t * (b[2] - a[2]));
+  };
+  const double step = 1.0 / (kSearchPoints - 1);
+  int best = 0;
+  double best_rise = rise(0.0);
+  for (int k = 1; k < kSearchPoints; ++k) {
+    const double r = rise(k * step);
+    if (r > best_rise) best = k, best_rise = r;
+  }
+  const double golden = (std::sqrt(5.0) - 1) / 2;
+  double lo = std::max(0.0, (best - 1) * step), hi = std::min(1.0, (best + 1) * step);
+  double t1 = hi - golden * (hi - lo), t2 = lo + golden * (hi - lo);
+  double r1 = rise(t1), r2 = rise(t2);
+  for (int i = 0; i < kGoldenSteps; ++i) {
+    if (r1 >= r2) {
+      hi = t2, t2 = t1, r2 = r1;
+      t1 = hi - golden * (hi - lo), r1 = rise(t1);
+    } else {
+      lo = t1, t1 = t2, r1 = r2;
+      t2 = lo + golden * (hi - lo), r2 = rise(t2);
+    }
+  }
+  const double t = r1 >= r2 ? t1 : t2;
+  return {std::max(r1, r2) > best_rise ? t : best * step};
+}
 
 void AnalyticTerrain::piece_heights(int piece, std::size_t n, const double* x, const double* y,
                                     double* z, double* dzdx, double* dzdy) const {

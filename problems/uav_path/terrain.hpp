@@ -3,6 +3,7 @@
 // that one virtual call serves every check point of a path.
 
 #include <cstddef>
+#include <limits>
 
 #include "scenario.hpp"
 
@@ -28,6 +29,28 @@ class Terrain {
   virtual void piece_heights(int /*piece*/, std::size_t n, const double* x, const double* y,
                              double* z, double* dzdx, double* dzdy) const {
     heights(n, x, y, z, dzdx, dzdy);
+  }
+
+  // Where the ground rises highest above the segment from a to b (x, y, z each): the fraction t
+  // in [0, 1] maximising z_g(a + t·(b − a)) − (a_z + t·(b_z − a_z)), where the segment comes
+  // closest to the terrain or cuts deepest into it. The whole-segment check (docs/spec.md §2.3)
+  // checks the segment there, so that a ridge between two samples is seen. The default searches
+  // (33 even points, then golden sections around the best of them); a raster overrides it with
+  // the exact maximum over its bilinear patches. A peak rising less than `floor` need not be
+  // found (any t of a rise below floor will do): the violation asks only whether it clears.
+  struct SegmentPeak {
+    double t = 0;
+    // The horizontal normal of a crease of the terrain that the peak sits on, (0, 0) if none: a
+    // piecewise terrain's highest point is often on a crease, and stays on it as the segment
+    // moves, which its derivative must know (segment_peaks.hpp).
+    double crease_x = 0, crease_y = 0;
+  };
+  virtual SegmentPeak highest_point(const double* a, const double* b, double floor) const;
+
+  // An upper bound of z_g over the rectangle [x0, x1] × [y0, y1], cheap enough to spare most
+  // segments the search above: +∞ (no bound) by default.
+  virtual double bound_over(double /*x0*/, double /*x1*/, double /*y0*/, double /*y1*/) const {
+    return std::numeric_limits<double>::infinity();
   }
 
   double height(double x, double y) const {

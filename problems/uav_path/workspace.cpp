@@ -20,6 +20,7 @@ void Workspace::fit(const Model& m) {
   }
   for (auto* v : {&seg_dx, &seg_dy, &seg_dz, &seg_len}) grow(*v, m.segment_count());
   for (auto* v : {&piece_z, &piece_dx, &piece_dy}) grow(*v, m.terrain->pieces() * m.check_count());
+  for (auto* v : {&peak_t, &peak_gap, &peak_gx, &peak_gy, &peak_gz}) grow(*v, m.peak_count());
   grow(threat_density, m.sample_count());
   grow(sample_len, m.sample_count());
 }

@@ -20,6 +20,9 @@ struct Workspace {
   std::vector<double> threat_density;  // per sample: Σ_k t_k / d⁴ (index: check index − W − 2)
   std::vector<double> threat_hinge;    // per check point: Σ_k max(0, r_k − d)
   std::vector<double> adj_x, adj_y, adj_z;  // reverse-mode adjoints ∂J/∂(check point)
+  // Per peak of a whole-segment check (segment_peaks.hpp): its fraction of the segment, its gap
+  // and the gap's gradient with respect to the peak point.
+  std::vector<double> peak_t, peak_gap, peak_gx, peak_gy, peak_gz;
   // The constrained form's terrain pieces at every check point, piece p at p·n_c + j.
   std::vector<double> piece_z, piece_dx, piece_dy;
 

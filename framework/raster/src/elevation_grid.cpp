@@ -48,15 +48,6 @@ ElevationGrid::ElevationGrid(std::size_t rows, std::size_t columns, std::vector<
   for (double h : heights_) complete_ = complete_ && !std::isnan(h);
 }
 
-double ElevationGrid::cell(std::size_t row, std::size_t column) const {
-  assert(row < rows_ && column < columns_);
-  return heights_[row * columns_ + column];
-}
-
-bool ElevationGrid::is_nodata(std::size_t row, std::size_t column) const {
-  return std::isnan(cell(row, column));
-}
-
 std::optional<ElevationGrid::Patch> ElevationGrid::locate(double x, double y) const {
   // Grid coordinates in which cell centres sit on the integers.
   const double u = (x - transform_.origin_x) / transform_.cell_width - 0.5;

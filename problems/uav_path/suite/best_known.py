@@ -1,9 +1,11 @@
 #!/usr/bin/python3
 """Sets each suite scenario's best_known_cost from campaign results: the lowest cost of a
 feasible run of that scenario (a results.jsonl line whose problem_label is the scenario's name),
-rounded down to 8 decimals, and only where it lowers the scenario's current value.
+rounded down to 8 decimals, and only where it lowers the scenario's current value; with
+--replace, whatever the current value (after a change of the model, under which the old best may
+no longer be feasible: every scenario the results hold is set from them alone).
 
-  /usr/bin/python3 problems/uav_path/suite/best_known.py results/suite-battery/results.jsonl [...]
+  /usr/bin/python3 problems/uav_path/suite/best_known.py [--replace] results/suite-battery/results.jsonl [...]
 """
 
 import json
@@ -32,16 +34,19 @@ def lowest_feasible(paths):
 
 
 def main():
-    if len(sys.argv) < 2:
+    args = sys.argv[1:]
+    replace = "--replace" in args
+    paths = [a for a in args if a != "--replace"]
+    if not paths:
         sys.exit(__doc__)
-    for name, cost in sorted(lowest_feasible(sys.argv[1:]).items()):
+    for name, cost in sorted(lowest_feasible(paths).items()):
         path = os.path.join(SCENARIOS, f"{name}.json")
         if not os.path.exists(path):
             continue
         with open(path) as f:
             scenario = json.load(f)
         value = math.floor(cost * 1e8) / 1e8
-        if value < scenario.get("best_known_cost", math.inf):
+        if replace or value < scenario.get("best_known_cost", math.inf):
             scenario["best_known_cost"] = value
             with open(path, "w") as f:
                 json.dump(scenario, f, indent=2)

@@ -25,9 +25,7 @@ Vector random_sorted_point(const Model& m, std::mt19937_64& engine) {
 }
 
 Model small_bundled(const std::string& map, int waypoints) {
-  auto s = nlohmann::json::parse(bundled_map(map));
-  s["waypoints"] = waypoints;
-  return test::model_of(s);
+  return test::scenario_with_waypoints(map, waypoints);
 }
 
 class ConstrainedOnMap : public ::testing::TestWithParam<std::string> {};
@@ -49,12 +47,12 @@ TEST_P(ConstrainedOnMap, ObjectivePlusPenaltyIsTheCost) {
 // The map's terrain with one threat 20 km beside the track: straight lines from low to high
 // cross from infeasible (terrain) to feasible, and random paths hit the threat.
 Model with_threat_beside_the_track(const std::string& map) {
-  auto s = nlohmann::json::parse(bundled_map(map));
-  const Model base = test::model_of(s);
+  auto s = test::scenario_json(map);
+  const Model base = test::model_of(s, test::scenario_dir(map));
   const double mid_x = (base.start.x + base.goal.x) / 2 + 20 * base.nx;
   const double mid_y = (base.start.y + base.goal.y) / 2 + 20 * base.ny;
   s["threats"] = {{{"x", mid_x}, {"y", mid_y}, {"radius", 15}, {"level", 46080}}};
-  return test::model_of(s);
+  return test::model_of(s, test::scenario_dir(map));
 }
 
 TEST_P(ConstrainedOnMap, FeasibleExactlyWhenTheViolationIsZero) {
@@ -140,7 +138,9 @@ TEST_P(ConstrainedOnMap, PathFormRoundTripsAndValidityAgreesWithTheViolation) {
   EXPECT_TRUE(form.workspace().contains(form.goal()));
 }
 
-INSTANTIATE_TEST_SUITE_P(Maps, ConstrainedOnMap, ::testing::Values("map1", "map2", "map3"));
+// ridge-plus-02: a raster, so also the whole-segment checks' rows (segment_peaks.hpp).
+INSTANTIATE_TEST_SUITE_P(Maps, ConstrainedOnMap,
+                         ::testing::Values("map1", "map2", "map3", "suite/ridge-plus-02"));
 
 TEST(ConstrainedForm, CanonicalPointSortsWaypointsAndKeepsTheCost) {
   UavPathProblem problem(test::bundled_model("map2"));

@@ -33,9 +33,7 @@ Dense dense_at(const Problem& problem, const Vector& x) {
 }
 
 Model with_waypoints(const std::string& map, int waypoints) {
-  auto scenario = nlohmann::json::parse(bundled_map(map));
-  scenario["waypoints"] = waypoints;
-  return test::model_of(scenario);
+  return test::scenario_with_waypoints(map, waypoints);
 }
 
 class SparseJacobianOnMap : public ::testing::TestWithParam<std::string> {};
@@ -114,7 +112,9 @@ TEST_P(SparseJacobianOnMap, HessianStructureCoversEverySecondDerivative) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Maps, SparseJacobianOnMap, ::testing::Values("map1", "map2", "map3"));
+// ridge-plus-02: a raster, so also the whole-segment checks' rows (segment_peaks.hpp).
+INSTANTIATE_TEST_SUITE_P(Maps, SparseJacobianOnMap,
+                         ::testing::Values("map1", "map2", "map3", "suite/ridge-plus-02"));
 
 TEST(SparseJacobian, OutOfOrderPointsGetTheValuesOfTheirSortedForm) {
   const UavPathProblem problem(with_waypoints("map2", 7));

@@ -10,6 +10,7 @@
 #include "columba/types.hpp"
 #include "model.hpp"
 #include "scenario.hpp"
+#include "test_support.hpp"
 
 namespace columba::uav::test {
 
@@ -26,12 +27,32 @@ inline nlohmann::json small_scenario() {
   })");
 }
 
-inline Model model_of(const nlohmann::json& scenario) {
-  return build_model(parse_scenario(scenario.dump(), "test.json"), std::nullopt);
+inline Model model_of(const nlohmann::json& scenario, const std::filesystem::path& base_dir = {}) {
+  return build_model(parse_scenario(scenario.dump(), "test.json", base_dir), std::nullopt);
 }
 
-inline Model bundled_model(const std::string& map) {
-  return build_model(parse_scenario(bundled_map(map), map), std::nullopt);
+// Scenarios by name: a bundled map, or "suite/NAME" the scenario NAME of the generated suite
+// (problems/uav_path/suite; its raster scenarios check whole segments), whose raster paths are
+// relative to scenario_dir().
+inline bool in_suite(const std::string& name) { return name.rfind("suite/", 0) == 0; }
+inline std::filesystem::path scenario_dir(const std::string& name) {
+  if (!in_suite(name)) return {};
+  return columba::test::source_dir() / "problems" / "uav_path" / "suite" / "scenarios";
+}
+inline nlohmann::json scenario_json(const std::string& name) {
+  if (!in_suite(name)) return nlohmann::json::parse(bundled_map(name));
+  const auto file = scenario_dir(name) / (name.substr(6) + ".json");
+  return nlohmann::json::parse(read_text_file(file, "scenario"));
+}
+
+inline Model bundled_model(const std::string& name) {
+  return model_of(scenario_json(name), scenario_dir(name));
+}
+
+inline Model scenario_with_waypoints(const std::string& name, int waypoints) {
+  auto s = scenario_json(name);
+  s["waypoints"] = waypoints;
+  return model_of(s, scenario_dir(name));
 }
 
 // All waypoints on the segment start → goal, evenly spaced, at altitude h.

@@ -14,6 +14,8 @@
 // Everything here is immutable after construction, so one grid may be shared by many threads.
 
 #include <array>
+#include <cassert>
+#include <cmath>
 #include <cstddef>
 #include <filesystem>
 #include <optional>
@@ -67,8 +69,13 @@ class ElevationGrid {
   const GeoTransform& transform() const { return transform_; }
 
   // The stored height of a cell (NaN for nodata), indices from 0; no bounds check beyond assert.
-  double cell(std::size_t row, std::size_t column) const;
-  bool is_nodata(std::size_t row, std::size_t column) const;
+  double cell(std::size_t row, std::size_t column) const {
+    assert(row < rows_ && column < columns_);
+    return heights_[row * columns_ + column];
+  }
+  bool is_nodata(std::size_t row, std::size_t column) const {
+    return std::isnan(cell(row, column));
+  }
   // True when no cell is nodata, so sample() never fails inside the grid.
   bool complete() const { return complete_; }
 
