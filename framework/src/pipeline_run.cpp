@@ -109,6 +109,15 @@ struct StagePoints {
   std::vector<double> costs;
 };
 
+// The result a stage starts from: the pipeline's best so far, or the stage `from` names when it
+// ran (StageSpec::from).
+const Result& source_of(const StageSpec& stage, const Result& best_so_far,
+                        const std::vector<std::optional<Result>>& stage_results) {
+  if (stage.from < 1 || stage.from > static_cast<int>(stage_results.size())) return best_so_far;
+  const auto& named = stage_results[static_cast<std::size_t>(stage.from - 1)];
+  return named ? *named : best_so_far;
+}
+
 StagePoints points_after(const Result& previous, int starts) {
   StagePoints out{{previous.best_x}, {previous.best_cost}};
   if (starts > 1) {
@@ -199,6 +208,7 @@ PipelineResult run_pipeline(const Registry& registry, const Problem& problem,
   Result& result = out.result;
   result.best_cost = std::numeric_limits<double>::infinity();
   if (settings.time_cost) result.cost_seconds = 0.0;
+  std::vector<std::optional<Result>> stage_results(spec.stages.size());
   for (std::size_t k = 0; k < spec.stages.size(); ++k) {
     const double used =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
@@ -217,7 +227,7 @@ PipelineResult run_pipeline(const Registry& registry, const Problem& problem,
         k == 0
             ? StagePoints{first_start, std::vector<double>(first_start.size(),
                                                            std::numeric_limits<double>::infinity())}
-            : points_after(result, spec.stages[k].starts);
+            : points_after(source_of(spec.stages[k], result, stage_results), spec.stages[k].starts);
     std::vector<StartResult> starts;
     const auto ran = run_stage(problem, *solvers[k], start.points, start.costs,
                                spec.stages[k].starts, stage_settings, starts);
@@ -229,6 +239,7 @@ PipelineResult run_pipeline(const Registry& registry, const Problem& problem,
       continue;
     }
     const Result& stage = *ran;
+    stage_results[k] = stage;
     record.cost_out = stage.best_cost;
     record.evaluations = stage.evaluations;
     record.iterations = stage.iterations;

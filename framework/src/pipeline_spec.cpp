@@ -20,25 +20,44 @@ std::string trim(const std::string& text) {
 
 constexpr int kMaxStarts = 1000;
 
-// A start count from JSON (an integer) or the command line (its text).
-int parse_starts(const nlohmann::json& value, const std::string& where) {
-  long long starts = 0;
+// A stage setting ("starts", "from") from JSON (an integer) or the command line (its text), in
+// [1, highest].
+int parse_setting(const nlohmann::json& value, const std::string& where, const char* key,
+                  int highest) {
+  long long number = 0;
   bool ok = value.is_number_integer();
-  if (ok) starts = value.get<long long>();
+  if (ok) number = value.get<long long>();
   if (value.is_string()) {
     const std::string text = value.get<std::string>();
     std::size_t used = 0;
     try {
-      starts = std::stoll(text, &used);
+      number = std::stoll(text, &used);
       ok = used == text.size();
     } catch (const std::exception&) {
       ok = false;
     }
   }
-  if (!ok || starts < 1 || starts > kMaxStarts)
-    throw usage_error(where + ": \"starts\" must be an integer in [1, " +
-                      std::to_string(kMaxStarts) + "], got " + value.dump());
-  return static_cast<int>(starts);
+  if (!ok || number < 1 || number > highest)
+    throw usage_error(where + ": \"" + key + "\" must be an integer in [1, " +
+                      std::to_string(highest) + "], got " + value.dump());
+  return static_cast<int>(number);
+}
+
+int parse_starts(const nlohmann::json& value, const std::string& where) {
+  return parse_setting(value, where, "starts", kMaxStarts);
+}
+
+// "from" names an earlier stage; that it is earlier is checked with the whole pipeline.
+int parse_from(const nlohmann::json& value, const std::string& where) {
+  return parse_setting(value, where, "from", kMaxStarts);
+}
+
+void check_sources(const PipelineSpec& spec, const std::string& where) {
+  for (std::size_t i = 0; i < spec.stages.size(); ++i)
+    if (spec.stages[i].from >= static_cast<int>(i) + 1)
+      throw usage_error(where + ": stage " + std::to_string(i + 1) + " ('" + spec.stages[i].solver +
+                        "'): \"from\" must name an earlier stage (1 to " + std::to_string(i) +
+                        "), got " + std::to_string(spec.stages[i].from));
 }
 
 StageSpec stage_from_json(const nlohmann::json& json, const std::string& where) {
@@ -57,20 +76,23 @@ StageSpec stage_from_json(const nlohmann::json& json, const std::string& where) 
       stage.budget = budget_from_json(value, where + " (stage '" + stage.solver + "')");
     } else if (key == "starts") {
       stage.starts = parse_starts(value, where + " (stage '" + stage.solver + "')");
+    } else if (key == "from") {
+      stage.from = parse_from(value, where + " (stage '" + stage.solver + "')");
     } else {
       throw usage_error(where + ": unknown stage key \"" + key +
-                        "\"; valid keys: solver, options, budget, starts");
+                        "\"; valid keys: solver, options, budget, starts, from");
     }
   }
   return stage;
 }
 
-// The settings a stage of the text form may carry: the JSON form's budget keys and "starts".
-const char* const kStageSettings = "evaluations, iterations, seconds, target, starts";
+// The settings a stage of the text form may carry: the JSON form's budget keys, "starts" and
+// "from".
+const char* const kStageSettings = "evaluations, iterations, seconds, target, starts, from";
 
 bool is_stage_setting(const std::string& key) {
   return key == "evaluations" || key == "iterations" || key == "seconds" || key == "target" ||
-         key == "starts";
+         key == "starts" || key == "from";
 }
 
 // "NAME" or "NAME[KEY=VALUE,...]", read as the JSON form's stage {"solver": NAME, "budget":
@@ -95,7 +117,7 @@ StageSpec stage_from_text(const std::string& text, const std::string& pipeline) 
     if (!is_stage_setting(key) || number.is_discarded() || !number.is_number())
       throw usage_error(where + ": stage '" + name + "': '" + trim(item) +
                         "' is not KEY=NUMBER with KEY one of " + kStageSettings);
-    (key == "starts" ? stage["starts"] : budget[key]) = number;
+    (key == "starts" || key == "from" ? stage[key] : budget[key]) = number;
   }
   if (!budget.empty()) stage["budget"] = budget;
   return stage_from_json(stage, where);
@@ -121,6 +143,7 @@ PipelineSpec parse_pipeline(const std::string& text) {
     if (arrow == std::string::npos) break;
     begin = arrow + 2;
   }
+  check_sources(spec, "pipeline '" + text + "'");
   return spec;
 }
 
@@ -141,25 +164,30 @@ PipelineSpec pipeline_from_json(const nlohmann::json& json, const std::string& w
   if (!stages->is_array() || stages->empty())
     throw usage_error(where + ": \"stages\" must be a non-empty array");
   for (const auto& stage : *stages) spec.stages.push_back(stage_from_json(stage, where));
+  check_sources(spec, where);
   return spec;
 }
 
 nlohmann::json to_json(const PipelineSpec& spec) {
   nlohmann::json stages = nlohmann::json::array();
-  for (const auto& s : spec.stages)
+  for (const auto& s : spec.stages) {
     stages.push_back({{"solver", s.solver},
                       {"options", s.options},
                       {"budget", to_json(s.budget)},
                       {"starts", s.starts}});
+    if (s.from != 0) stages.back()["from"] = s.from;
+  }
   return {{"stages", stages}, {"budget", to_json(spec.budget)}};
 }
 
 namespace {
 
-// "starts" is the pipeline's own stage setting, not a solver option.
+// "starts" and "from" are the pipeline's own stage settings, not solver options.
 void set_stage_option(StageSpec& stage, const std::string& option, const nlohmann::json& value) {
   if (option == "starts") {
     stage.starts = parse_starts(value, "--solver-opt " + stage.solver + ".starts");
+  } else if (option == "from") {
+    stage.from = parse_from(value, "--solver-opt " + stage.solver + ".from");
   } else {
     stage.options[option] = value;
   }
@@ -191,6 +219,7 @@ void apply_stage_options(PipelineSpec& spec, const nlohmann::json& key_values) {
       throw usage_error("--solver-opt " + key + ": no stage '" + stage_name + "' in pipeline '" +
                         spec.text() + "' (use a 1-based index or a solver name)");
   }
+  check_sources(spec, "--solver-opt");
 }
 
 }  // namespace columba

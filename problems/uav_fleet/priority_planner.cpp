@@ -195,9 +195,10 @@ void record(Context& context, const Vector& x, const char* phase) {
 
 }  // namespace
 
-// The defaults: alone, uav_path's recommended pipeline (campaigns/pipelines/uav.json), so that a
-// vehicle's first path is the best path it has alone; against and polish, its refiner, whose
-// screen hands SLSQP only the rows near binding (a fleet's rows grow like K²·M).
+// The defaults: alone, the lattice's four corridors polished by constrained SLSQP (what the
+// fleet's results were measured with; uav_path's recommended pipeline, campaigns/pipelines/
+// uav.json, adds IPOPT's polish and may be given instead); against and polish, its refiner,
+// whose screen hands SLSQP only the rows near binding (a fleet's rows grow like K²·M).
 constexpr const char* kAlone =
     R"([{"solver": "lattice"}, {"solver": "nlopt:LD_SLSQP", "starts": 4,)"
     R"( "options": {"constraints": "explicit", "screen": 2}}])";

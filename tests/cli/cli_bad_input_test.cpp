@@ -801,7 +801,7 @@ std::vector<BadInput> cases() {
        kSphere + "--pipeline {d}/p.json",
        {{"p.json", R"({"stages": [{"solver": "pso", "opts": {}}]})"}},
        2,
-       "unknown stage key \"opts\"; valid keys: solver, options, budget, starts"},
+       "unknown stage key \"opts\"; valid keys: solver, options, budget, starts, from"},
       {"PipelineFileStageOptionsNotObject",
        kSphere + "--pipeline {d}/p.json",
        {{"p.json", R"({"stages": [{"solver": "pso", "options": [1]}]})"}},

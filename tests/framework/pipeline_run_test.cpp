@@ -77,6 +77,24 @@ TEST(RunPipeline, LaterStagesGetDerivedSeedsAndStartFromTheBestSoFar) {
   EXPECT_EQ(out.result.best_cost, std::min(one.best_cost, two.best_cost));
 }
 
+TEST(RunPipeline, AStageFromAnEarlierStageStartsFromThatStagesResult) {
+  const PipelineResult out =
+      run(spec_of("random_search -> random_search -> random_search[from=1]"));
+  ASSERT_EQ(out.stages.size(), 3u);
+  const auto solver = registry().make_solver("random_search", {{"batch", 5}, {"iterations", 4}});
+  RunSettings first;
+  first.seed = 9;
+  const Result one = run_solver(sphere(), *solver, {}, first);
+  RunSettings third;
+  third.seed = derive_seed(9, {"stage"}, 2);
+  const Result three = run_solver(sphere(), *solver, {one.best_x}, third);
+  // Stage 2 improved on stage 1, yet stage 3 refines stage 1's point; the best of all is kept.
+  ASSERT_LT(out.stages[1].cost_out, out.stages[0].cost_out);
+  EXPECT_EQ(out.stages[2].cost_out, three.best_cost);
+  EXPECT_EQ(out.result.best_cost,
+            std::min({out.stages[0].cost_out, out.stages[1].cost_out, three.best_cost}));
+}
+
 TEST(RunPipeline, TheFirstStageStartsFromGivenPointsAsALaterStageWould) {
   const Vector start = Vector::Constant(3, 0.25);
   RunSettings settings;

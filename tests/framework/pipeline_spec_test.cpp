@@ -55,6 +55,23 @@ TEST(ParsePipeline, AStageCarriesItsBudgetAndStartsInBrackets) {
   EXPECT_EQ(spec.stages[2].starts, 1);
 }
 
+TEST(ParsePipeline, AStageMayStartFromAnEarlierStage) {
+  const PipelineSpec spec = parse_pipeline("a -> b[starts=4] -> c[starts=4,from=1]");
+  EXPECT_EQ(spec.stages[1].from, 0);
+  EXPECT_EQ(spec.stages[2].from, 1);
+  EXPECT_EQ(pipeline_from_json(to_json(spec), "p.json").stages[2].from, 1);
+  for (const std::string text : {"a[from=1]", "a -> b[from=2]", "a -> b[from=0]"}) {
+    const Error e = test::expect_error([&] { parse_pipeline(text); });
+    EXPECT_TRUE(e.is_usage()) << text;
+    EXPECT_THAT(e.what(), HasSubstr("\"from\"")) << text;
+  }
+  PipelineSpec two = parse_pipeline("a -> b");
+  const Error e = test::expect_error([&] { apply_stage_options(two, {{"2.from", "2"}}); });
+  EXPECT_THAT(e.what(), HasSubstr("stage 2 ('b'): \"from\" must name an earlier stage (1 to 1)"));
+  apply_stage_options(two, {{"2.from", "1"}});
+  EXPECT_EQ(two.stages[1].from, 1);
+}
+
 TEST(ParsePipeline, BadStageSettingsAreUsageErrorsNamingTheStageAndTheKeys) {
   const auto message = [](const std::string& text) {
     const Error e = test::expect_error([&] { parse_pipeline(text); });
@@ -63,7 +80,7 @@ TEST(ParsePipeline, BadStageSettingsAreUsageErrorsNamingTheStageAndTheKeys) {
   };
   EXPECT_THAT(message("pso[time=1] -> b"),
               HasSubstr("pipeline 'pso[time=1] -> b': stage 'pso': 'time=1' is not KEY=NUMBER "
-                        "with KEY one of evaluations, iterations, seconds, target, starts"));
+                        "with KEY one of evaluations, iterations, seconds, target, starts, from"));
   EXPECT_THAT(message("pso[seconds=fast]"), HasSubstr("'seconds=fast' is not KEY=NUMBER"));
   EXPECT_THAT(message("pso[seconds]"), HasSubstr("'seconds' is not KEY=NUMBER"));
   EXPECT_THAT(message("pso[seconds=-1]"), HasSubstr("budget.seconds must be a positive number"));
@@ -121,8 +138,9 @@ TEST(PipelineFromJson, RefusalsNameTheFileAndTheValidKeys) {
   EXPECT_EQ(refusal({{"stages", nlohmann::json::array()}}),
             "p.json: \"stages\" must be a non-empty array");
   EXPECT_THAT(refusal({{"stages", "pso"}}), HasSubstr("\"stages\" must be a non-empty array"));
-  EXPECT_EQ(refusal({{"stages", {{{"solver", "pso"}, {"option", {}}}}}}),
-            "p.json: unknown stage key \"option\"; valid keys: solver, options, budget, starts");
+  EXPECT_EQ(
+      refusal({{"stages", {{{"solver", "pso"}, {"option", {}}}}}}),
+      "p.json: unknown stage key \"option\"; valid keys: solver, options, budget, starts, from");
   EXPECT_THAT(
       refusal({{"stages", {{{"options", {}}}}}}),
       HasSubstr("p.json: a stage must be a solver name or an object with a \"solver\" key"));

@@ -10,8 +10,9 @@
 // (a bare array of stages is accepted too, and a stage may be a bare solver name). Unknown keys
 // and bad values are usage errors naming the file and the valid keys. A stage's "starts" (JSON)
 // or `--solver-opt N.starts=k` (command line) is the pipeline's own setting, not the solver's.
-// In the text form a stage carries its own budget (and "starts") in brackets after its name, with
-// the JSON form's keys: "lattice[seconds=0.3] -> nlopt:LD_SLSQP[evaluations=5000,starts=4]".
+// So is "from" (StageSpec::from). In the text form a stage carries its own budget (and "starts",
+// "from") in brackets after its name, with the JSON form's keys:
+// "lattice[seconds=0.3] -> nlopt:LD_SLSQP[evaluations=5000,starts=4]".
 
 #include <nlohmann/json.hpp>
 #include <string>
@@ -26,6 +27,10 @@ struct StageSpec {
   nlohmann::json options = nlohmann::json::object();
   Budget budget;   // the stage's own budget, tightened by what is left of the pipeline's
   int starts = 1;  // start points refined one after another (multi-start)
+  // Where the stage's start points come from: 0, the best point so far and its candidates; k,
+  // the result and candidates of stage k (1-based, an earlier stage), so that two refiners can
+  // polish the same points ("lattice -> nlopt:LD_SLSQP[starts=4] -> ipopt[starts=4,from=1]").
+  int from = 0;
 };
 
 struct PipelineSpec {

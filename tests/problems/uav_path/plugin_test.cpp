@@ -39,7 +39,7 @@ TEST(Plugin, BoundsFollowTheScenario) {
   EXPECT_EQ(problem->best_known_cost(), std::nullopt) << "map3's best known cost is at W = 30";
   const auto own =
       bundled_registry().make_problem("uav_path", {{"map", "map3"}, {"waypoints", 30}});
-  EXPECT_EQ(own->best_known_cost(), 132.34562871);
+  EXPECT_EQ(own->best_known_cost(), 132.31645055);
 }
 
 TEST(Plugin, ScenarioFileOverridesTheMap) {

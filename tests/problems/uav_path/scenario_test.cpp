@@ -173,7 +173,7 @@ TEST(Scenario, PenaltyDefaultsToSpecValue) {
 
 TEST(Scenario, BundledMapsLoadWithTheirBestKnownCosts) {
   const std::map<std::string, std::pair<double, int>> expected = {
-      {"map1", {125.19533643, 3}}, {"map2", {126.02499133, 5}}, {"map3", {132.34562871, 8}}};
+      {"map1", {125.19533643, 3}}, {"map2", {126.02499133, 5}}, {"map3", {132.31645055, 8}}};
   ASSERT_EQ(bundled_map_names(), (std::vector<std::string>{"map1", "map2", "map3"}));
   for (const auto& [name, cost_and_threats] : expected) {
     const Model m = test::bundled_model(name);
