@@ -136,8 +136,9 @@ write_results_index() {
       [ -e "$page" ] || continue
       name=$(basename "$page" .md)
       [ "$name" = README ] && continue
-      provenance=$(grep -m1 '^Provenance: ' "$page" | sed 's/^Provenance: //')
-      echo "- [$name]($name.md): $provenance"
+      # A page assembled by hand (fleet.md) has no provenance line: it gives its own.
+      provenance=$(grep -m1 '^Provenance: ' "$page" | sed 's/^Provenance: //' || true)
+      echo "- [$name]($name.md): ${provenance:-commands, machine and commit on the page.}"
       listed=1
     done
     [ "$listed" -eq 1 ] || echo "No page yet: \`./make.sh results\` runs the campaigns and writes them."

@@ -195,12 +195,15 @@ void record(Context& context, const Vector& x, const char* phase) {
 
 }  // namespace
 
-// The defaults: alone, the lattice's four corridors polished by constrained SLSQP (what the
-// fleet's results were measured with; uav_path's recommended pipeline, campaigns/pipelines/
-// uav.json, adds IPOPT's polish and may be given instead); against and polish, its refiner,
-// whose screen hands SLSQP only the rows near binding (a fleet's rows grow like K²·M).
+// The defaults: alone, uav_path's recommended pipeline (campaigns/pipelines/uav.json), so that a
+// vehicle's first path is the best path it has alone; against and polish, constrained SLSQP,
+// whose screen hands it only the rows near binding (a fleet's rows grow like K²·M).
 constexpr const char* kAlone =
-    R"([{"solver": "lattice"}, {"solver": "nlopt:LD_SLSQP", "starts": 4,)"
+    R"([{"solver": "lattice"},)"
+    R"( {"solver": "ipopt", "starts": 4, "options": {"hessian_approximation": "differences",)"
+    R"( "acceptable_tol": 1, "acceptable_iter": 3, "acceptable_obj_change_tol": 1e-7,)"
+    R"( "max_iter": 300}},)"
+    R"( {"solver": "nlopt:LD_SLSQP", "from": 1,)"
     R"( "options": {"constraints": "explicit", "screen": 2}}])";
 constexpr const char* kRefiner =
     R"([{"solver": "nlopt:LD_SLSQP", "options": {"constraints": "explicit", "screen": 2}}])";

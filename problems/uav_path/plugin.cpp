@@ -5,5 +5,5 @@
 #include "uav_problem.hpp"
 
 COLUMBA_PLUGIN(columba::problem_component<columba::uav::UavPathProblem>(
-    "uav_path", "1.0.0",
+    "uav_path", "1.1.0",
     "UAV 3-D path planning over terrain and cylinder threats (docs/spec.md §2)"))
