@@ -195,15 +195,14 @@ void record(Context& context, const Vector& x, const char* phase) {
 
 }  // namespace
 
-// The defaults: alone, uav_path's recommended pipeline (campaigns/pipelines/uav.json), so that a
-// vehicle's first path is the best path it has alone; against and polish, constrained SLSQP,
-// whose screen hands it only the rows near binding (a fleet's rows grow like K²·M).
+// The defaults: alone, the lattice's four corridors polished by constrained SLSQP, so that a
+// vehicle's first path is (nearly always) the best path it has alone; uav_path's recommended
+// pipeline (campaigns/pipelines/uav.json) adds IPOPT's Newton steps, which need the Hessian's
+// sparsity, and a vehicle's sub-problem (uav_path's plus the speed) does not declare it yet: its
+// dense differences made a fleet's `alone` step 2-4 times slower. against and polish: constrained
+// SLSQP, whose screen hands it only the rows near binding (a fleet's rows grow like K²·M).
 constexpr const char* kAlone =
-    R"([{"solver": "lattice"},)"
-    R"( {"solver": "ipopt", "starts": 4, "options": {"hessian_approximation": "differences",)"
-    R"( "acceptable_tol": 1, "acceptable_iter": 3, "acceptable_obj_change_tol": 1e-7,)"
-    R"( "max_iter": 300}},)"
-    R"( {"solver": "nlopt:LD_SLSQP", "from": 1,)"
+    R"([{"solver": "lattice"}, {"solver": "nlopt:LD_SLSQP", "starts": 4,)"
     R"( "options": {"constraints": "explicit", "screen": 2}}])";
 constexpr const char* kRefiner =
     R"([{"solver": "nlopt:LD_SLSQP", "options": {"constraints": "explicit", "screen": 2}}])";

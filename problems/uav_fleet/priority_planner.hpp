@@ -1,8 +1,8 @@
 #pragma once
 // fleet:priority: priority planning of a uav_fleet (docs/spec.md §5.6).
 //
-//   1. alone     each vehicle planned by itself (option `alone`, default uav_path's recommended
-//                pipeline, campaigns/pipelines/uav.json): the sub-problem is uav_path's for that
+//   1. alone     each vehicle planned by itself (option `alone`, default the lattice's corridors
+//                polished by constrained SLSQP): the sub-problem is uav_path's for that
 //                vehicle, path form included, so the planners of a single path run on it
 //                unchanged;
 //   2. timing    simultaneous arrival: one arrival time T* for all, the middle of the times every

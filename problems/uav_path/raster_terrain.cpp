@@ -1,6 +1,7 @@
 #include "raster_terrain.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -102,13 +103,19 @@ double RasterTerrain::bound_on_patches(double u_lo, double u_hi, double v_lo, do
 
 namespace {
 
-// A piece of the segment, [t0, t1], with what each end lies on: a line of constant x (a column
-// of cell centres), of constant y (a row), or neither (an end of the segment).
+// What a point of the segment lies on: a line of constant x (a column of cell centres), of
+// constant y (a row), or neither.
 enum class Line { none, column, row };
+
+// A piece [t0, t1] of the segment, its ends on lines or at the segment's ends.
 struct Piece {
   double t0, t1;
-  Line line0, line1;
 };
+
+// The branch and bound's pieces still to visit, depth first: each split halves the lines of one
+// axis of a piece, so the stack holds at most log2 of each axis' lines plus one (41 pieces for a
+// million cells a side).
+constexpr std::size_t kMaxPieces = 64;
 
 // The integers strictly between lo and hi that lie in [0, last], as [first, final]. A piece's end
 // on a line comes back from its t with rounding: kOnLine keeps that line off the inside.
@@ -192,10 +199,11 @@ Terrain::SegmentPeak RasterTerrain::highest_point(const double* a, const double*
   // Branch and bound over pieces of the segment split at lines of cell centres: a piece whose
   // pyramid bound minus its lowest altitude cannot beat the best rise so far is dropped; a piece
   // within one patch is solved exactly.
-  std::vector<Piece> pieces{{0.0, 1.0, Line::none, Line::none}};
-  while (!pieces.empty()) {
-    const Piece piece = pieces.back();
-    pieces.pop_back();
+  std::array<Piece, kMaxPieces> pieces;
+  std::size_t open = 0;
+  pieces[open++] = {0.0, 1.0};
+  while (open > 0) {
+    const Piece piece = pieces[--open];
     const double ua = u0 + piece.t0 * du, ub = u0 + piece.t1 * du;
     const double va = v0 + piece.t0 * dv, vb = v0 + piece.t1 * dv;
     const Lines across_u = lines_within(std::min(ua, ub), std::max(ua, ub), last_column);
@@ -214,13 +222,15 @@ Terrain::SegmentPeak RasterTerrain::highest_point(const double* a, const double*
     const double middle = std::floor((lines.first + lines.final) / 2);
     const double t = on_u ? (middle - u0) / du : (middle - v0) / dv;
     const Line line = on_u ? Line::column : Line::row;
-    if (!(t > piece.t0 && t < piece.t1)) {  // a line at the very end of the piece
+    // A line at the very end of the piece (rounding), or no room left to split: the piece is
+    // taken as the patch at its middle.
+    if (!(t > piece.t0 && t < piece.t1) || open + 2 > kMaxPieces) {
       solve_patch(piece);
       continue;
     }
     consider(t, on_line(line, middle, t), line);
-    pieces.push_back({piece.t0, t, piece.line0, line});
-    pieces.push_back({t, piece.t1, line, piece.line1});
+    pieces[open++] = {piece.t0, t};
+    pieces[open++] = {t, piece.t1};
   }
   return peak;
 }

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <vector>
 
 namespace columba::uav {
 
@@ -17,25 +16,42 @@ double nearest_fraction(const Model& m, const double* a, const double* b, int k)
   return std::clamp(t, 0.0, 1.0);
 }
 
-// Where one segment's peaks go: arrays of 1 + K each.
-struct PeakSink {
-  double *t, *gap, *gx, *gy, *gz;
+// One peak: its fraction of the segment, its gap and the gap's gradient with respect to it.
+struct Peak {
+  double t = 0, gap = 0, gx = 0, gy = 0, gz = 0;
 };
 
-// The threats' peaks of segment a → b, into out from index 1.
-void threat_peaks(const Model& m, const double* a, const double* b, PeakSink out) {
-  const auto point = [&](double t, int c) { return a[c] + t * (b[c] - a[c]); };
-  for (int k = 0; k < m.threat_count(); ++k) {
-    const double t = nearest_fraction(m, a, b, k);
-    const double ox = point(t, 0) - m.threat_x[k], oy = point(t, 1) - m.threat_y[k];
-    const double d = std::sqrt(ox * ox + oy * oy);
-    const bool off_axis = d > kMinThreatDistance;
-    out.t[1 + k] = t;
-    out.gap[1 + k] = m.threat_radius[k] - std::max(d, kMinThreatDistance);
-    out.gx[1 + k] = off_axis ? -ox / d : 0.0;
-    out.gy[1 + k] = off_axis ? -oy / d : 0.0;
-    out.gz[1 + k] = 0.0;
+Peak threat_peak(const Model& m, const double* a, const double* b, int k) {
+  Peak peak;
+  peak.t = nearest_fraction(m, a, b, k);
+  const double ox = a[0] + peak.t * (b[0] - a[0]) - m.threat_x[k];
+  const double oy = a[1] + peak.t * (b[1] - a[1]) - m.threat_y[k];
+  const double d = std::sqrt(ox * ox + oy * oy);
+  peak.gap = m.threat_radius[k] - std::max(d, kMinThreatDistance);
+  if (d > kMinThreatDistance) peak.gx = -ox / d, peak.gy = -oy / d;
+  return peak;
+}
+
+Peak terrain_peak(const Model& m, const double* a, const double* b, double floor) {
+  const Terrain::SegmentPeak highest = m.terrain->highest_point(a, b, floor);
+  Peak peak;
+  peak.t = highest.t;
+  const double x = a[0] + peak.t * (b[0] - a[0]), y = a[1] + peak.t * (b[1] - a[1]);
+  double ground = 0;
+  m.terrain->heights(1, &x, &y, &ground, &peak.gx, &peak.gy);
+  peak.gz = -1.0;
+  peak.gap = ground + m.clearance - (a[2] + peak.t * (b[2] - a[2]));
+  // On a crease n the peak moves with the segment along the crease: the gradient that sees it
+  // is the one whose derivative along the segment vanishes, ∇ − (∇·Δ / n·Δ)·n (∇'s component
+  // across the crease, one-sided, drops out).
+  const double across = highest.crease_x * (b[0] - a[0]) + highest.crease_y * (b[1] - a[1]);
+  if (across != 0) {
+    const double along =
+        peak.gx * (b[0] - a[0]) + peak.gy * (b[1] - a[1]) + peak.gz * (b[2] - a[2]);
+    peak.gx -= along / across * highest.crease_x;
+    peak.gy -= along / across * highest.crease_y;
   }
+  return peak;
 }
 
 // True when the terrain's bound over the segment's rectangle lies below it with the clearance to
@@ -46,49 +62,22 @@ bool clear_of_terrain(const Model& m, const double* a, const double* b) {
   return bound + m.clearance < std::min(a[2], b[2]);
 }
 
-// One segment's peaks. For a violation alone (`violation_only`), only terrain peaks above the
-// clearance are searched for exactly, and none where clear_of_terrain() says so: the terrain
-// peak's gap is then −1 at t = 0, without its gradient.
-void segment_peaks(const Model& m, const double* a, const double* b, PeakSink out,
-                   bool violation_only = false) {
-  const double floor = violation_only ? -m.clearance : -std::numeric_limits<double>::infinity();
-  const bool clear = violation_only && clear_of_terrain(m, a, b);
-  const auto point = [&](double t, int c) { return a[c] + t * (b[c] - a[c]); };
-  threat_peaks(m, a, b, out);
-  if (clear) {
-    out.t[0] = 0, out.gap[0] = -1.0, out.gx[0] = out.gy[0] = out.gz[0] = 0.0;
-    return;
-  }
-  const Terrain::SegmentPeak peak = m.terrain->highest_point(a, b, floor);
-  const double x = point(peak.t, 0), y = point(peak.t, 1);
-  double ground = 0, gx = 0, gy = 0, gz = -1.0;
-  m.terrain->heights(1, &x, &y, &ground, &gx, &gy);
-  // On a crease n the peak moves with the segment along the crease: the gradient that sees it
-  // is the one whose derivative along the segment vanishes, ∇ − (∇·Δ / n·Δ)·n (∇'s component
-  // across the crease, one-sided, drops out).
-  const double across = peak.crease_x * (b[0] - a[0]) + peak.crease_y * (b[1] - a[1]);
-  if (across != 0) {
-    const double along = gx * (b[0] - a[0]) + gy * (b[1] - a[1]) + gz * (b[2] - a[2]);
-    gx -= along / across * peak.crease_x;
-    gy -= along / across * peak.crease_y;
-  }
-  out.t[0] = peak.t;
-  out.gap[0] = ground + m.clearance - point(peak.t, 2);
-  out.gx[0] = gx, out.gy[0] = gy, out.gz[0] = gz;
-}
-
 }  // namespace
 
 void place_peaks(const Model& m, Workspace& ws) {
   if (!m.whole_segments) return;
-  const int stride = m.peaks_per_segment();
+  const auto infinity = std::numeric_limits<double>::infinity();
+  std::size_t p = 0;
+  const auto keep = [&](const Peak& peak) {
+    ws.peak_t[p] = peak.t, ws.peak_gap[p] = peak.gap;
+    ws.peak_gx[p] = peak.gx, ws.peak_gy[p] = peak.gy, ws.peak_gz[p] = peak.gz;
+    ++p;
+  };
   for (int i = 1; i <= m.segment_count(); ++i) {
     const double a[3] = {ws.x[i - 1], ws.y[i - 1], ws.z[i - 1]};
     const double b[3] = {ws.x[i], ws.y[i], ws.z[i]};
-    const std::size_t at = static_cast<std::size_t>(stride) * (i - 1);
-    segment_peaks(
-        m, a, b,
-        {&ws.peak_t[at], &ws.peak_gap[at], &ws.peak_gx[at], &ws.peak_gy[at], &ws.peak_gz[at]});
+    keep(terrain_peak(m, a, b, -infinity));
+    for (int k = 0; k < m.threat_count(); ++k) keep(threat_peak(m, a, b, k));
   }
 }
 
@@ -116,19 +105,10 @@ void add_peak_adjoints(const Model& m, double mu, Workspace& ws) {
 
 double segment_peak_violation(const Model& m, const double* a, const double* b) {
   if (!m.whole_segments) return 0.0;
-  constexpr int kMaxStack = 64;
-  const int n = m.peaks_per_segment();
-  std::vector<double> heap;
-  double stack[5 * kMaxStack];
-  double* buffer = stack;
-  if (n > kMaxStack) {
-    heap.resize(static_cast<std::size_t>(5 * n));
-    buffer = heap.data();
-  }
-  segment_peaks(m, a, b, {buffer, buffer + n, buffer + 2 * n, buffer + 3 * n, buffer + 4 * n},
-                true);
+  // Only a rise above −clearance is a violation: the search may stop below it, or not start.
   double sum = 0;
-  for (int k = 0; k < n; ++k) sum += std::max(buffer[n + k], 0.0);
+  if (!clear_of_terrain(m, a, b)) sum += std::max(terrain_peak(m, a, b, -m.clearance).gap, 0.0);
+  for (int k = 0; k < m.threat_count(); ++k) sum += std::max(threat_peak(m, a, b, k).gap, 0.0);
   return sum;
 }
 
