@@ -75,11 +75,8 @@ void RasterTerrain::heights(std::size_t n, const double* x, const double* y, dou
 }
 
 double RasterTerrain::bound_over(double x0, double x1, double y0, double y1) const {
-  const raster::GeoTransform& g = grid_.transform();
-  const double ua = (x0 - g.origin_x) / g.cell_width - 0.5;
-  const double ub = (x1 - g.origin_x) / g.cell_width - 0.5;
-  const double va = (y0 - g.origin_y) / g.cell_height - 0.5;
-  const double vb = (y1 - g.origin_y) / g.cell_height - 0.5;
+  const auto [ua, va] = grid_.grid_point(x0, y0);
+  const auto [ub, vb] = grid_.grid_point(x1, y1);
   return bound_on_patches(std::min(ua, ub), std::max(ua, ub), std::min(va, vb), std::max(va, vb));
 }
 
@@ -132,12 +129,10 @@ Lines lines_within(double lo, double hi, double last) {
 
 Terrain::SegmentPeak RasterTerrain::highest_point(const double* a, const double* b,
                                                   double floor) const {
-  const raster::GeoTransform& g = grid_.transform();
-  // Grid coordinates in which cell centres sit on the integers (as ElevationGrid's own).
-  const double u0 = (a[0] - g.origin_x) / g.cell_width - 0.5;
-  const double v0 = (a[1] - g.origin_y) / g.cell_height - 0.5;
-  const double du = (b[0] - g.origin_x) / g.cell_width - 0.5 - u0;
-  const double dv = (b[1] - g.origin_y) / g.cell_height - 0.5 - v0;
+  // In grid coordinates (cell centres on the integers) the segment is (u0, v0) + t·(du, dv).
+  const raster::ElevationGrid::GridPoint from = grid_.grid_point(a[0], a[1]);
+  const raster::ElevationGrid::GridPoint to = grid_.grid_point(b[0], b[1]);
+  const double u0 = from.column, v0 = from.row, du = to.column - u0, dv = to.row - v0;
   const double dz = b[2] - a[2];
   const auto last_column = static_cast<double>(grid_.columns() - 1);
   const auto last_row = static_cast<double>(grid_.rows() - 1);

@@ -49,9 +49,8 @@ ElevationGrid::ElevationGrid(std::size_t rows, std::size_t columns, std::vector<
 }
 
 std::optional<ElevationGrid::Patch> ElevationGrid::locate(double x, double y) const {
-  // Grid coordinates in which cell centres sit on the integers.
-  const double u = (x - transform_.origin_x) / transform_.cell_width - 0.5;
-  const double v = (y - transform_.origin_y) / transform_.cell_height - 0.5;
+  const GridPoint g = grid_point(x, y);
+  const double u = g.column, v = g.row;
   const auto last_column = static_cast<double>(columns_ - 1);
   const auto last_row = static_cast<double>(rows_ - 1);
   if (!(u >= 0.0 && u <= last_column && v >= 0.0 && v <= last_row)) return std::nullopt;

@@ -79,6 +79,16 @@ class ElevationGrid {
   // True when no cell is nodata, so sample() never fails inside the grid.
   bool complete() const { return complete_; }
 
+  // (x, y) in grid coordinates, where cell centres sit on the integers: the centre of cell
+  // (row r, column c) is {c, r}.
+  struct GridPoint {
+    double column, row;
+  };
+  GridPoint grid_point(double x, double y) const {
+    return {(x - transform_.origin_x) / transform_.cell_width - 0.5,
+            (y - transform_.origin_y) / transform_.cell_height - 0.5};
+  }
+
   // The rectangle spanned by the cell centres, where bilinear heights are defined: half a cell
   // narrower on every side than the raster's footprint.
   Extent extent() const;
